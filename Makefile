@@ -1,0 +1,52 @@
+# nsos: the two commands of the README plus a few helpers.  Everything runs from a local venv that
+# the first target creates by itself.
+VENV ?= .venv
+PY := $(VENV)/bin/python
+SNAKEMAKE := $(VENV)/bin/snakemake
+export NUMBA_CACHE_DIR ?= $(CURDIR)/.numba_cache
+JOBS ?= 2
+
+.PHONY: venv test test-unit test-workflow figures figures-ci report lint format bench estimate clean
+
+venv: $(VENV)/.installed
+
+$(VENV)/.installed: requirements.txt pyproject.toml
+	python3 -m venv $(VENV)
+	$(PY) -m pip install -q --upgrade pip
+	$(PY) -m pip install -q -r requirements.txt
+	$(PY) -m pip install -q --no-deps -e .
+	touch $@
+
+## make test: unit tests, workflow tests and the reduced workflow end to end
+test: venv
+	$(PY) -m pytest -q
+
+test-unit: venv
+	$(PY) -m pytest -q -m "not workflow"
+
+## make figures: every figure of the paper at paper fidelity (config.yaml)
+figures: venv
+	$(SNAKEMAKE) -j$(JOBS) all
+
+figures-ci: venv
+	$(SNAKEMAKE) -j$(JOBS) --configfile config/ci.yaml all
+
+report: venv
+	$(SNAKEMAKE) -j$(JOBS) all
+	$(SNAKEMAKE) --report report.html
+
+lint: venv
+	$(SNAKEMAKE) --lint
+	$(VENV)/bin/snakefmt --check Snakefile workflow/rules
+
+format: venv
+	$(VENV)/bin/snakefmt Snakefile workflow/rules
+
+bench: venv
+	$(VENV)/bin/nsos bench
+
+estimate: venv
+	$(VENV)/bin/nsos estimate --configfile config.yaml
+
+clean:
+	rm -rf results paper_figures .snakemake report.html

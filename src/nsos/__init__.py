@@ -1,0 +1,9 @@
+"""nsos: the Nagel-Schreckenberg model with the overtaking strategy of Su et al., EPJ B 89 (2016)."""
+
+from .params import MODEL_VERSION, ParameterError, Params, n_vehicles
+from .simulate import CSV_COLUMNS, Record, Result, record, simulate, simulate_batch
+
+__version__ = "0.1.0"
+
+__all__ = ["MODEL_VERSION", "ParameterError", "Params", "n_vehicles", "CSV_COLUMNS", "Record", "Result",
+           "record", "simulate", "simulate_batch", "__version__"]

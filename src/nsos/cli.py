@@ -1,0 +1,155 @@
+"""The ``nsos`` command line: simulate, spacetime, bench, estimate."""
+
+from __future__ import annotations
+
+import argparse
+import re
+import sys
+
+from .params import ParameterError
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse that reports a bad argument in one line and exits 2 (no usage dump, no traceback)."""
+
+    def error(self, message):
+        self.exit(2, f"{self.prog}: error: {message}\n")
+
+
+def parse_seeds(text: str) -> list[int]:
+    """'7', '0-9', '0-4,10,12-13' -> list of seeds (each >= 0, ranges inclusive)."""
+    seeds: list[int] = []
+    for part in text.split(","):
+        m = re.fullmatch(r"\s*(\d+)\s*(?:-\s*(\d+)\s*)?", part)
+        if not m or (m.group(2) is not None and int(m.group(2)) < int(m.group(1))):
+            raise ParameterError(f"seeds={text!r} is invalid: expected N, N-M (N <= M) or a comma list of these, "
+                                 "with integers >= 0")
+        a = int(m.group(1))
+        b = int(m.group(2)) if m.group(2) is not None else a
+        seeds.extend(range(a, b + 1))
+    if len(set(seeds)) != len(seeds):
+        raise ParameterError(f"seeds={text!r} is invalid: a seed is listed twice")
+    return seeds
+
+
+def parse_rhos(text: str) -> list[float]:
+    """'0.3', '0.1,0.2', or 'start:stop:step' (stop included when it lies on the grid)."""
+    try:
+        if ":" in text:
+            a, b, c = (float(t) for t in text.split(":"))
+            if c <= 0 or b < a:
+                raise ValueError
+            n = int((b - a) / c + 1e-9)  # the tolerance keeps a stop that lies on the grid
+            return [round(a + k * c, 12) for k in range(n + 1)]
+        return [float(t) for t in text.split(",")]
+    except ValueError:
+        raise ParameterError(f"rho={text!r} is invalid: expected a number, a comma list, or start:stop:step "
+                             "with step > 0 and stop >= start") from None
+
+
+def _add_point_args(p, defaults):
+    p.add_argument("--L", type=int, default=defaults.get("L", 1000), help="ring length (cells)")
+    p.add_argument("--rho", type=str, default=defaults.get("rho", "0.3"),
+                   help="density in (0,1]: a number, a comma list, or start:stop:step")
+    p.add_argument("--vmax", type=int, default=5, help="maximum velocity (>= 1)")
+    p.add_argument("--p", type=float, default=0.25, help="random braking probability in [0,1]")
+    p.add_argument("--q", type=float, default=0.0, help="overtaking probability in [0,1] (0: NS model)")
+    p.add_argument("--steps", type=int, default=defaults.get("steps", 20000), help="time steps per run")
+
+
+def _cmd_simulate(a) -> int:
+    import pandas as pd
+
+    from .io import write_csv
+    from .simulate import CSV_COLUMNS, EXTRA_COLUMNS, simulate_batch
+
+    rhos = parse_rhos(a.rho)
+    seeds = parse_seeds(a.seeds)
+    discard = a.steps // 2 if a.discard is None else a.discard
+    results = simulate_batch(a.L, rhos, seeds, a.vmax, a.p, a.q, a.steps, discard, threads=a.threads)
+    cols = CSV_COLUMNS + (EXTRA_COLUMNS if a.extra else [])
+    df = pd.DataFrame([r.row() for r in results])[cols]
+    if a.out == "-":
+        df.to_csv(sys.stdout, index=False)
+    else:
+        write_csv(df, a.out)
+        print(f"nsos: wrote {len(df)} rows to {a.out}", file=sys.stderr)
+    return 0
+
+
+def _cmd_spacetime(a) -> int:
+    from .simulate import record
+    from .spacetime import render
+
+    rhos = parse_rhos(a.rho)
+    if len(rhos) != 1:
+        raise ParameterError(f"rho={a.rho!r} is invalid: spacetime takes a single density")
+    if a.discard < 0:
+        raise ParameterError(f"discard={a.discard!r} is invalid: discard must be an integer >= 0")
+    rec = record(a.L, rhos[0], a.vmax, a.p, a.q, a.steps + a.discard, a.seed)
+    print(render(rec, first=a.discard + 1 if a.discard else 0))
+    return 0
+
+
+def _cmd_bench(a) -> int:
+    from . import bench
+
+    return bench.main(quick=a.quick, reference=not a.no_reference)
+
+
+def _cmd_estimate(a) -> int:
+    from . import estimate
+
+    return estimate.main(a.configfile, a.ns_per_update, a.cores)
+
+
+def build_parser() -> argparse.ArgumentParser:
+    ap = _Parser(prog="nsos", description="NS / NSOS traffic cellular automata (Su et al., EPJ B 89, 2016)")
+    sub = ap.add_subparsers(dest="cmd", required=True, parser_class=_Parser)
+
+    s = sub.add_parser("simulate", help="run seeds of a parameter point (or a rho sweep); one CSV row per (rho, seed)")
+    _add_point_args(s, {})
+    s.add_argument("--discard", type=int, default=None, help="unsampled first steps (default steps/2)")
+    s.add_argument("--seeds", type=str, default="0-9", help="seeds: N, N-M or a comma list (default 0-9)")
+    s.add_argument("--out", type=str, required=True, help="CSV file to write, '-' for stdout")
+    s.add_argument("--threads", type=int, default=None, help="numba threads (default: all cores)")
+    s.add_argument("--extra", action="store_true", help="also write transient_velocity_sum, draws, successes")
+    s.set_defaults(func=_cmd_simulate)
+
+    t = sub.add_parser("spacetime", help="print the Fig. 2 space-time diagram of a small ring")
+    _add_point_args(t, {"L": 30, "rho": "0.5", "steps": 30})
+    t.add_argument("--seed", type=int, default=1)
+    t.add_argument("--discard", type=int, default=0, help="steps run before the rows shown")
+    t.set_defaults(func=_cmd_spacetime)
+
+    b = sub.add_parser("bench", help="print ns per vehicle-update of the kernels (medians)")
+    b.add_argument("--quick", action="store_true", help="fewer steps and repeats (a smoke run)")
+    b.add_argument("--no-reference", action="store_true", help="skip the slow reference kernel")
+    b.set_defaults(func=_cmd_bench)
+
+    e = sub.add_parser("estimate", help="jobs, vehicle-updates and predicted wall time of a workflow config")
+    e.add_argument("--configfile", default="config.yaml")
+    e.add_argument("--ns-per-update", type=float, default=None,
+                   help="kernel cost to predict with (default: measure it now)")
+    e.add_argument("--cores", type=int, default=2)
+    e.set_defaults(func=_cmd_estimate)
+    return ap
+
+
+def main(argv=None) -> int:
+    ap = build_parser()
+    a = ap.parse_args(argv)
+    try:
+        if getattr(a, "seed", 0) is not None and getattr(a, "seed", 0) < 0:
+            raise ParameterError(f"seed={a.seed!r} is invalid: seeds must be integers >= 0")
+        return a.func(a)
+    except ParameterError as e:
+        print(f"nsos: error: {e}", file=sys.stderr)
+        return 2
+    except (OSError, ValueError) as e:  # unwritable --out, unreadable config, ...
+        print(f"nsos: error: {e}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())

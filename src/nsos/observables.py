@@ -1,0 +1,54 @@
+"""Observables of the paper, as pure functions of the sums accumulated by the kernels.
+
+Notation: T sampled steps (t = discard+1 ... steps), N vehicles on L cells, rho = N/L.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .kernels import C_DRAWS, C_PAIRS, C_SUCCESS, C_VSUM, C_VSUM_TRANSIENT
+
+
+def flow(counters, L: int, T: int):
+    """Flow f = (1/T) sum_t (1/L) sum_j v_j(t) (the fundamental diagrams, Figs. 3-4)."""
+    return counters[..., C_VSUM] / (T * L)
+
+
+def mean_velocity(counters, N: int, T: int):
+    """Mean velocity f / rho = (1/T) sum_t (1/N) sum_j v_j(t); also v̄_∞ of eq. (2)."""
+    return counters[..., C_VSUM] / (T * N)
+
+
+def success_rate(counters):
+    """Overtaking success rate S, eq. (4): successful overtakes / overtaker draws, both summed over
+    the sampled steps (a ratio of sums, see docs/model.md); NaN when no overtaker was drawn."""
+    draws = np.asarray(counters[..., C_DRAWS], dtype=float)
+    succ = np.asarray(counters[..., C_SUCCESS], dtype=float)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        return np.where(draws > 0, succ / np.where(draws > 0, draws, 1), np.nan)
+
+
+def order_parameter(counters, L: int, T: int):
+    """Order parameter m, eq. (1): m = (1/T)(1/L) sum_t sum_i n_i n_{i+1}."""
+    return counters[..., C_PAIRS] / (T * L)
+
+
+def correlation(gcount, N: int, L: int, T: int):
+    """Correlation function g(r), eq. (3): g(r) = (1/T)(1/L) sum_t sum_i n_i n_{i+r} - rho^2, with
+    rho = N/L the exact density of the ring; r = 0 ... rmax."""
+    rho = N / L
+    return np.asarray(gcount, dtype=float) / (T * L) - rho**2
+
+
+def transient_velocity_sum(counters, N: int):
+    """sum_{t=0}^{discard-1} v̄(t) of one run (v̄(0) = 0): the run-dependent part of eq. (2)."""
+    return counters[..., C_VSUM_TRANSIENT] / N
+
+
+def relaxation_time(transient_sum_mean: float, vinf_mean: float, p: float, t_relax: int) -> float:
+    """Relaxation time, eq. (2): tau = sum_{t=0}^{t_relax-1} [min(v*(t), <v̄_∞>) - <v̄(t)>],
+    v*(t) = (1-p) t.  tau is linear in <v̄(t)>, so only the seed mean of ``transient_velocity_sum``
+    and of v̄_∞ (``mean_velocity`` over the T stationary steps) are needed."""
+    t = np.arange(t_relax)
+    return float(np.minimum((1.0 - p) * t, vinf_mean).sum() - transient_sum_mean)

@@ -1,0 +1,172 @@
+"""Python API: run replicas of one parameter point, alone or batched."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Iterable, Sequence
+
+import numpy as np
+
+from . import kernels, observables
+from .params import ParameterError, Params, check_params, n_vehicles, stream_state, threshold
+
+#: The columns of one CSV row per (rho, seed); ``nsos simulate`` writes exactly these.
+CSV_COLUMNS = ["L", "N", "rho", "vmax", "p", "q", "steps", "discard", "seed",
+               "flow", "mean_velocity", "success_rate", "order_parameter"]
+#: Extra per-seed scalars the workflow keeps (relaxation, eq. 2; raw counts behind S).
+EXTRA_COLUMNS = ["transient_velocity_sum", "draws", "successes"]
+
+
+@dataclass
+class Result:
+    """Observables of one run (one parameter point, one seed).  See ``observables.py``."""
+
+    params: Params
+    seed: int
+    flow: float
+    mean_velocity: float
+    success_rate: float
+    order_parameter: float
+    transient_velocity_sum: float
+    draws: int
+    successes: int
+    g: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    series: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    series_every: int = 0
+
+    @property
+    def N(self) -> int:
+        return self.params.N
+
+    def row(self) -> dict:
+        P = self.params
+        return {"L": P.L, "N": P.N, "rho": P.rho, "vmax": P.vmax, "p": P.p, "q": P.q, "steps": P.steps,
+                "discard": P.discard, "seed": self.seed, "flow": self.flow, "mean_velocity": self.mean_velocity,
+                "success_rate": self.success_rate, "order_parameter": self.order_parameter,
+                "transient_velocity_sum": self.transient_velocity_sum, "draws": self.draws,
+                "successes": self.successes}
+
+    @property
+    def vbar(self) -> np.ndarray:
+        """Decimated v̄(t) = (1/N) sum_j v_j(t) at t = 0, series_every, 2*series_every, ..."""
+        return self.series / self.N
+
+
+def _result(P: Params, seed: int, counters, gcount, series=None, series_every=0) -> Result:
+    N, T = P.N, P.T
+    g = observables.correlation(gcount, N, P.L, T) if P.rmax > 0 else np.zeros(0)
+    return Result(params=P, seed=int(seed), flow=float(observables.flow(counters, P.L, T)),
+                  mean_velocity=float(observables.mean_velocity(counters, N, T)),
+                  success_rate=float(observables.success_rate(counters)),
+                  order_parameter=float(observables.order_parameter(counters, P.L, T)),
+                  transient_velocity_sum=float(observables.transient_velocity_sum(counters, N)),
+                  draws=int(counters[kernels.C_DRAWS]), successes=int(counters[kernels.C_SUCCESS]),
+                  g=g, series=np.zeros(0) if series is None else series.astype(float), series_every=series_every)
+
+
+def _check_every(name, val):
+    if not isinstance(val, (int, np.integer)) or isinstance(val, bool) or val < 0:
+        raise ParameterError(f"{name}={val!r} is invalid: {name} must be an integer >= 0")
+
+
+def simulate(L: int, rho: float, vmax: int, p: float, q: float, steps: int, discard: int, seed: int,
+             rmax: int = 0, series_every: int = 0, g_every: int = 1) -> Result:
+    """Run one replica of the NSOS model (q = 0: the NS model) from a random start with v = 0.
+
+    ``rmax > 0`` accumulates g(r) for r = 0..rmax (eq. 3) every ``g_every``-th sampled step;
+    ``series_every > 0`` also records the decimated mean-velocity series v̄(t) (``Result.vbar``).
+    """
+    P = Params(L, rho, vmax, p, q, steps, discard, rmax)
+    _check_every("series_every", series_every)
+    _check_every("g_every", g_every)
+    g_every = max(1, int(g_every))
+    s0, s1 = stream_state(L, P.N, vmax, p, q, seed)
+    counters = np.zeros(kernels.N_COUNTERS, np.int64)
+    gcount = np.zeros(rmax + 1, np.int64)
+    nser = steps // series_every + 1 if series_every > 0 else 0
+    series = np.zeros(nser, np.int64)
+    kernels.run_replica(L, P.N, vmax, threshold(p), threshold(q), steps, discard, s0, s1, rmax, g_every,
+                        counters, gcount, series, series_every)
+    return _result(P, seed, counters, gcount, series, series_every)
+
+
+def simulate_batch(L: int, rhos: Iterable[float], seeds: Iterable[int], vmax: int, p: float, q: float,
+                   steps: int, discard: int, rmax: int = 0, g_every: int = 1, threads: int | None = None,
+                   lanes: int = 128) -> list[Result]:
+    """Every (rho, seed) pair (rho-major order) in one numba call.
+
+    The seeds of one density advance together in structure-of-arrays groups of at most ``lanes``
+    replicas (``kernels.run_group``), the groups spread over ``threads`` numba threads.  Each
+    replica owns its random stream, so the results are bit-identical to calling :func:`simulate`
+    for each pair, for any ``threads`` and ``lanes``.
+    """
+    rhos = list(rhos)
+    seeds = list(seeds)
+    if not rhos or not seeds:
+        raise ParameterError("rho/seeds are invalid: need at least one density and one seed")
+    _check_every("g_every", g_every)
+    g_every = max(1, int(g_every))
+    if not isinstance(lanes, (int, np.integer)) or lanes < 1:
+        raise ParameterError(f"lanes={lanes!r} is invalid: lanes must be an integer >= 1")
+    params = [Params(L, r, vmax, p, q, steps, discard, rmax) for r in rhos]
+    import numba
+
+    if threads is not None:
+        if not isinstance(threads, (int, np.integer)) or threads < 1:
+            raise ParameterError(f"threads={threads!r} is invalid: threads must be an integer >= 1")
+        numba.set_num_threads(min(int(threads), numba.config.NUMBA_NUM_THREADS))
+    nthreads = numba.get_num_threads()
+    # enough groups to keep every thread busy, each as wide as possible (wider = faster)
+    per_rho = -(-nthreads // len(params))
+    width = max(1, min(lanes, -(-len(seeds) // per_rho)))
+    pairs, Ns, starts = [], [], [0]
+    for P in params:
+        for a in range(0, len(seeds), width):
+            chunk = seeds[a:a + width]
+            pairs += [(P, s) for s in chunk]
+            Ns.append(P.N)
+            starts.append(starts[-1] + len(chunk))
+    states = [stream_state(L, P.N, vmax, p, q, s) for P, s in pairs]
+    s0s = np.array([a for a, _ in states], np.uint64)
+    s1s = np.array([b for _, b in states], np.uint64)
+    counters, gcount = kernels.run_batch(L, np.array(Ns, np.int64), np.array(starts, np.int64), vmax,
+                                         threshold(p), threshold(q), steps, discard, s0s, s1s, rmax, g_every)
+    return [_result(P, s, counters[i], gcount[i]) for i, (P, s) in enumerate(pairs)]
+
+
+@dataclass
+class Record:
+    """Every step of a small run: ``x[t, j]``, ``v[t, j]`` of ring slot j at time t, and the flags
+    ``overtaker[t, j]``/``success[t, j]`` of the vehicle in slot j at time t, drawn in step t
+    (row 0, the initial state, has none)."""
+
+    params: Params
+    seed: int
+    x: np.ndarray
+    v: np.ndarray
+    overtaker: np.ndarray
+    success: np.ndarray
+
+
+def record(L: int, rho: float, vmax: int, p: float, q: float, steps: int, seed: int) -> Record:
+    """Space-time record of one replica (Fig. 2).  Same dynamics and stream as :func:`simulate`."""
+    P = Params(L, rho, vmax, p, q, steps, 0, 0)
+    N = P.N
+    s0, s1 = stream_state(L, N, vmax, p, q, seed)
+    xs = np.zeros((steps + 1, N), np.int64)
+    vs = np.zeros((steps + 1, N), np.int64)
+    ovs = np.zeros((steps + 1, N), np.uint8)
+    sus = np.zeros((steps + 1, N), np.uint8)
+    kernels.run_record(L, N, vmax, threshold(p), threshold(q), steps, s0, s1, xs, vs, ovs, sus)
+    # the kernel reports flags by the slot a vehicle had *before* its step; a successful
+    # overtaker and the vehicle it passed swap slots, so move their flags along
+    ov_after = ovs.astype(bool)
+    su_after = sus.astype(bool)
+    for t in range(1, steps + 1):
+        js = np.flatnonzero(sus[t])
+        if js.size:
+            for arr in (ov_after, su_after):
+                a = arr[t, js].copy()
+                arr[t, js] = arr[t, js + 1]
+                arr[t, js + 1] = a
+    return Record(P, int(seed), xs, vs, ov_after, su_after)

@@ -1,0 +1,72 @@
+"""The nsos command line."""
+
+import csv
+import subprocess
+import sys
+
+import pytest
+
+from nsos.simulate import CSV_COLUMNS
+
+
+def nsos(*args, **kw):
+    return subprocess.run([sys.executable, "-m", "nsos", *args], capture_output=True, text=True, **kw)
+
+
+def test_simulate_csv_columns(tmp_path):
+    out = tmp_path / "runs.csv"
+    r = nsos("simulate", "--L", "200", "--rho", "0.1:0.3:0.1", "--vmax", "5", "--p", "0.25", "--q", "0.25",
+             "--steps", "300", "--discard", "100", "--seeds", "0-2", "--out", str(out))
+    assert r.returncode == 0, r.stderr
+    rows = list(csv.DictReader(out.open()))
+    assert list(rows[0].keys()) == CSV_COLUMNS
+    assert len(rows) == 9
+    assert sorted({float(x["rho"]) for x in rows}) == [0.1, 0.2, 0.3]
+    assert [int(x["seed"]) for x in rows[:3]] == [0, 1, 2]
+    assert all(0 <= float(x["flow"]) <= 1 for x in rows)
+
+
+def test_simulate_to_stdout():
+    r = nsos("simulate", "--L", "100", "--rho", "0.2", "--steps", "50", "--seeds", "3", "--out", "-")
+    assert r.returncode == 0
+    lines = r.stdout.strip().splitlines()
+    assert lines[0] == ",".join(CSV_COLUMNS) and len(lines) == 2
+
+
+BAD = [
+    (["--rho", "1.5"], "rho"), (["--rho", "0"], "rho"), (["--rho", "abc"], "rho"), (["--p", "-0.1"], "p"),
+    (["--q", "1.2"], "q"), (["--vmax", "0"], "vmax"), (["--steps", "100", "--discard", "100"], "discard"),
+    (["--seeds", "5-2"], "seeds"), (["--seeds", "a-b"], "seeds"), (["--seeds", "1,1"], "seeds"),
+    (["--L", "1"], "L"), (["--L", "x"], "--L"), (["--threads", "0"], "threads"),
+]
+
+
+@pytest.mark.parametrize("args,name", BAD)
+def test_bad_input_exits_2_and_writes_nothing(tmp_path, args, name):
+    out = tmp_path / "runs.csv"
+    base = ["simulate", "--L", "100", "--steps", "50"]
+    r = nsos(*base, *args, "--out", str(out))
+    assert r.returncode == 2
+    err = r.stderr.strip()
+    assert len(err.splitlines()) == 1 and "Traceback" not in err and name in err
+    assert not out.exists() and list(tmp_path.iterdir()) == []
+
+
+def test_spacetime_prints_the_diagram():
+    r = nsos("spacetime", "--L", "30", "--rho", "0.5", "--p", "0.3", "--q", "0.25", "--vmax", "5", "--steps", "30",
+             "--seed", "1")
+    assert r.returncode == 0, r.stderr
+    lines = r.stdout.splitlines()
+    rows = lines[1:-1]
+    assert len(rows) == 31  # t = 0 .. 30
+    for row in rows:
+        body = row[3:]  # "tt " label
+        cells = [body[i:i + 3] for i in range(0, 90, 3)]
+        assert len(cells) == 30
+        assert sum(c != " * " for c in cells) == 15  # N = 15 vehicles in every row
+    assert any("[" in row for row in rows) and any("(" in row for row in rows)
+
+
+def test_spacetime_bad_input():
+    r = nsos("spacetime", "--rho", "0.5,0.6")
+    assert r.returncode == 2 and "rho" in r.stderr

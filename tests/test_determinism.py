@@ -1,0 +1,53 @@
+"""Same (point, seed) => bit-identical results alone, in a batch, in SoA groups, with 1 or 2 threads,
+and in another process."""
+
+import json
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from nsos import simulate, simulate_batch
+
+POINTS = [(0.1, 0.25, 0.0), (0.3, 0.25, 0.25), (0.6, 0.0, 0.5), (0.17, 0.008, 0.1)]
+
+
+def _key(r):
+    # repr() is exact for floats and makes NaN (no overtaker drawn) comparable
+    return (tuple((k, repr(v)) for k, v in r.row().items()), r.g.tobytes())
+
+
+@pytest.mark.parametrize("rho,p,q", POINTS)
+def test_alone_vs_batch_vs_threads(rho, p, q):
+    L, steps, discard, rmax = 300, 400, 200, 25
+    alone = {s: _key(simulate(L, rho, 5, p, q, steps, discard, s, rmax=rmax)) for s in range(6)}
+    for threads in (1, 2):
+        for lanes in (1, 4, 128):
+            batch = simulate_batch(L, [0.05, rho], range(6), 5, p, q, steps, discard, rmax=rmax,
+                                   threads=threads, lanes=lanes)
+            got = {r.seed: _key(r) for r in batch if r.params.rho == rho}
+            assert got == alone
+
+
+def test_seed_subset_is_independent_of_the_rest():
+    a = simulate_batch(200, [0.3], [5, 6, 7], 5, 0.25, 0.25, 300, 100)
+    b = simulate_batch(200, [0.3], range(10), 5, 0.25, 0.25, 300, 100)
+    assert [_key(r) for r in a] == [_key(r) for r in b[5:8]]
+
+
+def test_across_processes():
+    code = ("import json,nsos;r=nsos.simulate(300,0.3,5,0.25,0.25,300,100,7,rmax=10);"
+            "print(json.dumps([r.row(), list(r.g)]))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    row, g = json.loads(out)
+    r = simulate(300, 0.3, 5, 0.25, 0.25, 300, 100, 7, rmax=10)
+    assert row == json.loads(json.dumps(r.row())) and g == list(r.g)
+
+
+def test_different_seeds_and_points_differ():
+    a = simulate(300, 0.3, 5, 0.25, 0.25, 300, 100, 1)
+    b = simulate(300, 0.3, 5, 0.25, 0.25, 300, 100, 2)
+    c = simulate(300, 0.3, 5, 0.25, 0.26, 300, 100, 1)
+    assert a.row()["flow"] != b.row()["flow"] and a.row()["flow"] != c.row()["flow"]
+    assert np.isfinite(a.success_rate)

@@ -1,0 +1,65 @@
+"""Exact results of the NS model (q = 0)."""
+
+import numpy as np
+import pytest
+
+from nsos import simulate, simulate_batch
+
+
+@pytest.mark.parametrize("vmax", [1, 2, 3, 5])
+@pytest.mark.parametrize("rho", [0.05, 0.1, 0.2, 0.3, 0.5, 0.8])
+def test_deterministic_flow_is_exact(vmax, rho):
+    """p = q = 0: after the transient f = min(rho*vmax, 1-rho) (Nagel & Herrmann), with rho = N/L."""
+    L = 500
+    for r in simulate_batch(L, [rho], range(3), vmax, 0.0, 0.0, 3000, 2000):
+        N = r.N
+        assert r.flow == pytest.approx(min(N * vmax, L - N) / L, rel=1e-12, abs=0)
+        # free flow: nobody stands bumper to bumper; jammed: mean velocity = (L-N)/N exactly
+        if N * (vmax + 1) <= L:
+            assert r.order_parameter == 0.0
+
+
+def test_deterministic_correlation_at_rho_c():
+    """p = q = 0 at rho_c = 1/(vmax+1): g(r) = rho_c - rho_c^2 for r = 0 mod (vmax+1), else -rho_c^2."""
+    vmax, L = 5, 600
+    rho_c = 1 / (vmax + 1)
+    r = simulate(L, rho_c, vmax, 0.0, 0.0, 4000, 3000, seed=4, rmax=40)
+    rr = np.arange(41)
+    expect = np.where(rr % (vmax + 1) == 0, rho_c - rho_c**2, -(rho_c**2))
+    np.testing.assert_allclose(r.g, expect, atol=1e-12)
+
+
+@pytest.mark.parametrize("p,rho", [(0.25, 0.2), (0.25, 0.5), (0.5, 0.3), (0.5, 0.7), (0.1, 0.6)])
+def test_vmax1_flow_and_order_parameter(p, rho):
+    """vmax = 1 (stochastic rule 184): f = (1 - sqrt(1 - 4(1-p) rho (1-rho)))/2 and m = rho - f/(1-p),
+    within 4 standard errors of the mean over seeds."""
+    L, seeds = 1000, 20
+    rs = simulate_batch(L, [rho], range(seeds), 1, p, 0.0, 6000, 1000)
+    f = np.array([r.flow for r in rs])
+    m = np.array([r.order_parameter for r in rs])
+    rho_ = rs[0].N / L
+    f_exact = (1 - np.sqrt(1 - 4 * (1 - p) * rho_ * (1 - rho_))) / 2
+    se_f = f.std(ddof=1) / np.sqrt(seeds)
+    se_m = m.std(ddof=1) / np.sqrt(seeds)
+    assert abs(f.mean() - f_exact) < 4 * se_f
+    assert abs(m.mean() - (rho_ - f_exact / (1 - p))) < 4 * se_m
+
+
+def test_order_parameter_counts_neighbours_exactly():
+    """rho = 1: every cell occupied, nobody moves: f = 0, m = 1, and S = 0 although overtakers are drawn."""
+    r = simulate(50, 1.0, 5, 0.3, 0.5, 100, 50, seed=0)
+    assert r.flow == 0 and r.order_parameter == 1.0 and r.draws > 0 and r.success_rate == 0.0
+
+
+def test_success_rate_nan_without_overtakers():
+    r = simulate(100, 0.3, 5, 0.25, 0.0, 200, 100, seed=0)
+    assert np.isnan(r.success_rate) and r.draws == 0
+
+
+def test_relaxation_scalars():
+    """The per-seed sums behind eq. (2): v̄(t) series and transient sum agree; v̄_inf = mean velocity."""
+    r = simulate(300, 0.1, 5, 0.0, 0.0, 400, 300, seed=1, series_every=1)
+    vbar = r.vbar
+    assert vbar[0] == 0.0
+    assert r.transient_velocity_sum == pytest.approx(vbar[:300].sum(), rel=1e-12)
+    assert r.mean_velocity == pytest.approx(vbar[301:].mean(), rel=1e-12)

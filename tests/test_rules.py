@@ -1,0 +1,108 @@
+"""The numba kernels against the independent pure-Python rules, and the invariants of the model."""
+
+import numpy as np
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+import reference
+from nsos import kernels
+from nsos.params import n_vehicles, stream_state, threshold
+
+
+def numba_trajectory(L, N, vmax, p, q, steps, seed):
+    s0, s1 = stream_state(L, N, vmax, p, q, seed)
+    xs = np.zeros((steps + 1, N), np.int64)
+    vs = np.zeros((steps + 1, N), np.int64)
+    ovs = np.zeros((steps + 1, N), np.uint8)
+    sus = np.zeros((steps + 1, N), np.uint8)
+    kernels.run_record(L, N, vmax, threshold(p), threshold(q), steps, s0, s1, xs, vs, ovs, sus)
+    return xs, vs, ovs.astype(bool), sus.astype(bool), (s0, s1)
+
+
+points = st.tuples(
+    st.integers(2, 60),  # L
+    st.floats(0.0, 1.0),  # rho fraction
+    st.integers(1, 7),  # vmax
+    st.sampled_from([0.0, 0.1, 0.25, 0.5, 0.9, 1.0]),  # p
+    st.sampled_from([0.0, 0.1, 0.25, 0.5, 0.9, 1.0]),  # q
+    st.integers(0, 10**6),  # seed
+)
+
+
+def _n(L, frac):
+    return max(1, min(L, int(round(frac * L))))
+
+
+@settings(max_examples=150, deadline=None)
+@given(points)
+def test_kernel_matches_reference(pt):
+    L, frac, vmax, p, q, seed = pt
+    N = _n(L, frac)
+    steps = 25
+    xs, vs, ovs, sus, (s0, s1) = numba_trajectory(L, N, vmax, p, q, steps, seed)
+    ref = reference.run(L, N, vmax, int(threshold(p)), int(threshold(q)), steps, int(s0), int(s1))
+    for t, (x, v, ov, su) in enumerate(ref):
+        assert list(xs[t]) == x, f"positions differ at t={t}"
+        assert list(vs[t]) == v, f"velocities differ at t={t}"
+        if t:
+            assert list(ovs[t]) == ov and list(sus[t]) == su, f"flags differ at t={t}"
+
+
+@settings(max_examples=150, deadline=None)
+@given(points)
+def test_invariants(pt):
+    L, frac, vmax, p, q, seed = pt
+    N = _n(L, frac)
+    steps = 40
+    xs, vs, ovs, sus, _ = numba_trajectory(L, N, vmax, p, q, steps, seed)
+    ident = np.arange(N)  # which vehicle sits in each slot
+    for t in range(steps + 1):
+        x, v = xs[t], vs[t]
+        assert len(np.unique(x)) == N, "two vehicles share a cell"
+        assert ((0 <= x) & (x < L)).all()
+        assert ((0 <= v) & (v <= vmax)).all()
+        # ring order: the slot order is the cyclic order of the cells
+        assert np.sum(np.diff(x) < 0) <= 1, "slots are not in cyclic order"
+        if t == 0:
+            continue
+        ov, su = ovs[t], sus[t]
+        assert not ov[0] and not ov[N - 1], "slots 0 and N-1 must stay ordinary"
+        assert not (su & ~ov).any(), "only overtakers succeed"
+        assert not (su[:-1] & su[1:]).any(), "two consecutive vehicles both succeeded"
+        xp, vp = xs[t - 1], vs[t - 1]
+        new_ident = ident.copy()
+        for j in np.flatnonzero(su):
+            # the overtaker (old slot j) is now in slot j+1, directly in front of the one it passed
+            assert x[j + 1] == (x[j] + 1) % L, "overtaker not directly in front of the passed vehicle"
+            assert (xp[j] + v[j + 1]) % L == x[j + 1]
+            new_ident[j], new_ident[j + 1] = ident[j + 1], ident[j]
+        # apart from the swaps every vehicle keeps its slot and moved by its velocity
+        moved = np.ones(N, bool)
+        moved[np.flatnonzero(su)] = False
+        moved[np.flatnonzero(su) + 1] = False
+        assert ((xp[moved] + v[moved]) % L == x[moved]).all()
+        ident = new_ident
+        # overtakers never exceed vmax and ordinary ones never exceed their gap at t-1
+        gaps = (np.roll(xp, -1) - xp - 1) % L if N > 1 else np.array([L - 1])
+        ordinary = ~ov
+        assert (v[ordinary & moved] <= gaps[ordinary & moved]).all()
+
+
+def test_no_overtaking_at_vmax_1():
+    # with the headway reading of rule II an overtaker needs v1 > h + vl >= 1 (docs/model.md)
+    xs, vs, ovs, sus, _ = numba_trajectory(200, 100, 1, 0.2, 1.0, 500, 3)
+    assert ovs[1:, 1:-1].any() and not sus.any()
+
+
+def test_deterministic_free_flow_state_has_no_successes():
+    # an overtaker needs v1 > h + vl: impossible when everybody drives at vmax with gaps >= vmax
+    from nsos import simulate
+
+    r = simulate(600, 0.1, 5, 0.0, 0.5, 4000, 3000, seed=2)
+    assert r.draws > 0 and r.successes == 0 and r.flow == 0.5
+
+
+def test_n_vehicles_rounds_half_up():
+    assert n_vehicles(30, 0.05) == 2  # 1.5 -> 2 (Python's round would give 2)
+    assert n_vehicles(10, 0.25) == 3  # 2.5 -> 3 (Python's round would give 2)
+    assert n_vehicles(1000, 0.1666) == 167
