@@ -1,0 +1,113 @@
+"""``nsos bench``: ns per vehicle-update of the kernels, median of repeated runs, on one core.
+
+Kernels timed (all with f, S and m accumulated, L = 1000, vmax = 5, p = 0.25):
+  reference   benchmarks/reference_kernel.py, plain numba with np.random per vehicle
+  scalar      the production scalar kernel (kernels.run_replica), one replica
+  NS / NSOS   the production structure-of-arrays kernel (kernels.run_group), LANES replicas
+"""
+
+from __future__ import annotations
+
+import importlib.util
+import platform
+import statistics
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+from . import kernels
+from .params import n_vehicles, stream_state, threshold
+
+L, VMAX, P = 1000, 5, 0.25
+RHOS = (0.1, 0.17, 0.5)
+QS = (0.0, 0.25)
+LANES = 100  # the paper's 100 initial configurations per point
+
+
+def _load_reference():
+    path = Path(__file__).resolve().parents[2] / "benchmarks" / "reference_kernel.py"
+    if not path.exists():
+        return None
+    spec = importlib.util.spec_from_file_location("nsos_reference_kernel", path)
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+def _median_time(fn, repeats):
+    fn()  # compile / warm
+    ts = []
+    for _ in range(repeats):
+        t = time.perf_counter()
+        fn()
+        ts.append(time.perf_counter() - t)
+    return statistics.median(ts)
+
+
+def time_group(rho, q, steps, lanes=LANES, repeats=3, p=P, L=L, vmax=VMAX):
+    """Median ns per vehicle-update of run_group for one point (lanes replicas)."""
+    N = n_vehicles(L, rho)
+    st = [stream_state(L, N, vmax, p, q, s) for s in range(lanes)]
+    s0 = np.array([a for a, _ in st], np.uint64)
+    s1 = np.array([b for _, b in st], np.uint64)
+    c = np.zeros((lanes, kernels.N_COUNTERS), np.int64)
+    g = np.zeros((lanes, 1), np.int64)
+
+    def fn():
+        kernels.run_group(L, N, vmax, threshold(p), threshold(q), steps, steps // 2, s0, s1, 0, 1, c, g)
+
+    return _median_time(fn, repeats) / (N * steps * lanes) * 1e9
+
+
+def time_scalar(rho, q, steps, repeats=3):
+    N = n_vehicles(L, rho)
+    s0, s1 = stream_state(L, N, VMAX, P, q, 0)
+    c = np.zeros(kernels.N_COUNTERS, np.int64)
+    g = np.zeros(1, np.int64)
+    e = np.zeros(0, np.int64)
+
+    def fn():
+        kernels.run_replica(L, N, VMAX, threshold(P), threshold(q), steps, steps // 2, s0, s1, 0, 1, c, g, e, 0)
+
+    return _median_time(fn, repeats) / (N * steps) * 1e9
+
+
+def time_reference(ref, rho, q, steps, repeats=3):
+    N = n_vehicles(L, rho)
+    return _median_time(lambda: ref.run(L, N, VMAX, P, q, steps, steps // 2, 1), repeats) / (N * steps) * 1e9
+
+
+def main(quick: bool = False, reference: bool = True) -> int:
+    import numba
+
+    numba.set_num_threads(1)
+    steps = 2000 if quick else 20000
+    repeats = 1 if quick else 3
+    lanes = 16 if quick else LANES
+    ref = _load_reference() if reference else None
+    print(f"nsos bench: L={L} vmax={VMAX} p={P} steps={steps} one thread, median of {repeats}; "
+          f"SoA kernels with {lanes} replicas")
+    print(f"machine: {platform.processor() or platform.machine()}, python {sys.version.split()[0]}, numba {numba.__version__}")
+    print(f"{'model':<5} {'rho':>5} {'reference':>10} {'scalar':>8} {'SoA':>8} {'SoA/ref':>8} {'target':>7}")
+    rows = []
+    for q in QS:
+        for rho in RHOS:
+            t_ref = time_reference(ref, rho, q, steps, repeats) if ref is not None else float("nan")
+            t_sc = time_scalar(rho, q, steps, repeats)
+            t_soa = time_group(rho, q, steps, lanes, repeats)
+            name = "NS" if q == 0 else "NSOS"
+            target = 1.5 if q == 0 else 2.0
+            rows.append((name, rho, t_ref, t_sc, t_soa))
+            print(f"{name:<5} {rho:>5.2f} {t_ref:>10.2f} {t_sc:>8.2f} {t_soa:>8.2f} {t_soa / t_ref:>8.3f} {target:>7.1f}",
+                  flush=True)
+    for name in ("NS", "NSOS"):
+        med = statistics.median(r[4] for r in rows if r[0] == name)
+        print(f"median {name} SoA: {med:.2f} ns per vehicle-update")
+    print("(ns per vehicle-update; 'SoA/ref' = production / reference; targets from issue 5)")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(quick="--quick" in sys.argv))
