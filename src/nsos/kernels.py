@@ -334,7 +334,7 @@ _ROW = _enable_noalias_option()
 
 
 @njit(cache=True, **_ROW)
-def _soa_row_ns(L, vmax, pthr, use_rng, X, o, XL, ol, V, S0, S1, vs, zeros, R):
+def _soa_row_ns(L, vmax, pthr, X, o, XL, ol, V, S0, S1, vs, zeros, R):
     for r in range(R):
         xr = X[o + r]
         g = XL[ol + r] - xr - 1
@@ -342,14 +342,29 @@ def _soa_row_ns(L, vmax, pthr, use_rng, X, o, XL, ol, V, S0, S1, vs, zeros, R):
         zeros[r] += g == 0
         vn = min(V[o + r] + 1, vmax)
         vn = min(vn, g)
-        if use_rng:
-            a = S0[r]
-            b = S1[r]
-            rnd = a + b
-            b ^= a
-            S0[r] = _rotl(a, 24) ^ b ^ (b << uint64(16))
-            S1[r] = _rotl(b, 37)
-            vn -= ((rnd >> uint64(32)) < pthr) & (vn > 0)
+        a = S0[r]
+        b = S1[r]
+        rnd = a + b
+        b ^= a
+        S0[r] = _rotl(a, 24) ^ b ^ (b << uint64(16))
+        S1[r] = _rotl(b, 37)
+        vn -= ((rnd >> uint64(32)) < pthr) & (vn > 0)
+        V[o + r] = vn
+        xn = xr + vn
+        X[o + r] = xn - L * (xn >= L)
+        vs[r] += vn
+
+
+@njit(cache=True, **_ROW)
+def _soa_row_det(L, vmax, X, o, XL, ol, V, vs, zeros, R):
+    """p = q = 0: the same row without any random number."""
+    for r in range(R):
+        xr = X[o + r]
+        g = XL[ol + r] - xr - 1
+        g += L * (g < 0)
+        zeros[r] += g == 0
+        vn = min(V[o + r] + 1, vmax)
+        vn = min(vn, g)
         V[o + r] = vn
         xn = xr + vn
         X[o + r] = xn - L * (xn >= L)
@@ -361,10 +376,14 @@ def _soa_step_ns(L, N, vmax, pthr, X, V, S0, S1, x0, vs, zeros):
     R = uint64(S0.shape[0])
     for r in range(R):
         x0[r] = X[r]  # slot 0 moves first; slot N-1 needs where it was
-    use_rng = pthr != 0
-    for j in range(N - 1):
-        _soa_row_ns(L, vmax, pthr, use_rng, X, uint64(j) * R, X, uint64(j + 1) * R, V, S0, S1, vs, zeros, R)
-    _soa_row_ns(L, vmax, pthr, use_rng, X, uint64(N - 1) * R, x0, uint64(0), V, S0, S1, vs, zeros, R)
+    if pthr != 0:
+        for j in range(N - 1):
+            _soa_row_ns(L, vmax, pthr, X, uint64(j) * R, X, uint64(j + 1) * R, V, S0, S1, vs, zeros, R)
+        _soa_row_ns(L, vmax, pthr, X, uint64(N - 1) * R, x0, uint64(0), V, S0, S1, vs, zeros, R)
+    else:
+        for j in range(N - 1):
+            _soa_row_det(L, vmax, X, uint64(j) * R, X, uint64(j + 1) * R, V, vs, zeros, R)
+        _soa_row_det(L, vmax, X, uint64(N - 1) * R, x0, uint64(0), V, vs, zeros, R)
 
 
 @njit(cache=True, **_ROW)

@@ -1,0 +1,26 @@
+# nsos: every figure of Su et al., EPJ B 89 (2016) from the nsos package.
+#   snakemake -j2 all                                # paper fidelity (config.yaml)
+#   snakemake -j2 --configfile config/ci.yaml all    # reduced
+from snakemake.utils import min_version, validate
+
+min_version("9.0")
+
+
+configfile: "config.yaml"
+
+
+validate(config, "workflow/schemas/config.schema.yaml")
+
+
+include: "workflow/rules/common.smk"
+include: "workflow/rules/simulate.smk"
+include: "workflow/rules/aggregate.smk"
+include: "workflow/rules/analysis.smk"
+include: "workflow/rules/figures.smk"
+
+
+rule all:
+    input:
+        figures=all_figures(),
+        report="results/reproduction.md",
+    default_target: True

@@ -1,0 +1,49 @@
+# nsos workflow configuration: the paper at its own fidelity (the default).
+# Every key is described (with its default) in workflow/schemas/config.schema.yaml.
+# Values marked "chosen" are not given by the paper; docs/figures.md lists them all.
+
+# --- paper-wide settings (section 3) ---
+L: 1000            # ring length
+vmax: 5            # maximum velocity
+steps: 20000       # time steps per run
+discard: 10000     # the last steps - discard = 10000 steps are sampled
+seeds: 100         # random initial configurations per point
+
+# --- execution (chosen) ---
+seeds_per_job: 50  # seeds of one curve simulated by one job (SoA lanes); results do not depend on it
+threads: 1         # numba threads per simulation job (-j2 then runs two jobs at once)
+fail_curve: ""     # test-only: a simulation job of this curve id exits non-zero (tests/slurm)
+
+# --- density grids (chosen): numbers and "start:stop:step" segments (stop included) ---
+grids:
+  fd: ["0.01:0.30:0.01", "0.32:0.96:0.04", 0.98]     # fundamental diagrams, S(rho), m(rho)
+  near: ["0.05:0.25:0.005"]                        # Fig. 8, around rho_c
+  relax: ["0.13:0.21:0.005"]                       # Fig. 9, around rho_c = 1/6
+  relax10: ["0.08:0.30:0.01"]                      # Fig. 10
+  corr: ["0.14:0.20:0.005", 0.1666]                # Figs. 11-14 (0.1666 is the paper's rho_c)
+  det: [0.15, 0.16666666666666666, 0.18]           # Fig. 11(a): rho_c = 1/6 exactly at L = 1002
+
+# --- the figures ---
+figures:
+  fig02: {L: 30, rho: 0.5, p: 0.3, q: 0.25, vmax: 5, steps: 30, seed: 1, discard: 200}  # discard, seed chosen
+  fig03: {p: [0.0, 0.25], q: [0.0, 0.25, 0.5, 0.75, 1.0], grid: fd}                     # q values chosen
+  fig04: {vmax: [1, 2, 3, 4, 5], pq: [[0.0, 0.0], [0.25, 0.0], [0.0, 0.25], [0.25, 0.25]], grid: fd}
+  fig05: {p: 0.5, q: [0.25, 0.5, 0.75], grid: fd}                                       # q values chosen
+  fig06: {q: 0.5, p: [0.0, 0.1, 0.25, 0.5, 0.75], grid: fd}                             # p values chosen
+  fig07: {p: 0.25, q: [0.0, 0.25, 0.5, 0.75, 1.0], grid: fd}                            # q values chosen
+  fig08: {p: 0.25, q: 0.25, grid: near}
+  fig09: {p: 0.0, q: [0.0], L: [1000, 2000, 5000, 10000, 20000], relax_factor: 10, T: 5000, grid: relax}  # L list chosen
+  fig10: {p: 0.05, q: [0.0, 0.1], L: [1000], relax_factor: 10, T: 5000, grid: relax10}
+  fig11: {det_L: 1002, det_grid: det, p: 0.008, q: [0.0, 0.1], grid: corr, rho: 0.1666}  # det_L chosen
+  fig12: {p: 0.008, q: [0.0, 0.1, 0.3, 0.5], grid: corr, rho: 0.1666}
+  fig13: {p: 0.008, q: [0.0], grid: corr}
+  fig14: {p: 0.008, q: [0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0], grid: corr}  # q grid chosen
+
+# --- analysis (chosen) ---
+correlation:
+  rmax: 150        # g(r) for r = 0..rmax
+  g_every: 10      # accumulate g(r) every 10th sampled step (1000 configurations per run)
+  noise_sigmas: 3  # fit the amplitude only where it stands this many standard errors above zero
+  min_points: 3    # fewest windows an exponential fit needs
+bootstrap: 200     # bootstrap resamples over seeds for the uncertainties of tau, xi and fits
+onset_sigmas: 3    # S "exceeds its noise" when it is this many standard errors above 0

@@ -1,0 +1,38 @@
+# Reduced configuration for CI: every figure, but small rings, short runs, few seeds, coarse grids.
+# Runs end to end in a few minutes on 2 cores:  snakemake -j2 --configfile config/ci.yaml all
+L: 200
+vmax: 5
+steps: 1200
+discard: 600
+seeds: 8
+seeds_per_job: 4
+threads: 1
+fail_curve: ""
+grids:
+  fd: ["0.02:0.30:0.04", "0.40:0.90:0.25"]
+  near: ["0.10:0.22:0.02"]
+  relax: ["0.13:0.21:0.02"]
+  relax10: ["0.10:0.30:0.05"]
+  corr: ["0.14:0.20:0.02", 0.1666]
+  det: [0.15, 0.16666666666666666, 0.18]
+figures:
+  fig02: {L: 30, rho: 0.5, p: 0.3, q: 0.25, vmax: 5, steps: 30, seed: 1, discard: 200}
+  fig03: {p: [0.0, 0.25], q: [0.0, 0.5, 1.0], grid: fd}
+  fig04: {vmax: [1, 3, 5], pq: [[0.0, 0.0], [0.25, 0.0], [0.0, 0.25], [0.25, 0.25]], grid: fd}
+  fig05: {p: 0.5, q: [0.25, 0.75], grid: fd}
+  fig06: {q: 0.5, p: [0.0, 0.25, 0.5], grid: fd}
+  fig07: {p: 0.25, q: [0.0, 0.5, 1.0], grid: fd}
+  fig08: {p: 0.25, q: 0.25, grid: near}
+  fig09: {p: 0.0, q: [0.0], L: [60, 120, 240], relax_factor: 10, T: 300, grid: relax}
+  fig10: {p: 0.05, q: [0.0, 0.1], L: [120], relax_factor: 10, T: 300, grid: relax10}
+  fig11: {det_L: 198, det_grid: det, p: 0.008, q: [0.0, 0.1], grid: corr, rho: 0.1666}
+  fig12: {p: 0.008, q: [0.0, 0.1, 0.5], grid: corr, rho: 0.1666}
+  fig13: {p: 0.008, q: [0.0], grid: corr}
+  fig14: {p: 0.008, q: [0.0, 0.5, 1.0], grid: corr}
+correlation:
+  rmax: 60
+  g_every: 5
+  noise_sigmas: 3
+  min_points: 3
+bootstrap: 50
+onset_sigmas: 3

@@ -1,0 +1,47 @@
+"""Shared plotting style and helpers of the figure scripts (workflow/scripts/figNN.py)."""
+
+from __future__ import annotations
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import seaborn as sns  # noqa: E402
+
+from .io import atomic_path  # noqa: E402
+
+SYMBOL = {"rho": r"$\rho$", "f": r"$f$", "S": r"$S$", "m": r"$m$", "tau": r"$\tau$", "r": r"$r$",
+          "g": r"$g(r)$", "xi": r"$\xi$", "q": r"$q$", "L": r"$L$"}
+
+
+def setup():
+    sns.set_theme(style="ticks", palette="colorblind", font_scale=0.9)
+    plt.rcParams.update({"figure.dpi": 150, "savefig.bbox": "tight", "axes.grid": True, "grid.alpha": 0.3,
+                         "legend.frameon": False, "pdf.fonttype": 42})
+
+
+def palette(n):
+    return sns.color_palette("viridis" if n > 6 else "colorblind", n)
+
+
+def band(ax, x, y, se, label=None, color=None, marker="o", ms=2.5, lw=1.0):
+    """A curve with its seed-to-seed standard error as error bars (the paper's figures have none)."""
+    x, y, se = (np.asarray(a, float) for a in (x, y, se))
+    ax.errorbar(x, y, yerr=se, label=label, color=color, marker=marker, ms=ms, lw=lw, capsize=1.5, elinewidth=0.8)
+
+
+def fmt(v) -> str:
+    return format(float(v), "g")
+
+
+def save(fig, pdf: str, png: str):
+    """Write both files atomically (temp file, then rename)."""
+    for path, kw in ((pdf, {}), (png, {"dpi": 200})):
+        with atomic_path(path) as tmp:
+            fig.savefig(tmp, format=str(path).rsplit(".", 1)[1], **kw)
+    plt.close(fig)
+
+
+def subtitle(ax, letter, text):
+    ax.set_title(f"({letter}) {text}", loc="left", fontsize="medium")

@@ -1,0 +1,148 @@
+"""Per-figure tables from the per-seed simulation tables: mean, standard error, seeds per point.
+
+``build(fig, runs, cfg)`` returns {"table": DataFrame} and, for the figures with fits (9, 12, 13,
+14), also {"fit": DataFrame}.  ``runs`` is the concatenation of the figure's simulation outputs;
+it is sorted here by (curve, rho, seed), so the result never depends on how seeds were split
+into jobs.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+
+from . import analysis
+
+KEY = ["L", "vmax", "p", "q", "steps", "discard"]
+OBS = ["flow", "mean_velocity", "success_rate", "order_parameter"]
+
+
+def _sorted(runs: pd.DataFrame) -> pd.DataFrame:
+    return runs.sort_values(KEY + ["rho", "seed"], kind="mergesort").reset_index(drop=True)
+
+
+def g_columns(runs: pd.DataFrame) -> list[str]:
+    return sorted((c for c in runs.columns if c.startswith("g") and c[1:].isdigit()), key=lambda c: int(c[1:]))
+
+
+def stationary(runs: pd.DataFrame) -> pd.DataFrame:
+    """One row per (curve, rho): n_seeds and {obs}_mean, {obs}_se for f, f/rho, S, m."""
+    rows = []
+    for key, d in _sorted(runs).groupby(KEY + ["rho", "N"], sort=True):
+        row = dict(zip(KEY + ["rho", "N"], key))
+        row["n_seeds"] = len(d)
+        for o in OBS:
+            m, se, n = analysis.mean_se(d[o].to_numpy())
+            row[f"{o}_mean"], row[f"{o}_se"] = float(m), float(se)
+        rows.append(row)
+    return pd.DataFrame(rows)
+
+
+def _per_seed_matrix(d: pd.DataFrame, col: str):
+    """seeds x rho matrix of one column (every rho of a curve has the same seeds)."""
+    w = d.pivot(index="seed", columns="rho", values=col).sort_index()
+    return w.columns.to_numpy(float), w.to_numpy(float)
+
+
+def relaxation(runs: pd.DataFrame, B: int):
+    """tau(rho) per curve (eq. 2) with bootstrap SE, and per curve the peak (position, height
+    tau_m, FWHM sigma) with bootstrap SEs; then the power laws tau_m ~ L^z, sigma ~ L^(-1/mu)
+    over L for each (p, q)."""
+    rows, peaks = [], []
+    for key, d in _sorted(runs).groupby(KEY, sort=True):
+        k = dict(zip(KEY, key))
+        t_relax = int(k["discard"])
+        rho, S = _per_seed_matrix(d, "transient_velocity_sum")
+        _, V = _per_seed_matrix(d, "mean_velocity")
+        Ns = d.groupby("rho")["N"].first().to_numpy()
+        tau, tau_se = analysis.tau_with_se(S, V, k["p"], t_relax, B)
+        vm, vse, n = analysis.mean_se(V)
+        for i, r in enumerate(rho):
+            rows.append({**k, "rho": r, "N": int(Ns[i]), "n_seeds": int(n[i]), "t_relax": t_relax,
+                         "vinf_mean": vm[i], "vinf_se": vse[i], "tau": tau[i], "tau_se": tau_se[i]})
+
+        def pk(idx):
+            return analysis.peak(rho, analysis.tau_from_means(S[idx].mean(0), V[idx].mean(0), k["p"], t_relax))
+
+        x0, h, w = analysis.peak(rho, tau)
+        se = analysis.bootstrap(lambda i: np.array(pk(i)), S.shape[0], B)
+        peaks.append({**k, "rho_peak": x0, "rho_peak_se": se[0], "tau_m": h, "tau_m_se": se[1],
+                      "sigma": w, "sigma_se": se[2], "n_seeds": S.shape[0]})
+    table = pd.DataFrame(rows)
+    fit = pd.DataFrame(peaks)
+    laws = []
+    for (p, q, vmax), d in fit.groupby(["p", "q", "vmax"], sort=True):
+        d = d.sort_values("L")
+        z, z_se, _ = analysis.power_law(d["L"], d["tau_m"], d["tau_m_se"])
+        e, e_se, _ = analysis.power_law(d["L"], d["sigma"], d["sigma_se"])
+        mu = -1 / e if np.isfinite(e) and e != 0 else np.nan
+        mu_se = e_se / e**2 if np.isfinite(e) and e != 0 else np.nan
+        laws.append({"p": p, "q": q, "vmax": vmax, "z": z, "z_se": z_se, "sigma_exponent": e,
+                     "sigma_exponent_se": e_se, "mu": mu, "mu_se": mu_se, "n_L": len(d)})
+    fit = fit.merge(pd.DataFrame(laws), on=["p", "q", "vmax"], how="left") if laws else fit
+    return table, fit
+
+
+def correlation(runs: pd.DataFrame) -> pd.DataFrame:
+    """Long table of g(r): one row per (curve, rho, r) with g_mean, g_se, n_seeds."""
+    gc = g_columns(runs)
+    rows = []
+    for key, d in _sorted(runs).groupby(KEY + ["rho", "N"], sort=True):
+        m, se, n = analysis.mean_se(d[gc].to_numpy())
+        for r in range(len(gc)):
+            rows.append({**dict(zip(KEY + ["rho", "N"], key)), "r": r, "g_mean": m[r], "g_se": se[r],
+                         "n_seeds": int(n[r])})
+    return pd.DataFrame(rows)
+
+
+def xi(runs: pd.DataFrame, cfg: dict, B: int, rho_only=None):
+    """Correlation length per (curve, rho), and the window maxima it was fitted to."""
+    c = cfg["correlation"]
+    gc = g_columns(runs)
+    rows, amps = [], []
+    for key, d in _sorted(runs).groupby(KEY + ["rho", "N"], sort=True):
+        k = dict(zip(KEY + ["rho", "N"], key))
+        if rho_only is not None and not np.isclose(k["rho"], rho_only):
+            continue
+        res = analysis.correlation_length(d[gc].to_numpy(), int(k["vmax"]) + 1, c["noise_sigmas"], c["min_points"], B)
+        rows.append({**k, "xi": res["xi"], "xi_se": res["xi_se"], "A": res["A"], "n_fit": res["n_fit"],
+                     "n_seeds": len(d)})
+        fitted = res["n_fit"] if np.isfinite(res["xi"]) else 0
+        for i, (r, a, s) in enumerate(zip(res["r"], res["amp"], res["amp_se"])):
+            amps.append({**k, "r": int(r), "amp": a, "amp_se": s, "used_in_fit": i < fitted})
+    return pd.DataFrame(rows), pd.DataFrame(amps)
+
+
+def xi_max(xit: pd.DataFrame) -> pd.DataFrame:
+    """Per curve: the largest xi over rho (the SE is that of xi at the maximising rho)."""
+    rows = []
+    for key, d in xit.groupby(KEY, sort=True):
+        d = d[np.isfinite(d["xi"])]
+        if d.empty:
+            rows.append({**dict(zip(KEY, key)), "xi_max": np.nan, "xi_max_se": np.nan, "rho_at_max": np.nan})
+            continue
+        i = d["xi"].idxmax()
+        rows.append({**dict(zip(KEY, key)), "xi_max": d.at[i, "xi"], "xi_max_se": d.at[i, "xi_se"],
+                     "rho_at_max": d.at[i, "rho"]})
+    return pd.DataFrame(rows)
+
+
+def build(fig: int, runs: pd.DataFrame, cfg: dict) -> dict:
+    B = int(cfg["bootstrap"])
+    if fig in (3, 4, 5, 6, 7, 8):
+        return {"table": stationary(runs)}
+    if fig in (9, 10):
+        table, fit = relaxation(runs, B)
+        return {"table": table, "fit": fit} if fig == 9 else {"table": table}
+    if fig == 11:
+        return {"table": correlation(runs)}
+    if fig == 12:
+        xit, amps = xi(runs, cfg, B, rho_only=cfg["figures"]["fig12"]["rho"])
+        return {"table": amps, "fit": xit}
+    if fig == 13:
+        xit, _ = xi(runs, cfg, B)
+        return {"table": xit, "fit": xi_max(xit)}
+    if fig == 14:
+        xit, _ = xi(runs, cfg, B)
+        return {"table": xit, "fit": xi_max(xit)}
+    raise ValueError(f"figure {fig} has no simulation table")

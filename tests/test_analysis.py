@@ -1,0 +1,98 @@
+"""The fits and estimates of nsos.analysis on synthetic data with known answers."""
+
+import numpy as np
+import pytest
+
+from nsos import analysis
+
+
+def test_mean_se():
+    m, se, n = analysis.mean_se(np.array([[1.0, 2.0], [3.0, np.nan], [5.0, 4.0]]))
+    assert m[0] == 3 and se[0] == pytest.approx(2 / np.sqrt(3)) and n.tolist() == [3, 2]
+
+
+def test_exact_exponential_window_fit():
+    r = np.arange(0, 121)
+    xi, A = 12.5, 0.2
+    g = A * np.exp(-r / xi) * np.cos(2 * np.pi * r / 6)  # peaks at multiples of 6
+    rs, amp = analysis.window_maxima(g, 6)
+    assert list(rs[:4]) == [6, 12, 18, 24]
+    fit_xi, fit_A, n = analysis.exp_fit(rs, amp, np.full_like(amp, 1e-9), 3, 3)
+    assert fit_xi == pytest.approx(xi, rel=1e-9) and fit_A == pytest.approx(A, rel=1e-9) and n == len(rs)
+
+
+def test_exp_fit_stops_at_the_noise():
+    r = np.arange(1, 21) * 6.0
+    amp = 0.1 * np.exp(-r / 10)
+    se = np.full_like(amp, 1e-3)
+    xi, _, n = analysis.exp_fit(r, amp, se, 3, 3)
+    assert n == int(np.sum(amp > 3e-3)) and xi == pytest.approx(10, rel=1e-9)
+    assert np.isnan(analysis.exp_fit(r, amp, np.full_like(amp, 1.0), 3, 3)[0])
+
+
+def test_correlation_length_from_noisy_seeds():
+    rng = np.random.default_rng(1)
+    r = np.arange(0, 91)
+    xi = 8.0
+    clean = 0.15 * np.exp(-r / xi) * np.cos(2 * np.pi * r / 6)
+    noise = 0.004
+    G = clean + rng.normal(0, noise, (60, len(r)))
+    res = analysis.correlation_length(G, 6, 3, 3, B=100)
+    assert abs(res["xi"] - xi) < 4 * res["xi_se"] + 1e-9
+    assert 0 < res["xi_se"] < 2
+
+
+def test_power_law_with_noise():
+    rng = np.random.default_rng(2)
+    L = np.array([1000, 2000, 5000, 10000, 20000], float)
+    z = 0.53
+    rel = 0.02
+    y = 3.0 * L**z * (1 + rng.normal(0, rel, len(L)))
+    e, se, A = analysis.power_law(L, y, rel * y)
+    assert abs(e - z) < 4 * se and se < 0.05
+
+
+def test_exact_power_law():
+    L = np.array([10.0, 20, 40, 80])
+    e, se, A = analysis.power_law(L, 2 * L**-0.15, 0.01 * 2 * L**-0.15)
+    assert e == pytest.approx(-0.15, abs=1e-12) and A == pytest.approx(2, rel=1e-9)
+
+
+def test_known_peak():
+    rho = np.linspace(0.1, 0.25, 31)
+    y = 100 * np.exp(-((rho - 0.1703) ** 2) / (2 * 0.01**2))
+    x0, h, w = analysis.peak(rho, y)
+    assert abs(x0 - 0.1703) < 0.001 and abs(h - 100) < 2
+    assert w == pytest.approx(2 * np.sqrt(2 * np.log(2)) * 0.01, rel=0.03)  # FWHM of a Gaussian
+
+
+def test_parabola_peak_is_exact_for_a_parabola():
+    rho = np.linspace(0, 1, 11)
+    x0, h, _ = analysis.peak(rho, 5 - (rho - 0.43) ** 2)
+    assert x0 == pytest.approx(0.43, abs=1e-12) and h == pytest.approx(5, abs=1e-12)
+
+
+def test_tau_of_an_exactly_linear_run():
+    # a run that follows v*(t) = (1-p) t exactly up to v_inf has tau = 0; one lagging by 1 has tau = t_relax - k
+    p, t_relax, vinf = 0.0, 50, 5.0
+    t = np.arange(t_relax)
+    vbar = np.minimum((1 - p) * t, vinf)
+    assert analysis.tau_from_means(vbar.sum(), vinf, p, t_relax) == pytest.approx(0)
+    lag = np.minimum(np.maximum(t - 1, 0), vinf)
+    assert analysis.tau_from_means(lag.sum(), vinf, p, t_relax) == pytest.approx(5)
+
+
+def test_onset_density_and_fmax():
+    rho = np.array([0.1, 0.12, 0.14, 0.16, 0.18])
+    S = np.array([0, 0, 1e-5, 0.01, 0.02])
+    se = np.array([0, 0, 1e-5, 1e-3, 1e-3])
+    assert analysis.onset_density(rho, S, se, 3) == 0.16
+    f = 0.5 - (rho - 0.139) ** 2
+    assert analysis.flow_max_density(rho, f) == pytest.approx(0.139, abs=1e-12)
+
+
+def test_bootstrap_is_reproducible():
+    x = np.random.default_rng(3).normal(size=40)
+    a = analysis.bootstrap(lambda i: x[i].mean(), 40, 100)
+    b = analysis.bootstrap(lambda i: x[i].mean(), 40, 100)
+    assert a == b and abs(a - x.std(ddof=1) / np.sqrt(40)) < 0.05

@@ -1,0 +1,32 @@
+# Stage 1: the simulation fan-out, one job per (curve, seed block).
+
+
+rule warm_numba:
+    output:
+        touch(f"results/numba_cache/warm-{CORE_HASH}.flag"),
+    log:
+        "logs/warm_numba.log",
+    params:
+        code=CORE_HASH,
+    script:
+        "../scripts/warm_numba.py"
+
+
+rule simulate:
+    input:
+        warm=f"results/numba_cache/warm-{CORE_HASH}.flag",
+    output:
+        "results/sim/{curve}/seeds{block}.csv",
+    log:
+        "logs/simulate/{curve}/seeds{block}.log",
+    params:
+        point=curve_params,
+        seeds=block_seeds,
+        code=CORE_HASH,
+        fail=lambda w: w.curve == config["fail_curve"],
+    threads: config["threads"]
+    resources:
+        runtime=sim_runtime,
+        mem_mb=1000,
+    script:
+        "../scripts/simulate.py"

@@ -1,0 +1,176 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+description: >-
+  Configuration of the nsos workflow (config.yaml = the paper's fidelity, config/ci.yaml = reduced).
+  Values the paper does not state are marked "chosen" in config.yaml and listed in docs/figures.md.
+type: object
+additionalProperties: false
+definitions:
+  prob: {type: number, minimum: 0, maximum: 1}
+  probs: {type: array, items: {$ref: "#/definitions/prob"}, minItems: 1}
+  gridname: {type: string, pattern: "^[A-Za-z0-9]+$"}
+  grid:
+    type: array
+    minItems: 1
+    items:
+      oneOf:
+        - {type: number, exclusiveMinimum: 0, maximum: 1}
+        - {type: string, pattern: "^[0-9.]+:[0-9.]+:[0-9.]+$"}
+properties:
+  L: {type: integer, minimum: 10, default: 1000, description: "ring length (cells) of the stationary runs"}
+  vmax: {type: integer, minimum: 1, default: 5, description: "maximum velocity"}
+  steps: {type: integer, minimum: 2, default: 20000, description: "time steps per stationary run"}
+  discard: {type: integer, minimum: 0, default: 10000, description: "unsampled first steps (< steps)"}
+  seeds: {type: integer, minimum: 2, default: 100, description: "random initial configurations per point"}
+  seeds_per_job: {type: integer, minimum: 1, default: 50, description: "seeds of one curve run by one simulation job; the results do not depend on it"}
+  threads: {type: integer, minimum: 1, default: 1, description: "numba threads of a simulation job (snakemake threads:)"}
+  fail_curve: {type: string, default: "", description: "test-only: the simulation jobs of this curve id exit non-zero"}
+  grids:
+    type: object
+    description: "named density grids: lists of numbers and 'start:stop:step' segments (stop included)"
+    default: {}
+    additionalProperties: {$ref: "#/definitions/grid"}
+  figures:
+    type: object
+    description: "parameters of each figure (see docs/figures.md)"
+    default: {}
+    additionalProperties: false
+    required: [fig02, fig03, fig04, fig05, fig06, fig07, fig08, fig09, fig10, fig11, fig12, fig13, fig14]
+    properties:
+      fig02:
+        type: object
+        description: "space-time diagram: a small ring shown after discard steps"
+        default: {L: 30, rho: 0.5, p: 0.3, q: 0.25, vmax: 5, steps: 30, seed: 1, discard: 200}
+        additionalProperties: false
+        required: [L, rho, p, q, vmax, steps, seed, discard]
+        properties:
+          L: {type: integer, minimum: 3, maximum: 200, default: 30, description: "ring length"}
+          rho: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.5, description: "density"}
+          p: {$ref: "#/definitions/prob", default: 0.3, description: "braking probability"}
+          q: {$ref: "#/definitions/prob", default: 0.25, description: "overtaking probability"}
+          vmax: {type: integer, minimum: 1, maximum: 9, default: 5, description: "maximum velocity (one digit)"}
+          steps: {type: integer, minimum: 1, default: 30, description: "rows shown"}
+          seed: {type: integer, minimum: 0, default: 1, description: "seed of the run"}
+          discard: {type: integer, minimum: 0, default: 200, description: "steps run before the first row shown"}
+      fig03:
+        type: object
+        description: "fundamental diagram f(rho) for several q, one panel per p"
+        default: {p: [0.0, 0.25], q: [0.0, 0.25, 0.5, 0.75, 1.0], grid: fd}
+        additionalProperties: false
+        required: [p, q, grid]
+        properties:
+          p: {$ref: "#/definitions/probs", default: [0.0, 0.25], description: "one panel per p"}
+          q: {$ref: "#/definitions/probs", default: [0.0, 0.25, 0.5, 0.75, 1.0], description: "curves"}
+          grid: {$ref: "#/definitions/gridname", default: fd, description: "density grid"}
+      fig04:
+        type: object
+        description: "f(rho) for several vmax, one panel per (p, q)"
+        default: {vmax: [1, 2, 3, 4, 5], pq: [[0.0, 0.0], [0.25, 0.0], [0.0, 0.25], [0.25, 0.25]], grid: fd}
+        additionalProperties: false
+        required: [vmax, pq, grid]
+        properties:
+          vmax: {type: array, items: {type: integer, minimum: 1}, minItems: 1, default: [1, 2, 3, 4, 5], description: "curves"}
+          pq: {type: array, items: {type: array, items: {$ref: "#/definitions/prob"}, minItems: 2, maxItems: 2}, minItems: 1, default: [[0.0, 0.0], [0.25, 0.0], [0.0, 0.25], [0.25, 0.25]], description: "(p, q) of each panel"}
+          grid: {$ref: "#/definitions/gridname", default: fd, description: "density grid"}
+      fig05:
+        type: object
+        description: "S(rho) at fixed p for several q"
+        default: {p: 0.5, q: [0.25, 0.5, 0.75], grid: fd}
+        additionalProperties: false
+        required: [p, q, grid]
+        properties:
+          p: {$ref: "#/definitions/prob", default: 0.5, description: "braking probability"}
+          q: {$ref: "#/definitions/probs", default: [0.25, 0.5, 0.75], description: "curves"}
+          grid: {$ref: "#/definitions/gridname", default: fd, description: "density grid"}
+      fig06:
+        type: object
+        description: "S(rho) at fixed q for several p"
+        default: {q: 0.5, p: [0.0, 0.1, 0.25, 0.5, 0.75], grid: fd}
+        additionalProperties: false
+        required: [p, q, grid]
+        properties:
+          q: {$ref: "#/definitions/prob", default: 0.5, description: "overtaking probability"}
+          p: {$ref: "#/definitions/probs", default: [0.0, 0.1, 0.25, 0.5, 0.75], description: "curves"}
+          grid: {$ref: "#/definitions/gridname", default: fd, description: "density grid"}
+      fig07:
+        type: object
+        description: "order parameter m(rho) at fixed p for several q"
+        default: {p: 0.25, q: [0.0, 0.25, 0.5, 0.75, 1.0], grid: fd}
+        additionalProperties: false
+        required: [p, q, grid]
+        properties:
+          p: {$ref: "#/definitions/prob", default: 0.25, description: "braking probability"}
+          q: {$ref: "#/definitions/probs", default: [0.0, 0.25, 0.5, 0.75, 1.0], description: "curves"}
+          grid: {$ref: "#/definitions/gridname", default: fd, description: "density grid"}
+      fig08:
+        type: object
+        description: "m and S together near the critical density"
+        default: {p: 0.25, q: 0.25, grid: near}
+        additionalProperties: false
+        required: [p, q, grid]
+        properties:
+          p: {$ref: "#/definitions/prob", default: 0.25, description: "braking probability"}
+          q: {$ref: "#/definitions/prob", default: 0.25, description: "overtaking probability"}
+          grid: {$ref: "#/definitions/gridname", default: near, description: "density grid"}
+      fig09: &relax
+        type: object
+        description: "relaxation time tau(rho): runs of relax_factor*L steps for v(t), then T steps for v_inf"
+        default: {p: 0.0, q: [0.0], L: [1000, 2000, 5000, 10000, 20000], relax_factor: 10, T: 5000, grid: relax}
+        additionalProperties: false
+        required: [p, q, L, relax_factor, T, grid]
+        properties:
+          p: {$ref: "#/definitions/prob", default: 0.0, description: "braking probability"}
+          q: {$ref: "#/definitions/probs", default: [0.0], description: "overtaking probabilities (curves)"}
+          L: {type: array, items: {type: integer, minimum: 10}, minItems: 1, default: [1000], description: "ring lengths"}
+          relax_factor: {type: integer, minimum: 1, default: 10, description: "transient length in units of L"}
+          T: {type: integer, minimum: 1, default: 5000, description: "stationary steps for v_inf"}
+          grid: {$ref: "#/definitions/gridname", default: relax, description: "density grid"}
+      fig10: *relax
+      fig11:
+        type: object
+        description: "g(r): (a) p = q = 0 on a ring with rho_c*L integer, (b)/(c) p and the listed q"
+        default: {det_L: 1002, det_grid: det, p: 0.008, q: [0.0, 0.1], grid: corr, rho: 0.1666}
+        additionalProperties: false
+        required: [det_L, det_grid, p, q, grid, rho]
+        properties:
+          det_L: {type: integer, minimum: 10, default: 1002, description: "ring length of panel (a)"}
+          det_grid: {$ref: "#/definitions/gridname", default: det, description: "densities of panel (a)"}
+          p: {$ref: "#/definitions/prob", default: 0.008, description: "braking probability of (b), (c)"}
+          q: {$ref: "#/definitions/probs", default: [0.0, 0.1], description: "q of panels (b), (c)"}
+          grid: {$ref: "#/definitions/gridname", default: corr, description: "density grid"}
+          rho: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.1666, description: "density shown in (b), (c)"}
+      fig12:
+        type: object
+        description: "window maxima of g(r) vs r with exponential fits at one density"
+        default: {p: 0.008, q: [0.0, 0.1, 0.3, 0.5], grid: corr, rho: 0.1666}
+        additionalProperties: false
+        required: [p, q, grid, rho]
+        properties:
+          p: {$ref: "#/definitions/prob", default: 0.008, description: "braking probability"}
+          q: {$ref: "#/definitions/probs", default: [0.0, 0.1, 0.3, 0.5], description: "curves"}
+          grid: {$ref: "#/definitions/gridname", default: corr, description: "density grid (must contain rho)"}
+          rho: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.1666, description: "density"}
+      fig13: &corrq
+        type: object
+        description: "correlation length xi(rho) (fig13) / its maximum over rho vs q (fig14)"
+        default: {p: 0.008, q: [0.0], grid: corr}
+        additionalProperties: false
+        required: [p, q, grid]
+        properties:
+          p: {$ref: "#/definitions/prob", default: 0.008, description: "braking probability"}
+          q: {$ref: "#/definitions/probs", default: [0.0], description: "overtaking probabilities"}
+          grid: {$ref: "#/definitions/gridname", default: corr, description: "density grid"}
+      fig14: *corrq
+  correlation:
+    type: object
+    description: "g(r) accumulation and the correlation-length fit"
+    default: {rmax: 150, g_every: 10, noise_sigmas: 3, min_points: 3}
+    additionalProperties: false
+    required: [rmax, g_every, noise_sigmas, min_points]
+    properties:
+      rmax: {type: integer, minimum: 6, default: 150, description: "largest r of g(r)"}
+      g_every: {type: integer, minimum: 1, default: 10, description: "accumulate g(r) every g_every-th sampled step"}
+      noise_sigmas: {type: number, exclusiveMinimum: 0, default: 3, description: "fit windows whose maximum exceeds this many SEs"}
+      min_points: {type: integer, minimum: 2, default: 3, description: "fewest windows of an exponential fit"}
+  bootstrap: {type: integer, minimum: 10, default: 200, description: "bootstrap resamples over seeds"}
+  onset_sigmas: {type: number, exclusiveMinimum: 0, default: 3, description: "S counts as non-zero above this many SEs"}
+required: [L, vmax, steps, discard, seeds, seeds_per_job, threads, grids, figures, correlation, bootstrap, onset_sigmas]

@@ -1,0 +1,25 @@
+"""Figs. 5, 6, 7: one observable against rho, one curve per value of the varied parameter.
+
+Run by the rules fig05 (S, curves q), fig06 (S, curves p) and fig07 (m, curves q); the rule's
+params say which (obs, vary, title)."""
+
+import matplotlib.pyplot as plt
+import pandas as pd
+
+from nsos.plotting import SYMBOL, band, fmt, palette, save, setup
+
+sm = snakemake  # noqa: F821
+setup()
+d = pd.read_csv(sm.input.table)
+obs, vary, fixed = sm.params.obs, sm.params.vary, sm.params.fixed
+col = {"S": "success_rate", "m": "order_parameter"}[obs]
+fig, ax = plt.subplots(figsize=(4.6, 3.5))
+vals = sorted(d[vary].unique())
+for v, c in zip(vals, palette(len(vals))):
+    e = d[d[vary] == v].sort_values("rho")
+    band(ax, e["rho"], e[f"{col}_mean"], e[f"{col}_se"], label=f"{vary}={fmt(v)}", color=c)
+ax.set_xlabel(SYMBOL["rho"])
+ax.set_ylabel(SYMBOL[obs])
+ax.set_title(", ".join(f"{k}={fmt(d[k].iloc[0])}" for k in fixed) + f", L={int(d['L'].iloc[0])}", fontsize="small")
+ax.legend(fontsize="small")
+save(fig, sm.output.pdf, sm.output.png)
