@@ -29,7 +29,7 @@ figures: venv
 	$(SNAKEMAKE) -j$(JOBS) all
 
 figures-ci: venv
-	$(SNAKEMAKE) -j$(JOBS) --configfile config/ci.yaml all
+	$(SNAKEMAKE) -j$(JOBS) --configfile=config/ci.yaml all
 
 report: venv
 	$(SNAKEMAKE) -j$(JOBS) all

@@ -20,7 +20,7 @@ include: "workflow/rules/figures.smk"
 
 
 rule all:
+    default_target: True
     input:
         figures=all_figures(),
         report="results/reproduction.md",
-    default_target: True

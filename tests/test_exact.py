@@ -23,10 +23,11 @@ def test_deterministic_correlation_at_rho_c():
     """p = q = 0 at rho_c = 1/(vmax+1): g(r) = rho_c - rho_c^2 for r = 0 mod (vmax+1), else -rho_c^2."""
     vmax, L = 5, 600
     rho_c = 1 / (vmax + 1)
-    r = simulate(L, rho_c, vmax, 0.0, 0.0, 4000, 3000, seed=4, rmax=40)
     rr = np.arange(41)
     expect = np.where(rr % (vmax + 1) == 0, rho_c - rho_c**2, -(rho_c**2))
-    np.testing.assert_allclose(r.g, expect, atol=1e-12)
+    for g_every in (1, 7):
+        r = simulate(L, rho_c, vmax, 0.0, 0.0, 4000, 3000, seed=4, rmax=40, g_every=g_every)
+        np.testing.assert_allclose(r.g, expect, atol=1e-12)
 
 
 @pytest.mark.parametrize("p,rho", [(0.25, 0.2), (0.25, 0.5), (0.5, 0.3), (0.5, 0.7), (0.1, 0.6)])

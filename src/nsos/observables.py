@@ -34,11 +34,14 @@ def order_parameter(counters, L: int, T: int):
     return counters[..., C_PAIRS] / (T * L)
 
 
-def correlation(gcount, N: int, L: int, T: int):
-    """Correlation function g(r), eq. (3): g(r) = (1/T)(1/L) sum_t sum_i n_i n_{i+r} - rho^2, with
-    rho = N/L the exact density of the ring; r = 0 ... rmax."""
+def correlation(gcount, N: int, L: int):
+    """Correlation function g(r), eq. (3): g(r) = (1/T')(1/L) sum_t sum_i n_i n_{i+r} - rho^2, with
+    rho = N/L the exact density of the ring; r = 0 ... rmax.  T' is the number of configurations
+    accumulated (every g_every-th sampled step), recovered from gcount[0] = T' * N."""
+    gcount = np.asarray(gcount, dtype=float)
+    n_conf = gcount[..., :1] / N
     rho = N / L
-    return np.asarray(gcount, dtype=float) / (T * L) - rho**2
+    return gcount / (n_conf * L) - rho**2
 
 
 def transient_velocity_sum(counters, N: int):

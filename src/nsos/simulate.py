@@ -54,7 +54,7 @@ class Result:
 
 def _result(P: Params, seed: int, counters, gcount, series=None, series_every=0) -> Result:
     N, T = P.N, P.T
-    g = observables.correlation(gcount, N, P.L, T) if P.rmax > 0 else np.zeros(0)
+    g = observables.correlation(gcount, N, P.L) if P.rmax > 0 else np.zeros(0)
     return Result(params=P, seed=int(seed), flow=float(observables.flow(counters, P.L, T)),
                   mean_velocity=float(observables.mean_velocity(counters, N, T)),
                   success_rate=float(observables.success_rate(counters)),

@@ -10,6 +10,8 @@ rule table:
         "logs/table/{fig}.log",
     wildcard_constraints:
         fig="fig(0[3-8]|10|11)_[a-z_]+",
+    conda:
+        "../envs/nsos.yaml"
     params:
         fig=lambda w: fig_number(w.fig),
         code=TABLE_HASH,
@@ -25,6 +27,8 @@ rule spacetime_table:
         table="results/tables/fig02_spacetime.csv",
     log:
         "logs/table/fig02_spacetime.log",
+    conda:
+        "../envs/nsos.yaml"
     params:
         spec=config["figures"]["fig02"],
         code=CORE_HASH,

@@ -12,6 +12,8 @@ rule analyse:
         "logs/analyse/{fig}.log",
     wildcard_constraints:
         fig="fig(09|12|13|14)_[a-z_]+",
+    conda:
+        "../envs/nsos.yaml"
     params:
         fig=lambda w: fig_number(w.fig),
         code=TABLE_HASH,
@@ -34,6 +36,8 @@ rule reproduction:
         ),
     log:
         "logs/reproduction.log",
+    conda:
+        "../envs/nsos.yaml"
     params:
         code=REPORT_HASH,
         config=config,

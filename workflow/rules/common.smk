@@ -34,26 +34,42 @@ class ConfigError(Exception):
 def check_config(c):
     """Cross-key checks; the message names the offending key."""
     if c["discard"] >= c["steps"]:
-        raise ConfigError(f"config key 'discard' ({c['discard']}) must be smaller than 'steps' ({c['steps']})")
+        raise ConfigError(
+            f"config key 'discard' ({c['discard']}) must be smaller than 'steps' ({c['steps']})"
+        )
     if c["seeds_per_job"] > c["seeds"]:
-        raise ConfigError(f"config key 'seeds_per_job' ({c['seeds_per_job']}) exceeds 'seeds' ({c['seeds']})")
+        raise ConfigError(
+            f"config key 'seeds_per_job' ({c['seeds_per_job']}) exceeds 'seeds' ({c['seeds']})"
+        )
     for name, items in c["grids"].items():
         try:
             vals = nsplan.expand_grid(items)
         except ValueError:
-            raise ConfigError(f"config key 'grids.{name}' has a malformed 'start:stop:step' entry: {items}")
+            raise ConfigError(
+                f"config key 'grids.{name}' has a malformed 'start:stop:step' entry: {items}"
+            )
         bad = [v for v in vals if not 0 < v <= 1]
         if bad or not vals:
-            raise ConfigError(f"config key 'grids.{name}' has densities outside (0, 1]: {bad or items}")
+            raise ConfigError(
+                f"config key 'grids.{name}' has densities outside (0, 1]: {bad or items}"
+            )
     for fig, spec in c["figures"].items():
         for key in ("grid", "det_grid"):
             if key in spec and spec[key] not in c["grids"]:
-                raise ConfigError(f"config key 'figures.{fig}.{key}' names an unknown grid '{spec[key]}'")
+                raise ConfigError(
+                    f"config key 'figures.{fig}.{key}' names an unknown grid '{spec[key]}'"
+                )
     f12 = c["figures"]["fig12"]
-    if not any(abs(r - f12["rho"]) < 1e-12 for r in nsplan.expand_grid(c["grids"][f12["grid"]])):
-        raise ConfigError(f"config key 'figures.fig12.rho' ({f12['rho']}) is not on grid '{f12['grid']}'")
+    if not any(
+        abs(r - f12["rho"]) < 1e-12 for r in nsplan.expand_grid(c["grids"][f12["grid"]])
+    ):
+        raise ConfigError(
+            f"config key 'figures.fig12.rho' ({f12['rho']}) is not on grid '{f12['grid']}'"
+        )
     if c["correlation"]["rmax"] >= min(c["L"], c["figures"]["fig11"]["det_L"]):
-        raise ConfigError(f"config key 'correlation.rmax' ({c['correlation']['rmax']}) must be smaller than L")
+        raise ConfigError(
+            f"config key 'correlation.rmax' ({c['correlation']['rmax']}) must be smaller than L"
+        )
     if c["figures"]["fig02"]["vmax"] > 9:
         raise ConfigError("config key 'figures.fig02.vmax' must be a single digit")
 
@@ -75,8 +91,17 @@ wildcard_constraints:
 
 def curve_params(wildcards):
     c = PLAN.curves[wildcards.curve]
-    return {"L": c.L, "vmax": c.vmax, "p": c.p, "q": c.q, "steps": c.steps, "discard": c.discard,
-            "rhos": list(c.rhos), "rmax": c.rmax, "g_every": c.g_every}
+    return {
+        "L": c.L,
+        "vmax": c.vmax,
+        "p": c.p,
+        "q": c.q,
+        "steps": c.steps,
+        "discard": c.discard,
+        "rhos": list(c.rhos),
+        "rmax": c.rmax,
+        "g_every": c.g_every,
+    }
 
 
 def block_seeds(wildcards):
@@ -95,7 +120,11 @@ def sim_files(wildcards):
 
 
 def all_figures():
-    return [f"paper_figures/{nsplan.fig_name(n)}.{ext}" for n in range(1, 15) for ext in ("pdf", "png")]
+    return [
+        f"paper_figures/{nsplan.fig_name(n)}.{ext}"
+        for n in range(1, 15)
+        for ext in ("pdf", "png")
+    ]
 
 
 def sim_runtime(wildcards):

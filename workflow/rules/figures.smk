@@ -1,6 +1,7 @@
 # Stage 4: one rule per figure, each reading only its own table (and fit).  Figures carry the
 # seed-to-seed standard errors; PLOT_HASH reruns them all when the shared style changes.
 
+
 rule fig01:
     output:
         pdf="paper_figures/fig01_mechanism.pdf",
@@ -11,6 +12,8 @@ rule fig01:
         ),
     log:
         "logs/figures/fig01_mechanism.log",
+    conda:
+        "../envs/nsos.yaml"
     params:
         code=PLOT_HASH,
     script:
@@ -29,6 +32,8 @@ rule fig02:
         ),
     log:
         "logs/figures/fig02_spacetime.log",
+    conda:
+        "../envs/nsos.yaml"
     params:
         code=PLOT_HASH,
     script:
@@ -47,6 +52,8 @@ rule fig03:
         ),
     log:
         "logs/figures/fig03_fundamental_q.log",
+    conda:
+        "../envs/nsos.yaml"
     params:
         code=PLOT_HASH,
     script:
@@ -65,6 +72,8 @@ rule fig04:
         ),
     log:
         "logs/figures/fig04_fundamental_vmax.log",
+    conda:
+        "../envs/nsos.yaml"
     params:
         code=PLOT_HASH,
         spec=config["figures"]["fig04"],
@@ -84,11 +93,11 @@ rule fig05:
         ),
     log:
         "logs/figures/fig05_success_q.log",
+    conda:
+        "../envs/nsos.yaml"
     params:
         code=PLOT_HASH,
         obs="S",
-        vary="q",
-        fixed=["p", "vmax"],
     script:
         "../scripts/fig_curves.py"
 
@@ -105,11 +114,11 @@ rule fig06:
         ),
     log:
         "logs/figures/fig06_success_p.log",
+    conda:
+        "../envs/nsos.yaml"
     params:
         code=PLOT_HASH,
         obs="S",
-        vary="p",
-        fixed=["q", "vmax"],
     script:
         "../scripts/fig_curves.py"
 
@@ -126,11 +135,11 @@ rule fig07:
         ),
     log:
         "logs/figures/fig07_order_q.log",
+    conda:
+        "../envs/nsos.yaml"
     params:
         code=PLOT_HASH,
         obs="m",
-        vary="q",
-        fixed=["p", "vmax"],
     script:
         "../scripts/fig_curves.py"
 
@@ -147,6 +156,8 @@ rule fig08:
         ),
     log:
         "logs/figures/fig08_order_success.log",
+    conda:
+        "../envs/nsos.yaml"
     params:
         code=PLOT_HASH,
     script:
@@ -166,6 +177,8 @@ rule fig09:
         ),
     log:
         "logs/figures/fig09_relaxation_det.log",
+    conda:
+        "../envs/nsos.yaml"
     params:
         code=PLOT_HASH,
     script:
@@ -184,6 +197,8 @@ rule fig10:
         ),
     log:
         "logs/figures/fig10_relaxation_nsos.log",
+    conda:
+        "../envs/nsos.yaml"
     params:
         code=PLOT_HASH,
     script:
@@ -202,6 +217,8 @@ rule fig11:
         ),
     log:
         "logs/figures/fig11_correlation.log",
+    conda:
+        "../envs/nsos.yaml"
     params:
         code=PLOT_HASH,
         spec=config["figures"]["fig11"],
@@ -222,6 +239,8 @@ rule fig12:
         ),
     log:
         "logs/figures/fig12_corr_length_q.log",
+    conda:
+        "../envs/nsos.yaml"
     params:
         code=PLOT_HASH,
     script:
@@ -241,6 +260,8 @@ rule fig13:
         ),
     log:
         "logs/figures/fig13_corr_length_rho.log",
+    conda:
+        "../envs/nsos.yaml"
     params:
         code=PLOT_HASH,
     script:
@@ -260,6 +281,8 @@ rule fig14:
         ),
     log:
         "logs/figures/fig14_corr_length_max.log",
+    conda:
+        "../envs/nsos.yaml"
     params:
         code=PLOT_HASH,
     script:

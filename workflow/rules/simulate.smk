@@ -6,6 +6,8 @@ rule warm_numba:
         touch(f"results/numba_cache/warm-{CORE_HASH}.flag"),
     log:
         "logs/warm_numba.log",
+    conda:
+        "../envs/nsos.yaml"
     params:
         code=CORE_HASH,
     script:
@@ -19,14 +21,16 @@ rule simulate:
         "results/sim/{curve}/seeds{block}.csv",
     log:
         "logs/simulate/{curve}/seeds{block}.log",
+    conda:
+        "../envs/nsos.yaml"
+    threads: config["threads"]
+    resources:
+        runtime=sim_runtime,
+        mem_mb=1000,
     params:
         point=curve_params,
         seeds=block_seeds,
         code=CORE_HASH,
         fail=lambda w: w.curve == config["fail_curve"],
-    threads: config["threads"]
-    resources:
-        runtime=sim_runtime,
-        mem_mb=1000,
     script:
         "../scripts/simulate.py"

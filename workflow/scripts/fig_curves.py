@@ -1,7 +1,7 @@
 """Figs. 5, 6, 7: one observable against rho, one curve per value of the varied parameter.
 
-Run by the rules fig05 (S, curves q), fig06 (S, curves p) and fig07 (m, curves q); the rule's
-params say which (obs, vary, title)."""
+Run by the rules fig05 (S, curves q), fig06 (S, curves p) and fig07 (m, curves q); params.obs
+names the observable, the varied parameter is the one of p, q with several values."""
 
 import matplotlib.pyplot as plt
 import pandas as pd
@@ -11,7 +11,9 @@ from nsos.plotting import SYMBOL, band, fmt, palette, save, setup
 sm = snakemake  # noqa: F821
 setup()
 d = pd.read_csv(sm.input.table)
-obs, vary, fixed = sm.params.obs, sm.params.vary, sm.params.fixed
+obs = sm.params.obs
+vary = "q" if d["q"].nunique() > 1 else "p"
+fixed = [k for k in ("p", "q", "vmax") if k != vary]
 col = {"S": "success_rate", "m": "order_parameter"}[obs]
 fig, ax = plt.subplots(figsize=(4.6, 3.5))
 vals = sorted(d[vary].unique())
