@@ -83,6 +83,7 @@ BAD_CONFIGS = [
     ({"L": "big"}, "L"),  # wrong type
     ({"vmax": 0}, "vmax"),  # out of range
     ({"discard": 5000}, "discard"),  # not below steps
+    ({"seeds": 1}, "seeds"),
     ({"figures": {"fig05": {"p": 1.5, "q": [0.25], "grid": "fd"}}}, "p"),
     ({"grids": {"fd": ["0.02:0.30"]}}, "fd"),
     ({"figures": {"fig08": {"p": 0.25, "q": 0.25, "grid": "nosuchgrid"}}}, "fig08"),
@@ -152,7 +153,7 @@ def test_editing_one_figure_reruns_only_that_figure(full_run):
 def _run_subset(wd, jobs, seeds_per_job):
     targets = ["results/tables/fig08_order_success.csv", "results/tables/fig10_relaxation_nsos.csv",
                "results/tables/fig12_corr_length_q.csv"]
-    smk(wd, f"-j{jobs}", *CI, "--config", f"seeds_per_job={seeds_per_job}", *targets)
+    smk(wd, f"-j{jobs}", *targets, *CI, f"--config=seeds_per_job={seeds_per_job}")
     return {p: (wd / p).read_bytes() for p in targets}
 
 
@@ -173,11 +174,16 @@ def test_kill_9_then_rerun_loses_nothing(tmp_path):
         time.sleep(0.2)
     os.killpg(p.pid, signal.SIGKILL)
     p.wait()
-    done = {f: f.stat().st_mtime_ns for f in sim.glob("*/*.csv")}
-    assert done, "nothing finished before the kill"
-    for f in done:  # atomic writes: whatever exists is complete
+    existing = list(sim.glob("*/*.csv"))
+    for f in existing:  # atomic writes: whatever exists is complete
         d = pd.read_csv(f)
         assert len(d) > 0 and d["seed"].notna().all()
+    # a job whose output appeared just before the kill, but whose end snakemake had not yet
+    # recorded, is unfinished for snakemake (rerun-incomplete redoes it); every other one is done
+    plan = smk(wd, "-n", *CI, "all").stdout
+    todo = set(re.findall(r"output: (results/sim/\S+\.csv)", plan))
+    done = {f: f.stat().st_mtime_ns for f in existing if str(f.relative_to(wd)) not in todo}
+    assert done, "nothing finished before the kill"
     smk(wd, "-j2", *CI, "all")
     assert all(f.stat().st_mtime_ns == t for f, t in done.items()), "finished jobs were redone"
     assert len(list((wd / "paper_figures").glob("*.png"))) == 14

@@ -83,8 +83,9 @@ class Plan:
         return int(self.config["seeds"])
 
     def seed_blocks(self) -> list[tuple[int, int]]:
-        """Inclusive (first, last) seed of each job; the blocks tile 0 .. seeds-1."""
-        k = int(self.config["seeds_per_job"])
+        """Inclusive (first, last) seed of each job; the blocks tile 0 .. seeds-1 (seeds_per_job
+        larger than seeds means one job per curve)."""
+        k = min(int(self.config["seeds_per_job"]), self.seeds)
         return [(a, min(a + k, self.seeds) - 1) for a in range(0, self.seeds, k)]
 
     def block_names(self) -> list[str]:

@@ -36,8 +36,9 @@ def fmt(v) -> str:
 
 
 def save(fig, pdf: str, png: str):
-    """Write both files atomically (temp file, then rename)."""
-    for path, kw in ((pdf, {}), (png, {"dpi": 200})):
+    """Write both files atomically (temp file, then rename), without time stamps, so that the same
+    data give byte-identical files (the SLURM test compares them with a local run)."""
+    for path, kw in ((pdf, {"metadata": {"CreationDate": None, "ModDate": None}}), (png, {"dpi": 200})):
         with atomic_path(path) as tmp:
             fig.savefig(tmp, format=str(path).rsplit(".", 1)[1], **kw)
     plt.close(fig)

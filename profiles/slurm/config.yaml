@@ -1,0 +1,24 @@
+# Cluster profile: the same workflow on SLURM through snakemake-executor-plugin-slurm.
+#   snakemake --workflow-profile profiles/slurm all
+# Edit the partition (and add slurm_account) for your site; see docs/cluster.md.
+executor: slurm                  # submit every non-local rule with sbatch
+jobs: 100                        # at most this many SLURM jobs queued/running at once
+local-cores: 2                   # cores for the rules run on the submit host (localrules below)
+latency-wait: 30                 # shared file systems can show outputs late
+rerun-incomplete: true           # after a crash, redo the jobs that did not finish
+restart-times: 1                 # retry a failed job once (node failures); real failures still fail
+printshellcmds: true
+default-resources:
+  slurm_partition: "debug"       # the partition to submit to (site-specific)
+  runtime: 10                    # minutes; simulate overrides it per job from its vehicle-updates
+  mem_mb: 1000                   # a job holds at most a few MB of state; 1 GB is ample
+  cpus_per_task: 1               # plugin default from threads; set per rule below
+set-resources:
+  simulate:
+    cpus_per_task: 1             # = threads of the rule (config key 'threads')
+    mem_mb: 1000
+# the fan-out goes out as SLURM array jobs (one sbatch for all simulate jobs of a DAG level)
+slurm-array-jobs: "simulate"
+# cluster jobs should run minutes, not seconds: all 100 seeds of a curve in one job
+config:
+  - seeds_per_job=100
