@@ -6,7 +6,7 @@ SNAKEMAKE := $(VENV)/bin/snakemake
 export NUMBA_CACHE_DIR ?= $(CURDIR)/.numba_cache
 JOBS ?= 2
 
-.PHONY: venv test test-unit test-workflow figures figures-ci report lint format bench estimate clean
+.PHONY: venv test test-unit figures figures-ci docs-figures report lint format bench estimate clean
 
 venv: $(VENV)/.installed
 
@@ -30,6 +30,12 @@ figures: venv
 
 figures-ci: venv
 	$(SNAKEMAKE) -j$(JOBS) --configfile=config/ci.yaml all
+
+## make docs-figures: the full run, then its PNGs and report copied under docs/ (committed)
+docs-figures: figures
+	mkdir -p docs/figures
+	cp paper_figures/*.png docs/figures/
+	cp results/reproduction.md docs/reproduction.md
 
 report: venv
 	$(SNAKEMAKE) -j$(JOBS) all

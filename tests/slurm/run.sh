@@ -54,6 +54,14 @@ stop_daemons() {
     rm -f "$f"
   done
 }
+restore_conf() {
+  [ -f /etc/slurm/slurm.conf.nsos-test ] || return 0
+  rm -f /etc/slurm/slurm.conf /etc/slurm/slurmdbd.conf /etc/slurm/slurm.conf.nsos-test
+  for f in slurm.conf slurmdbd.conf; do
+    [ -f "$RUN/backup/$f" ] && cp -p "$RUN/backup/$f" "/etc/slurm/$f"
+  done
+  return 0
+}
 cleanup() {
   rc=$?
   stop_daemons
@@ -61,10 +69,12 @@ cleanup() {
     say "logs of the daemons (last lines):"
     for f in "$RUN"/*.log; do [ -f "$f" ] && { echo "== $f"; tail -n 15 "$f"; }; done
   fi
+  restore_conf
   rm -rf "$WORK" "$RUN"
   exit "$rc"
 }
 stop_daemons
+restore_conf
 rm -rf "$WORK" "$RUN"
 mkdir -p "$WORK" "$RUN"/{spool,state,munge,mysql}
 chmod 755 "$RUN"
@@ -73,13 +83,14 @@ trap cleanup EXIT
 # ---- munge ----------------------------------------------------------------------------------
 [ -s /etc/munge/munge.key ] || { dd if=/dev/urandom bs=1 count=1024 of=/etc/munge/munge.key 2>/dev/null; }
 chown munge:munge /etc/munge/munge.key && chmod 400 /etc/munge/munge.key
+# the default socket: not every slurm code path honours AuthInfo=socket=...
+mkdir -p /run/munge && chown munge:munge /run/munge && chmod 755 /run/munge
 chown munge:munge "$RUN/munge"
-runuser -u munge -- /usr/sbin/munged --force --socket="$RUN/munge/munge.socket" --pid-file="$RUN/munge/munged.pid" \
+runuser -u munge -- /usr/sbin/munged --force --pid-file="$RUN/munge/munged.pid" \
   --log-file="$RUN/munge/munged.log" --seed-file="$RUN/munge/munged.seed"
 for _ in $(seq 50); do [ -s "$RUN/munge/munged.pid" ] && break; sleep 0.1; done
 cp "$RUN/munge/munged.pid" "$RUN/munged.pid"
-export MUNGE_SOCKET="$RUN/munge/munge.socket"
-echo test | munge --socket="$MUNGE_SOCKET" | unmunge --socket="$MUNGE_SOCKET" >/dev/null || die "munge does not work"
+echo test | munge | unmunge >/dev/null || die "munge does not work"
 
 # ---- mariadb (loopback only) ------------------------------------------------------------------
 chown mysql:mysql "$RUN/mysql"
@@ -99,8 +110,14 @@ FLUSH PRIVILEGES;
 SQL
 
 # ---- slurm configuration ----------------------------------------------------------------------
-CONF=$RUN/etc
-mkdir -p "$CONF"
+# the default location: the executor plugin strips SLURM_* (SLURM_CONF too) from the jobs' environment,
+# so srun inside a job only finds the configuration there.  An existing one is backed up and restored.
+CONF=/etc/slurm
+mkdir -p "$CONF" "$RUN/backup"
+for f in slurm.conf slurmdbd.conf; do
+  [ -f "$CONF/$f" ] && [ ! -f "$CONF/$f.nsos-test" ] && cp -p "$CONF/$f" "$RUN/backup/$f"
+done
+touch "$CONF/slurm.conf.nsos-test"   # marks the files below as this test's
 MEM=$(awk '/MemTotal/ {print int($2/1024*0.8)}' /proc/meminfo)
 cat >"$CONF/slurm.conf" <<EOF
 ClusterName=$CLUSTER
@@ -108,7 +125,6 @@ SlurmctldHost=$HOST(127.0.0.1)
 SlurmUser=root
 SlurmdUser=root
 AuthType=auth/munge
-AuthInfo=socket=$MUNGE_SOCKET
 CredType=cred/munge
 ProctrackType=proctrack/linuxproc
 TaskPlugin=task/none
@@ -136,7 +152,6 @@ PartitionName=debug Nodes=$HOST Default=YES MaxTime=INFINITE State=UP
 EOF
 cat >"$CONF/slurmdbd.conf" <<EOF
 AuthType=auth/munge
-AuthInfo=socket=$MUNGE_SOCKET
 DbdHost=localhost
 DbdAddr=127.0.0.1
 DbdPort=16819
@@ -154,8 +169,8 @@ chmod 600 "$CONF/slurmdbd.conf"
 export SLURM_CONF=$CONF/slurm.conf
 
 # ---- slurm daemons ----------------------------------------------------------------------------
-slurmdbd -f "$CONF/slurmdbd.conf"
-for _ in $(seq 100); do sacctmgr -n show cluster >/dev/null 2>&1 && break; sleep 0.2; done
+slurmdbd   # reads slurmdbd.conf next to $SLURM_CONF
+for _ in $(seq 100); do timeout 5 sacctmgr -n show cluster >/dev/null 2>&1 && break; sleep 0.2; done
 sacctmgr -i add cluster "$CLUSTER" >/dev/null 2>&1 || true
 sacctmgr -i add account nsos Cluster="$CLUSTER" Description="nsos test" >/dev/null 2>&1 || true
 sacctmgr -i add user root Account=nsos DefaultAccount=nsos >/dev/null 2>&1 || true
@@ -163,7 +178,7 @@ slurmctld -f "$CONF/slurm.conf"
 slurmd -f "$CONF/slurm.conf" -N "$HOST"
 state=""
 for _ in $(seq 150); do
-  state=$(sinfo -h -N -o %T 2>/dev/null | head -n1 || true)
+  state=$(timeout 5 sinfo -h -N -o %T 2>/dev/null | head -n1 || true)
   [ "$state" = idle ] && break
   sleep 0.2
 done
@@ -206,11 +221,14 @@ T2=results/tables/fig10_relaxation_nsos.csv
 FAIL=$(cd "$WORK/fail" && python -c "
 import yaml; from nsos import plan
 c = yaml.safe_load(open('config/ci.yaml')); print(plan.build(c).figure_curves[8][0])")
-say "failing on purpose: every simulate job of curve $FAIL"
+# --config on the command line replaces the profile's config list, so repeat its seeds_per_job
+SPJ=$(python -c "import yaml; c = yaml.safe_load(open('$REPO/profiles/slurm/config.yaml'))['config']; \
+print([x.split('=')[1] for x in c if x.startswith('seeds_per_job=')][0])")
+say "failing on purpose: every simulate job of curve $FAIL (seeds_per_job=$SPJ)"
 t0=$(date +%s)
 set +e
 (cd "$WORK/fail" && timeout -s INT "$SNAKEMAKE_TIMEOUT" snakemake "${SLURM[@]}" "${CI[@]}" --keep-going \
-  --config fail_curve="$FAIL" -- "$T1" "$T2" >"$RUN/fail.log" 2>&1)
+  --config fail_curve="$FAIL" seeds_per_job="$SPJ" -- "$T1" "$T2" >"$RUN/fail.log" 2>&1)
 rc=$?
 set -e
 dt=$(( $(date +%s) - t0 ))

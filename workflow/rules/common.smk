@@ -74,10 +74,6 @@ def check_config(c):
         raise ConfigError(
             f"config key 'discard' ({c['discard']}) must be smaller than 'steps' ({c['steps']})"
         )
-    if c["seeds_per_job"] > c["seeds"]:
-        raise ConfigError(
-            f"config key 'seeds_per_job' ({c['seeds_per_job']}) exceeds 'seeds' ({c['seeds']})"
-        )
     for name, items in c["grids"].items():
         try:
             vals = nsplan.expand_grid(items)

@@ -21,6 +21,8 @@ rule simulate:
         "results/sim/{curve}/seeds{block}.csv",
     log:
         "logs/simulate/{curve}/seeds{block}.log",
+    benchmark:
+        "results/benchmarks/simulate/{curve}/seeds{block}.tsv"
     conda:
         "../envs/nsos.yaml"
     threads: config["threads"]

@@ -1,0 +1,60 @@
+"""Summarise a finished workflow run for docs/performance.md (markdown on stdout).
+
+Per figure: simulation jobs, vehicle-updates, summed job wall time (Snakemake `benchmark:` files),
+the kernel time inside the jobs (the 'done in' line of each job log) and so the start-up overhead
+(interpreter, imports, numba cache load) and its share; the peak resident memory of a job.
+    python benchmarks/summarize_run.py [config.yaml] [total wall seconds]
+"""
+
+import re
+import sys
+from pathlib import Path
+
+import pandas as pd
+import yaml
+
+from nsos import plan as nsplan
+
+cfgfile = sys.argv[1] if len(sys.argv) > 1 else "config.yaml"
+total_wall = float(sys.argv[2]) if len(sys.argv) > 2 else float("nan")
+P = nsplan.build(yaml.safe_load(open(cfgfile)))
+rows, seen = [], set()
+all_s = all_k = 0.0
+max_rss = 0.0
+njobs = 0
+for fig in sorted(P.figure_curves):
+    new = [i for i in P.figure_curves[fig] if i not in seen]
+    seen.update(new)
+    s = k = 0.0
+    jobs = 0
+    upd = 0
+    for cid in new:
+        upd += P.curves[cid].updates_per_seed() * P.seeds
+        for b in P.block_names():
+            bench = Path(f"results/benchmarks/simulate/{cid}/seeds{b}.tsv")
+            log = Path(f"logs/simulate/{cid}/seeds{b}.log")
+            if not bench.exists():
+                continue
+            d = pd.read_csv(bench, sep="\t")
+            s += float(d["s"].iloc[0])
+            max_rss = max(max_rss, float(d["max_rss"].iloc[0]))
+            m = re.search(r"done in ([0-9.]+) s", log.read_text()) if log.exists() else None
+            k += float(m.group(1)) if m else float("nan")
+            jobs += 1
+    all_s += s
+    all_k += k
+    njobs += jobs
+    rows.append((nsplan.fig_name(fig), jobs, upd, s, k))
+print("| figure | new sim. jobs | vehicle-updates | job wall (core-s) | kernel (core-s) | start-up share |")
+print("| --- | --- | --- | --- | --- | --- |")
+for name, jobs, upd, s, k in rows:
+    share = f"{100 * (s - k) / s:.1f}%" if s > 0 else "—"
+    print(f"| {name} | {jobs} | {upd:.3g} | {s:.0f} | {k:.0f} | {share} |")
+print(f"| total | {njobs} | {sum(r[2] for r in rows):.3g} | {all_s:.0f} | {all_k:.0f} | "
+      f"{100 * (all_s - all_k) / all_s:.1f}% |")
+print()
+print(f"start-up per job: {(all_s - all_k) / max(njobs, 1):.2f} s on average; peak RSS of one simulation job "
+      f"{max_rss:.0f} MB")
+if total_wall == total_wall:
+    print(f"total wall time of `snakemake -j2 all`: {total_wall / 60:.1f} min; the 2 cores were busy with "
+          f"simulation jobs {100 * all_s / (2 * total_wall):.0f}% of it")
