@@ -70,3 +70,15 @@ def test_spacetime_prints_the_diagram():
 def test_spacetime_bad_input():
     r = nsos("spacetime", "--rho", "0.5,0.6")
     assert r.returncode == 2 and "rho" in r.stderr
+
+
+def test_bench_and_estimate_run():
+    r = nsos("bench", "--quick")
+    assert r.returncode == 0, r.stderr
+    assert "median NS SoA" in r.stdout and "median NSOS SoA" in r.stdout and "reference" in r.stdout
+    ci = str(__import__("pathlib").Path(__file__).resolve().parents[1] / "config" / "ci.yaml")
+    e = nsos("estimate", "--configfile", ci, "--ns-per-update", "2")
+    assert e.returncode == 0, e.stderr
+    assert "predicted wall time" in e.stdout and "fig14_corr_length_max" in e.stdout
+    bad = nsos("estimate", "--configfile", "no/such.yaml", "--ns-per-update", "2")
+    assert bad.returncode == 2 and "configfile" in bad.stderr

@@ -32,6 +32,7 @@ def _load_reference():
         return None
     spec = importlib.util.spec_from_file_location("nsos_reference_kernel", path)
     mod = importlib.util.module_from_spec(spec)
+    sys.modules[spec.name] = mod
     spec.loader.exec_module(mod)
     return mod
 
