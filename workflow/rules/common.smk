@@ -6,6 +6,7 @@ from pathlib import Path
 
 import nsos
 from nsos import plan as nsplan
+from nsos.locks import clear_stale_locks
 
 ROOT = Path(workflow.basedir)
 # one numba cache for all jobs, outside the source tree; warmed once before the fan-out
@@ -27,40 +28,7 @@ PLOT_HASH = source_hash("plotting.py")
 REPORT_HASH = source_hash("report.py", "analysis.py")
 
 
-def clear_stale_locks(workdir):
-    """Remove .snakemake/locks when no other snakemake (or job of one) runs in this directory.
-
-    A ``kill -9`` leaves the locks behind and the next run would refuse to start; the jobs of a
-    live run are recognised by their cwd and a command line that mentions snakemake."""
-    locks = Path(workdir) / ".snakemake" / "locks"
-    if not locks.is_dir() or not any(locks.iterdir()) or not Path("/proc").is_dir():
-        return
-    mine = set()
-    pid = os.getpid()
-    while pid > 1:  # this process and its ancestors
-        mine.add(pid)
-        try:
-            pid = int(
-                Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[1]
-            )
-        except (OSError, ValueError, IndexError):
-            break
-    here = os.path.realpath(workdir)
-    for d in Path("/proc").iterdir():
-        if not d.name.isdigit() or int(d.name) in mine:
-            continue
-        try:
-            if (
-                os.path.realpath(d / "cwd") == here
-                and b"snakemake" in (d / "cmdline").read_bytes()
-            ):
-                return  # a live run: keep its locks
-        except OSError:
-            continue
-    for f in locks.iterdir():
-        f.unlink()
-
-
+# a kill -9 leaves .snakemake/locks behind; remove them when no other snakemake runs here
 clear_stale_locks(os.getcwd())
 
 
