@@ -202,7 +202,7 @@ say "cluster run (profiles/slurm)"
 t0=$(date +%s)
 (cd "$WORK/cluster" && timeout -s INT "$SNAKEMAKE_TIMEOUT" snakemake "${SLURM[@]}" "${CI[@]}" all \
   >"$RUN/cluster.log" 2>&1) || { tail -n 60 "$RUN/cluster.log"; die "cluster run failed"; }
-say "cluster run finished in $(( $(date +%s) - t0 )) s; $(sacct -n -X -o JobID | wc -l) SLURM jobs in the accounting"
+say "cluster run finished in $(( $(date +%s) - t0 )) s; $(sacct -n -X -o JobID | wc -l) SLURM jobs in slurmdbd so far (earlier runs included)"
 grep -q "slurm" "$RUN/cluster.log" || die "the cluster log shows no SLURM submission"
 
 for d in results/tables results/analysis; do
