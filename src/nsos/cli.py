@@ -86,6 +86,8 @@ def _cmd_spacetime(a) -> int:
         raise ParameterError(f"rho={a.rho!r} is invalid: spacetime takes a single density")
     if a.discard < 0:
         raise ParameterError(f"discard={a.discard!r} is invalid: discard must be an integer >= 0")
+    if a.seed < 0:
+        raise ParameterError(f"seed={a.seed!r} is invalid: seeds must be integers >= 0")
     rec = record(a.L, rhos[0], a.vmax, a.p, a.q, a.steps + a.discard, a.seed)
     print(render(rec, first=a.discard + 1 if a.discard else 0))
     return 0
@@ -140,13 +142,8 @@ def main(argv=None) -> int:
     ap = build_parser()
     a = ap.parse_args(argv)
     try:
-        if getattr(a, "seed", 0) is not None and getattr(a, "seed", 0) < 0:
-            raise ParameterError(f"seed={a.seed!r} is invalid: seeds must be integers >= 0")
         return a.func(a)
-    except ParameterError as e:
-        print(f"nsos: error: {e}", file=sys.stderr)
-        return 2
-    except (OSError, ValueError) as e:  # unwritable --out, unreadable config, ...
+    except (ParameterError, OSError, ValueError) as e:  # bad parameter, unwritable --out, unreadable config
         print(f"nsos: error: {e}", file=sys.stderr)
         return 2
 

@@ -197,16 +197,16 @@ def claim_success_p(T: Tables, sig: float) -> Claim:
     on = {}
     for p, e in d.groupby("p"):
         e = e.sort_values("rho")
-        on[p] = (analysis.onset_density(e["rho"], e["success_rate_mean"], e["success_rate_se"], sig),
-                 analysis.grid_step_at(e["rho"], 0.15))
+        on[p] = analysis.onset_density(e["rho"], e["success_rate_mean"], e["success_rate_se"], sig)
     ps = sorted(on)
-    falls = all(on[a][0] >= on[b][0] for a, b in zip(ps, ps[1:])) and on[ps[0]][0] > on[ps[-1]][0]
-    top = max(v[0] for v in on.values() if np.isfinite(v[0])) if any(np.isfinite([v[0] for v in on.values()])) else 0
+    falls = all(on[a] >= on[b] for a, b in zip(ps, ps[1:])) and on[ps[0]] > on[ps[-1]]
+    finite = [v for v in on.values() if np.isfinite(v)]
+    top = max(finite) if finite else 0
     order = []
     for rho, e in d[d["rho"] > top].groupby("rho"):
         e = e.sort_values("p")
         order.append(bool(np.all(np.diff(e["success_rate_mean"].to_numpy()) < 0)))
-    v = ", ".join(f"p={p:g}: {on[p][0]:.3g}" for p in ps)
+    v = ", ".join(f"p={p:g}: {on[p]:.3g}" for p in ps)
     return Claim(6, "The onset density of S falls as p grows; above it S grows as p falls", "6", "qualitative",
                  f"onsets {v}; S decreasing in p at {sum(order)}/{len(order)} rho above all onsets",
                  _verdict([falls, bool(order) and np.mean(order) >= 0.9]),
