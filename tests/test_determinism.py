@@ -51,3 +51,28 @@ def test_different_seeds_and_points_differ():
     c = simulate(300, 0.3, 5, 0.25, 0.26, 300, 100, 1)
     assert a.row()["flow"] != b.row()["flow"] and a.row()["flow"] != c.row()["flow"]
     assert np.isfinite(a.success_rate)
+
+
+@pytest.mark.parametrize("N", [1, 2, 3, 4, 5, 9])
+@pytest.mark.parametrize("p,q", [(0.0, 0.5), (0.5, 1.0), (0.25, 0.25)])
+def test_small_rings_soa_equals_scalar(N, p, q):
+    # the SoA step special-cases the wrap-around rows (slots 0, 1, N-1 and N = 3); a ring of L = 10
+    # puts them next to each other and makes successful overtakes frequent
+    L, rho = 10, N / 10
+    alone = {s: _key(simulate(L, rho, 5, p, q, 300, 100, s, rmax=4)) for s in range(5)}
+    batch = simulate_batch(L, [rho], range(5), 5, p, q, 300, 100, rmax=4, lanes=4)
+    assert {r.seed: _key(r) for r in batch} == alone
+
+
+def test_vector_width_does_not_change_results():
+    # kernels are integer code: 256- and 512-bit vectors (nsos.vector_width) must agree bit for bit
+    # (on a CPU without AVX-512 both runs use the same code and this only checks the env switch)
+    code = ("import json,nsos;rs=nsos.simulate_batch(300,[0.1,0.3],range(8),5,0.25,0.25,300,100,rmax=10);"
+            "print(json.dumps([[r.row(), [int(x) for x in r.g]] for r in rs]))")
+    outs = []
+    for bits in ("256", "512"):
+        env = dict(__import__("os").environ, NSOS_VECTOR_BITS=bits)
+        env.pop("NUMBA_CPU_FEATURES", None)
+        outs.append(subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True,
+                                   env=env).stdout)
+    assert outs[0] == outs[1] and len(json.loads(outs[0])) == 16

@@ -1,7 +1,11 @@
 """nsos: the Nagel-Schreckenberg model with the overtaking strategy of Su et al., EPJ B 89 (2016)."""
 
-from .params import MODEL_VERSION, ParameterError, Params, n_vehicles
-from .simulate import CSV_COLUMNS, Record, Result, record, simulate, simulate_batch
+from .vector_width import prefer_512_bit_vectors
+
+prefer_512_bit_vectors()  # before anything imports numba
+
+from .params import MODEL_VERSION, ParameterError, Params, n_vehicles  # noqa: E402
+from .simulate import CSV_COLUMNS, Record, Result, record, simulate, simulate_batch  # noqa: E402
 
 __version__ = "0.1.0"
 

@@ -42,15 +42,6 @@ def _next(s0, s1):
 
 
 @njit(cache=True)
-def splitmix64(z):
-    """One splitmix64 output for state ``z`` (used to expand a 64-bit key into a stream state)."""
-    z = uint64(z) + uint64(0x9E3779B97F4A7C15)
-    z = (z ^ (z >> uint64(30))) * uint64(0xBF58476D1CE4E5B9)
-    z = (z ^ (z >> uint64(27))) * uint64(0x94D049BB133111EB)
-    return z ^ (z >> uint64(31))
-
-
-@njit(cache=True)
 def init_positions(L, N, s0, s1, x):
     """Selection sampling (Knuth's algorithm S): N distinct cells, uniform, already in ring order."""
     need = N
@@ -312,9 +303,11 @@ def run_record(L, N, vmax, pthr, qthr, steps, s0, s1, xs, vs, ovs, succs):
 # random draws are exactly those of step_ns/step_nsos, so every replica ends bit-identical to its
 # scalar run (tests/test_determinism.py checks this).  Layout: flat arrays, element (slot j,
 # replica r) at j*R + r.  What keeps LLVM's loop vectoriser working: one small function per row
-# loop, unsigned offsets (numba then emits no negative-index wraparound), and ``noalias`` on the
-# row functions' pointer arguments.  An array that is written in a row loop is passed twice, once
-# for the written row and once for the rows only read, which never coincide, so ``noalias`` holds.
+# loop, unsigned offsets (numba then emits no negative-index wraparound), ``noalias`` on the row
+# functions' pointer arguments (an array that is written in a row loop is passed twice, once for
+# the written row and once for the rows only read, which never coincide, so ``noalias`` holds),
+# int32 arithmetic, the 64-bit random stream in a loop of its own, loads instead of gathers, and
+# the NSOS movement fused into the backward overtaking pass.  docs/performance.md has the numbers.
 # ---------------------------------------------------------------------------------------------
 
 
@@ -332,66 +325,21 @@ def _enable_noalias_option():
 
 _ROW = _enable_noalias_option()
 
-
-@njit(cache=True, **_ROW)
-def _soa_row_ns(L, vmax, pthr, X, o, XL, ol, V, S0, S1, vs, zeros, R):
-    for r in range(R):
-        xr = X[o + r]
-        g = XL[ol + r] - xr - 1
-        g += L * (g < 0)
-        zeros[r] += g == 0
-        vn = min(V[o + r] + 1, vmax)
-        vn = min(vn, g)
-        a = S0[r]
-        b = S1[r]
-        rnd = a + b
-        b ^= a
-        S0[r] = _rotl(a, 24) ^ b ^ (b << uint64(16))
-        S1[r] = _rotl(b, 37)
-        vn -= ((rnd >> uint64(32)) < pthr) & (vn > 0)
-        V[o + r] = vn
-        xn = xr + vn
-        X[o + r] = xn - L * (xn >= L)
-        vs[r] += vn
-
-
-@njit(cache=True, **_ROW)
-def _soa_row_det(L, vmax, X, o, XL, ol, V, vs, zeros, R):
-    """p = q = 0: the same row without any random number."""
-    for r in range(R):
-        xr = X[o + r]
-        g = XL[ol + r] - xr - 1
-        g += L * (g < 0)
-        zeros[r] += g == 0
-        vn = min(V[o + r] + 1, vmax)
-        vn = min(vn, g)
-        V[o + r] = vn
-        xn = xr + vn
-        X[o + r] = xn - L * (xn >= L)
-        vs[r] += vn
+# The rows compute in int32: numba widens every scalar integer operation to int64, and casting
+# each result back with _I lets LLVM narrow it again, which doubles the lanes per vector.  The
+# bounds in params.check_params keep every intermediate (at most L + 2*vmax + 1) inside int32.
+_I = np.int32
 
 
 @njit(inline="always")
-def _soa_step_ns(L, N, vmax, pthr, X, V, S0, S1, x0, vs, zeros):
-    R = uint64(S0.shape[0])
-    for r in range(R):
-        x0[r] = X[r]  # slot 0 moves first; slot N-1 needs where it was
-    if pthr != 0:
-        for j in range(N - 1):
-            _soa_row_ns(L, vmax, pthr, X, uint64(j) * R, X, uint64(j + 1) * R, V, S0, S1, vs, zeros, R)
-        _soa_row_ns(L, vmax, pthr, X, uint64(N - 1) * R, x0, uint64(0), V, S0, S1, vs, zeros, R)
-    else:
-        for j in range(N - 1):
-            _soa_row_det(L, vmax, X, uint64(j) * R, X, uint64(j + 1) * R, V, vs, zeros, R)
-        _soa_row_det(L, vmax, X, uint64(N - 1) * R, x0, uint64(0), V, vs, zeros, R)
+def _wrap_down(x, L):
+    return _I(x - L) if x >= L else x
 
 
 @njit(cache=True, **_ROW)
-def _soa_row_draw(L, vmax, pthr, qthr, can, X, o, ol, V, VN, OV, BK, SU, S0, S1, zeros, draws, R):
+def _soa_row_rng(pthr, qthr, can, S0, S1, F, R):
+    """The draws of one row: F[r] = brake + 2 * overtaker (own loop: 64-bit lanes)."""
     for r in range(R):
-        g = X[ol + r] - X[o + r] - 1
-        g += L * (g < 0)
-        zeros[r] += g == 0
         a = S0[r]
         b = S1[r]
         rnd = a + b
@@ -400,100 +348,164 @@ def _soa_row_draw(L, vmax, pthr, qthr, can, X, o, ol, V, VN, OV, BK, SU, S0, S1,
         S1[r] = _rotl(b, 37)
         brake = (rnd >> uint64(32)) < pthr
         ov = ((rnd & _LOW32) < qthr) & can
-        vn = min(V[o + r] + 1, vmax)
+        F[r] = _I(brake + 2 * ov)
+
+
+@njit(cache=True, **_ROW)
+def _soa_row_ns(L, vmax, X, o, XL, ol, V, F, vs, zeros, R):
+    """Rules 1-3 and the move of row o (NS, q = 0) given its draws F (brake flags)."""
+    for r in range(R):
+        xr = X[o + r]
+        g = _I(XL[ol + r] - xr - 1)
+        g = _I(g + L) if g < 0 else g
+        zeros[r] += g == 0
+        vn = min(_I(V[o + r] + 1), vmax)
         vn = min(vn, g)
-        vn -= brake & (vn > 0)
-        VN[o + r] = vn
-        BK[o + r] = brake
-        OV[o + r] = ov
-        SU[o + r] = 0
+        vn = _I(vn - (F[r] & (vn > 0)))
+        V[o + r] = vn
+        X[o + r] = _wrap_down(_I(xr + vn), L)
+        vs[r] += vn
+
+
+@njit(cache=True, **_ROW)
+def _soa_row_det(L, vmax, X, o, XL, ol, V, vs, zeros, R):
+    """p = q = 0: the same row without any random number."""
+    for r in range(R):
+        xr = X[o + r]
+        g = _I(XL[ol + r] - xr - 1)
+        g = _I(g + L) if g < 0 else g
+        zeros[r] += g == 0
+        vn = min(_I(V[o + r] + 1), vmax)
+        vn = min(vn, g)
+        V[o + r] = vn
+        X[o + r] = _wrap_down(_I(xr + vn), L)
+        vs[r] += vn
+
+
+@njit(inline="always")
+def _soa_step_ns(L, N, vmax, pthr, X, V, F, S0, S1, x0, vs, zeros):
+    R = uint64(S0.shape[0])
+    L = _I(L)
+    vmax = _I(vmax)
+    for r in range(R):
+        x0[r] = X[r]  # slot 0 moves first; slot N-1 needs where it was
+    if pthr != 0:
+        for j in range(N - 1):
+            _soa_row_rng(pthr, uint64(0), False, S0, S1, F, R)
+            _soa_row_ns(L, vmax, X, uint64(j) * R, X, uint64(j + 1) * R, V, F, vs, zeros, R)
+        _soa_row_rng(pthr, uint64(0), False, S0, S1, F, R)
+        _soa_row_ns(L, vmax, X, uint64(N - 1) * R, x0, uint64(0), V, F, vs, zeros, R)
+    else:
+        for j in range(N - 1):
+            _soa_row_det(L, vmax, X, uint64(j) * R, X, uint64(j + 1) * R, V, vs, zeros, R)
+        _soa_row_det(L, vmax, X, uint64(N - 1) * R, x0, uint64(0), V, vs, zeros, R)
+
+
+@njit(cache=True, **_ROW)
+def _soa_row_draw(L, vmax, X, o, ol, V, VN, F, zeros, draws, R):
+    """Rule 1 and 2(I) of row o given its draws F.  VN gets the rule-2(I) velocity, or for an
+    overtaker the code -1 (no brake) / -2 (brake), resolved by _soa_row_overtake."""
+    for r in range(R):
+        g = _I(X[ol + r] - X[o + r] - 1)
+        g = _I(g + L) if g < 0 else g
+        zeros[r] += g == 0
+        f = F[r]
+        brake = f & 1
+        ov = f >= 2
+        vn = min(_I(V[o + r] + 1), vmax)
+        vn = min(vn, g)
+        vn = _I(vn - (brake & (vn > 0)))
+        VN[o + r] = _I(-1 - brake) if ov else vn
         draws[r] += ov
 
 
 @njit(cache=True, **_ROW)
-def _soa_row_overtake(L, vmax, X, o, ol, ok, ok2, V, VNw, VNr, OV, BK, SUw, SUr, nsucc, R):
-    anys = 0
+def _soa_row_overtake(L, vmax, X, o, ol, ok, ok2, Vr, VNw, VNr, SUw, SUr, Xn, Vw, vs, nsucc, R):
+    """Rule 2(II) of row o (leader row ol, rows ok/ok2 for the cell ahead of the leader),
+    branch-free, fused with rule 4 for new slot ol (see _soa_row_move), whose inputs are all
+    final once row o is: the values are in registers already."""
     for r in range(R):
+        c = VNw[o + r]
+        xo = X[o + r]
         vl = VNr[ol + r]
         xl = X[ol + r]
-        h = xl - X[o + r]
-        h += L * (h <= 0)
-        v1 = min(V[o + r] + 1, vmax)
-        reach = h + vl
+        h = _I(xl - xo)
+        h = _I(h + L) if h <= 0 else h
+        v1 = min(_I(Vr[o + r] + 1), vmax)
+        reach = _I(h + vl)
         lead_ok = SUr[ol + r] == 0
-        xa_k = X[ok + r] + VNr[ok + r]
-        xa_k2 = X[ok2 + r] + VNr[ok2 + r]
-        xa = xa_k2 if SUr[ok + r] != 0 else xa_k
-        xa -= L * (xa >= L)
-        target = xl + vl + 1
-        target -= L * (target >= L)
-        ov = OV[o + r] != 0
+        sl = SUr[ol + r] != 0
+        sk = SUr[ok + r] != 0
+        xk = X[ok + r]
+        vk = VNr[ok + r]
+        xa_k = _I(xk + vk)
+        xa_k2 = _I(X[ok2 + r] + VNr[ok2 + r])  # loaded unconditionally: a select, not a gather
+        xa = _wrap_down(xa_k2 if sk else xa_k, L)
+        target = _wrap_down(_I(xl + vl + 1), L)
+        ov = c < 0
         good = ov & (v1 > reach) & lead_ok & (xa != target)
-        v2 = min(reach - 2 + lead_ok, v1)
-        v2 -= (BK[o + r] != 0) & (v2 > 0)
-        vo = reach + 1 if good else v2
-        VNw[o + r] = vo if ov else VNw[o + r]
+        v2 = min(_I(_I(reach - 1) - sl), v1)
+        v2 = _I(v2 - ((c < -1) & (v2 > 0)))
+        vo = _I(reach + 1) if good else v2
+        vo = vo if ov else c
+        VNw[o + r] = vo
         SUw[o + r] = good
-        nsucc[r] += good
-        anys += good
-    return anys
+        # rule 4 for slot ol: its vehicle, or the one of slot o if that overtook it, or the one
+        # of slot ok if slot ol's own vehicle overtook that one
+        xn_l = _wrap_down(_I(xl + vl), L)
+        xn_o = _wrap_down(_I(xo + vo), L)
+        xn_k = _wrap_down(xa_k, L)
+        Xn[ol + r] = xn_k if sl else (xn_o if good else xn_l)
+        Vw[ol + r] = vk if sl else (vo if good else vl)
+        vs[r] += vl
+        nsucc[r] += sl
 
 
 @njit(cache=True, **_ROW)
-def _soa_move(X, V, VN, n, L):
-    for i in range(n):
-        vn = VN[i]
-        V[i] = vn
-        xn = X[i] + vn
-        X[i] = xn - L * (xn >= L)
-
-
-@njit(cache=True, **_ROW)
-def _soa_row_sum(VN, o, vs, R):
+def _soa_row_move(L, X, op, o, on, VN, SU, Xn, V, vs, nsucc, R):
+    """Rule 4 for new slot o: movement fused with the swap of a successful overtaker and the slot
+    it passed (it takes the slot ahead, op/on are the rows behind/ahead); writes Xn (new buffer)."""
     for r in range(R):
-        vs[r] += VN[o + r]
-
-
-@njit(cache=True, **_ROW)
-def _soa_row_swap(X, V, SU, o, R):
-    for r in range(R):
-        s = SU[o + r] != 0
-        a = X[o + r]
-        b = X[o + R + r]
-        X[o + r] = b if s else a
-        X[o + R + r] = a if s else b
-        a = V[o + r]
-        b = V[o + R + r]
-        V[o + r] = b if s else a
-        V[o + R + r] = a if s else b
+        from_ahead = SU[o + r] != 0
+        from_behind = SU[op + r] != 0
+        vo = VN[o + r]
+        va = VN[on + r]
+        vb = VN[op + r]
+        xo = _wrap_down(_I(X[o + r] + vo), L)
+        xa = _wrap_down(_I(X[on + r] + va), L)
+        xb = _wrap_down(_I(X[op + r] + vb), L)
+        Xn[o + r] = xa if from_ahead else (xb if from_behind else xo)
+        V[o + r] = va if from_ahead else (vb if from_behind else vo)
+        vs[r] += vo
+        nsucc[r] += from_ahead
 
 
 @njit(inline="always")
-def _soa_step_nsos(L, N, vmax, pthr, qthr, X, V, VN, OV, BK, SU, S0, S1, vs, zeros, draws, nsucc):
+def _soa_step_nsos(L, N, vmax, pthr, qthr, X, Xn, V, VN, SU, F, S0, S1, vs, zeros, draws, nsucc):
+    """One NSOS step of all replicas; the new positions go to Xn (the caller swaps X and Xn)."""
     R = uint64(S0.shape[0])
+    L32 = _I(L)
+    vmax32 = _I(vmax)
     # pass 1: draws, flags and rule 2(I) for everybody (slots 0 and N-1 never overtake)
     for j in range(N):
         jl = j + 1 if j + 1 < N else 0
         can = j >= 1 and j <= N - 2
-        _soa_row_draw(L, vmax, pthr, qthr, can, X, uint64(j) * R, uint64(jl) * R, V, VN, OV, BK, SU, S0, S1,
-                      zeros, draws, R)
-    # pass 2: rule 2(II), rows from the front backwards, branch-free across replicas
-    anys = 0
+        _soa_row_rng(pthr, qthr, can, S0, S1, F, R)
+        _soa_row_draw(L32, vmax32, X, uint64(j) * R, uint64(jl) * R, V, VN, F, zeros, draws, R)
+    # pass 2: rule 2(II), rows from the front backwards so that the leader's row is final, and
+    # rule 4 for the leader's slot once nothing reads its time-t state any more
     for j in range(N - 2, 0, -1):
         k = j + 2 if j + 2 < N else j + 2 - N
         k2 = k + 1 if k + 1 < N else 0
         if k2 == j:  # only for N = 3, where slot k = 0 never jumped, so row k2 is never used
             k2 = k
-        anys += _soa_row_overtake(L, vmax, X, uint64(j) * R, uint64(j + 1) * R, uint64(k) * R, uint64(k2) * R,
-                                  V, VN, VN, OV, BK, SU, SU, nsucc, R)
-    # pass 3: movement
-    _soa_move(X, V, VN, uint64(N) * R, L)
-    for j in range(N):
-        _soa_row_sum(VN, uint64(j) * R, vs, R)
-    # pass 4: successful overtakers swap slots with the vehicle they passed (never two in a row)
-    if anys > 0:
-        for j in range(1, N - 1):
-            _soa_row_swap(X, V, SU, uint64(j) * R, R)
+        _soa_row_overtake(L32, vmax32, X, uint64(j) * R, uint64(j + 1) * R, uint64(k) * R, uint64(k2) * R,
+                          V, VN, VN, SU, SU, Xn, V, vs, nsucc, R)
+    # rule 4 for slots 1 and 0 (SU of slots 0 and N-1 is always 0, so the wrapped rows are inert)
+    for j in range(min(N - 1, 1), -1, -1):
+        jp = j - 1 if j > 0 else N - 1
+        jn = j + 1 if j + 1 < N else 0
+        _soa_row_move(L32, X, uint64(jp) * R, uint64(j) * R, uint64(jn) * R, VN, SU, Xn, V, vs, nsucc, R)
 
 
 @njit(cache=True)
@@ -513,12 +525,18 @@ def run_group(L, N, vmax, pthr, qthr, steps, discard, S0in, S1in, rmax, g_every,
     g(r) is accumulated every ``g_every``-th sampled step (1: every step, as in eq. 3).
     """
     R = S0in.shape[0]
-    X = np.empty(N * R, np.int32)
-    V = np.zeros(N * R, np.int32)
-    VN = np.zeros(N * R, np.int32)
-    OV = np.zeros(N * R, np.uint8)
-    BK = np.zeros(N * R, np.uint8)
-    SU = np.zeros(N * R, np.uint8)
+    # one buffer, the four arrays starting 1 KiB apart modulo 4 KiB, so that malloc can never give
+    # two of them the same offset modulo 4 KiB (a store to one and a later load from the other
+    # would then falsely depend on each other, "4K aliasing")
+    n = N * R
+    stride = (n + 1023) // 1024 * 1024 + 256
+    buf = np.zeros(4 * stride, np.int32)
+    X = buf[0:n]
+    Xn = buf[stride:stride + n]
+    V = buf[2 * stride:2 * stride + n]
+    VN = buf[3 * stride:3 * stride + n]
+    SU = np.zeros(N * R, np.uint8)  # rows 0 and N-1 stay 0: those slots never overtake
+    F = np.zeros(R, np.int32)
     S0 = np.empty(R, np.uint64)
     S1 = np.empty(R, np.uint64)
     xr = np.empty(N, np.int64)
@@ -529,10 +547,11 @@ def run_group(L, N, vmax, pthr, qthr, steps, discard, S0in, S1in, rmax, g_every,
         for j in range(N):
             X[j * R + r] = xr[j]
     x0 = np.zeros(R, np.int32)
-    vs = np.zeros(R, np.int64)
-    zeros = np.zeros(R, np.int64)
-    draws = np.zeros(R, np.int64)
-    nsucc = np.zeros(R, np.int64)
+    # per-step sums (int32 keeps the row loops in int32 lanes; at most L * vmax < 2**31)
+    vs = np.zeros(R, np.int32)
+    zeros = np.zeros(R, np.int32)
+    draws = np.zeros(R, np.int32)
+    nsucc = np.zeros(R, np.int32)
     counters[:, :] = 0
     gcount[:, :] = 0
     for t in range(1, steps + 1):
@@ -541,9 +560,10 @@ def run_group(L, N, vmax, pthr, qthr, steps, discard, S0in, S1in, rmax, g_every,
         draws[:] = 0
         nsucc[:] = 0
         if qthr == 0:
-            _soa_step_ns(L, N, vmax, pthr, X, V, S0, S1, x0, vs, zeros)
+            _soa_step_ns(L, N, vmax, pthr, X, V, F, S0, S1, x0, vs, zeros)
         else:
-            _soa_step_nsos(L, N, vmax, pthr, qthr, X, V, VN, OV, BK, SU, S0, S1, vs, zeros, draws, nsucc)
+            _soa_step_nsos(L, N, vmax, pthr, qthr, X, Xn, V, VN, SU, F, S0, S1, vs, zeros, draws, nsucc)
+            X, Xn = Xn, X
         # the step counted the adjacent pairs of the configuration it started from (time t-1)
         for r in range(R):
             if t - 1 > discard:

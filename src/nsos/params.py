@@ -13,6 +13,11 @@ import numpy as np
 MODEL_VERSION = "nsos-1"
 
 
+#: Upper bounds that keep the kernels' int32 state and per-step sums (at most L * vmax) exact.
+L_MAX = 2_000_000
+VMAX_MAX = 1000
+
+
 class ParameterError(ValueError):
     """A parameter outside its allowed range; the message names the parameter and the range."""
 
@@ -54,14 +59,14 @@ def _is_int(x) -> bool:
 
 def check_params(L, rho, vmax, p, q, steps, discard, rmax=0):
     """Raise ParameterError for the first parameter outside its range."""
-    if not _is_int(L) or L < 2:
-        raise ParameterError(f"L={L!r} is invalid: L must be an integer >= 2")
+    if not _is_int(L) or not (2 <= L <= L_MAX):
+        raise ParameterError(f"L={L!r} is invalid: L must be an integer in [2, {L_MAX}]")
     if not isinstance(rho, (int, float, np.floating)) or not (0 < rho <= 1) or math.isnan(rho):
         raise ParameterError(f"rho={rho!r} is invalid: rho must lie in (0, 1]")
     if n_vehicles(L, rho) < 1:
         raise ParameterError(f"rho={rho!r} is invalid: rho*L rounds to 0 vehicles for L={L}; need rho >= {0.5 / L:g}")
-    if not _is_int(vmax) or vmax < 1:
-        raise ParameterError(f"vmax={vmax!r} is invalid: vmax must be an integer >= 1")
+    if not _is_int(vmax) or not (1 <= vmax <= VMAX_MAX):
+        raise ParameterError(f"vmax={vmax!r} is invalid: vmax must be an integer in [1, {VMAX_MAX}]")
     for name, val in (("p", p), ("q", q)):
         if not isinstance(val, (int, float, np.floating)) or math.isnan(val) or not (0 <= val <= 1):
             raise ParameterError(f"{name}={val!r} is invalid: {name} must lie in [0, 1]")

@@ -16,8 +16,8 @@ definitions:
         - {type: number, exclusiveMinimum: 0, maximum: 1}
         - {type: string, pattern: "^[0-9.]+:[0-9.]+:[0-9.]+$"}
 properties:
-  L: {type: integer, minimum: 10, default: 1000, description: "ring length (cells) of the stationary runs"}
-  vmax: {type: integer, minimum: 1, default: 5, description: "maximum velocity"}
+  L: {type: integer, minimum: 10, maximum: 2000000, default: 1000, description: "ring length (cells) of the stationary runs (at most nsos.params.L_MAX)"}
+  vmax: {type: integer, minimum: 1, maximum: 1000, default: 5, description: "maximum velocity (at most nsos.params.VMAX_MAX)"}
   steps: {type: integer, minimum: 2, default: 20000, description: "time steps per stationary run"}
   discard: {type: integer, minimum: 0, default: 10000, description: "unsampled first steps (< steps)"}
   seeds: {type: integer, minimum: 2, default: 100, description: "random initial configurations per point"}
@@ -68,7 +68,7 @@ properties:
         additionalProperties: false
         required: [vmax, pq, grid]
         properties:
-          vmax: {type: array, items: {type: integer, minimum: 1}, minItems: 1, default: [1, 2, 3, 4, 5], description: "curves"}
+          vmax: {type: array, items: {type: integer, minimum: 1, maximum: 1000}, minItems: 1, default: [1, 2, 3, 4, 5], description: "curves"}
           pq: {type: array, items: {type: array, items: {$ref: "#/definitions/prob"}, minItems: 2, maxItems: 2}, minItems: 1, default: [[0.0, 0.0], [0.25, 0.0], [0.0, 0.25], [0.25, 0.25]], description: "(p, q) of each panel"}
           grid: {$ref: "#/definitions/gridname", default: fd, description: "density grid"}
       fig05:
@@ -120,7 +120,7 @@ properties:
         properties:
           p: {$ref: "#/definitions/prob", default: 0.0, description: "braking probability"}
           q: {$ref: "#/definitions/probs", default: [0.0], description: "overtaking probabilities (curves)"}
-          L: {type: array, items: {type: integer, minimum: 10}, minItems: 1, default: [1000], description: "ring lengths"}
+          L: {type: array, items: {type: integer, minimum: 10, maximum: 2000000}, minItems: 1, default: [1000], description: "ring lengths"}
           relax_factor: {type: integer, minimum: 1, default: 10, description: "transient length in units of L"}
           T: {type: integer, minimum: 1, default: 5000, description: "stationary steps for v_inf"}
           grid: {$ref: "#/definitions/gridname", default: relax, description: "density grid"}

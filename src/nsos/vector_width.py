@@ -1,0 +1,31 @@
+"""Let LLVM use 512-bit vectors on CPUs with AVX-512 (must run before numba is imported).
+
+LLVM prefers 256-bit vectors on Intel server cores by default; the structure-of-arrays row loops
+of ``kernels.py`` are plain int32 lane arithmetic and run ~20% faster with 512-bit vectors on this
+project's machine (docs/performance.md).  Only the speed changes: the kernels are integer code,
+so every result is bit-identical at any vector width (tests/test_determinism.py runs both).
+
+Nothing is changed when numba is already imported, when ``NUMBA_CPU_FEATURES`` is set, on CPUs
+without AVX-512, or when ``NSOS_VECTOR_BITS=256``.
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+
+
+def prefer_512_bit_vectors() -> bool:
+    """Set ``NUMBA_CPU_FEATURES`` to the host's features minus ``prefer-256-bit``; True if it did."""
+    if "numba" in sys.modules or os.environ.get("NUMBA_CPU_FEATURES") or os.environ.get("NSOS_VECTOR_BITS") == "256":
+        return False
+    try:
+        import llvmlite.binding as ll
+
+        features = ll.get_host_cpu_features().flatten()
+    except Exception:  # pragma: no cover - an exotic platform: keep numba's defaults
+        return False
+    if "+avx512f" not in features.split(","):
+        return False
+    os.environ["NUMBA_CPU_FEATURES"] = features + ",-prefer-256-bit"
+    return True
