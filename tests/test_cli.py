@@ -82,3 +82,5 @@ def test_bench_and_estimate_run():
     assert "predicted wall time" in e.stdout and "fig14_corr_length_max" in e.stdout
     bad = nsos("estimate", "--configfile", "no/such.yaml", "--ns-per-update", "2")
     assert bad.returncode == 2 and "configfile" in bad.stderr
+    nocpu = nsos("bench", "--quick", "--cpu", "4096")
+    assert nocpu.returncode == 2 and "cpu=4096" in nocpu.stderr and nocpu.stdout == ""

@@ -18,7 +18,7 @@ from pathlib import Path
 import numpy as np
 
 from . import kernels
-from .params import n_vehicles, stream_state, threshold
+from .params import ParameterError, n_vehicles, stream_state, threshold
 
 L, VMAX, P = 1000, 5, 0.25
 RHOS = (0.1, 0.17, 0.5)
@@ -80,9 +80,31 @@ def time_reference(ref, rho, q, steps, repeats=3):
     return _median_time(lambda: ref.run(L, N, VMAX, P, q, steps, steps // 2, 1), repeats) / (N * steps) * 1e9
 
 
-def main(quick: bool = False, reference: bool = True) -> int:
+def vector_setting() -> str:
+    """Which vector width numba was told to prefer (see nsos.vector_width)."""
+    import os
+
+    feats = os.environ.get("NUMBA_CPU_FEATURES", "")
+    if "-prefer-256-bit" in feats:
+        return "512-bit vectors preferred (AVX-512, nsos.vector_width)"
+    return "LLVM's default vector width" + (" (NUMBA_CPU_FEATURES set by the user)" if feats else "")
+
+
+def pin_to_cpu(cpu: int) -> None:
+    """Run this process on CPU ``cpu`` only (the bench is single-threaded; shared VMs differ per core)."""
+    import os
+
+    allowed = sorted(os.sched_getaffinity(0))
+    if cpu not in allowed:
+        raise ParameterError(f"cpu={cpu!r} is invalid: this process may run on CPUs {allowed}")
+    os.sched_setaffinity(0, {cpu})
+
+
+def main(quick: bool = False, reference: bool = True, cpu: int | None = None) -> int:
     import numba
 
+    if cpu is not None:
+        pin_to_cpu(cpu)
     numba.set_num_threads(1)
     steps = 2000 if quick else 20000
     repeats = 1 if quick else 3
@@ -90,7 +112,8 @@ def main(quick: bool = False, reference: bool = True) -> int:
     ref = _load_reference() if reference else None
     print(f"nsos bench: L={L} vmax={VMAX} p={P} steps={steps} one thread, median of {repeats}; "
           f"SoA kernels with {lanes} replicas")
-    print(f"machine: {platform.processor() or platform.machine()}, python {sys.version.split()[0]}, numba {numba.__version__}")
+    print(f"machine: {platform.processor() or platform.machine()}, python {sys.version.split()[0]}, numba {numba.__version__}; "
+          f"{vector_setting()}" + (f"; pinned to CPU {cpu}" if cpu is not None else ""))
     print(f"{'model':<5} {'rho':>5} {'reference':>10} {'scalar':>8} {'SoA':>8} {'SoA/ref':>8} {'target':>7}")
     rows = []
     for q in QS:
@@ -106,6 +129,8 @@ def main(quick: bool = False, reference: bool = True) -> int:
     for name in ("NS", "NSOS"):
         med = statistics.median(r[4] for r in rows if r[0] == name)
         print(f"median {name} SoA: {med:.2f} ns per vehicle-update")
+    det = statistics.median(time_group(rho, 0.0, steps, lanes, repeats, p=0.0) for rho in RHOS)
+    print(f"deterministic p = q = 0 (no random numbers) SoA: {det:.2f} ns per vehicle-update")
     print("(ns per vehicle-update; 'SoA/ref' = production / reference; targets from issue 5)")
     return 0
 

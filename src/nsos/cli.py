@@ -96,7 +96,7 @@ def _cmd_spacetime(a) -> int:
 def _cmd_bench(a) -> int:
     from . import bench
 
-    return bench.main(quick=a.quick, reference=not a.no_reference)
+    return bench.main(quick=a.quick, reference=not a.no_reference, cpu=a.cpu)
 
 
 def _cmd_estimate(a) -> int:
@@ -127,6 +127,7 @@ def build_parser() -> argparse.ArgumentParser:
     b = sub.add_parser("bench", help="print ns per vehicle-update of the kernels (medians)")
     b.add_argument("--quick", action="store_true", help="fewer steps and repeats (a smoke run)")
     b.add_argument("--no-reference", action="store_true", help="skip the slow reference kernel")
+    b.add_argument("--cpu", type=int, default=None, help="pin the bench to this CPU (default: let the OS choose)")
     b.set_defaults(func=_cmd_bench)
 
     e = sub.add_parser("estimate", help="jobs, vehicle-updates and predicted wall time of a workflow config")

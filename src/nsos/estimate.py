@@ -10,21 +10,22 @@ import yaml
 from . import plan as nsplan
 from .params import ParameterError
 
-#: seconds of interpreter start, imports and numba cache load per simulation job (1.24 s measured on the
+#: seconds of interpreter start, imports and numba cache load per simulation job (1.41 s measured on the
 #: 2-core reference machine, docs/performance.md)
-JOB_OVERHEAD_S = 1.25
+JOB_OVERHEAD_S = 1.4
 
 
-def measure() -> dict:
-    """ns per vehicle-update of the three kernel paths at L = 1000, rho = 0.17, 50 lanes."""
+def measure(lanes: int = 100) -> dict:
+    """ns per vehicle-update of the three kernel paths at L = 1000, rho = 0.17 with ``lanes`` replicas
+    advanced together (a simulation job runs its seeds as one group, so lanes = seeds per job)."""
     import numba
 
     from .bench import time_group
 
     numba.set_num_threads(1)
-    return {"det": time_group(0.17, 0.0, 4000, lanes=50, repeats=1, p=0.0),
-            "ns": time_group(0.17, 0.0, 4000, lanes=50, repeats=1, p=0.25),
-            "nsos": time_group(0.17, 0.25, 4000, lanes=50, repeats=1, p=0.25)}
+    return {"det": time_group(0.17, 0.0, 4000, lanes=lanes, repeats=3, p=0.0),
+            "ns": time_group(0.17, 0.0, 4000, lanes=lanes, repeats=3, p=0.25),
+            "nsos": time_group(0.17, 0.25, 4000, lanes=lanes, repeats=3, p=0.25)}
 
 
 def kind(c) -> str:
@@ -42,10 +43,12 @@ def main(configfile: str, ns_per_update: float | None = None, cores: int = 2) ->
         raise ParameterError(f"configfile={configfile!r} is invalid: missing or malformed key {e}") from None
     if cores < 1:
         raise ParameterError(f"cores={cores!r} is invalid: cores must be >= 1")
-    speed = {k: ns_per_update for k in ("det", "ns", "nsos")} if ns_per_update else measure()
+    lanes = max(1, min(int(cfg["seeds_per_job"]), int(cfg["seeds"]), 128))  # simulate_batch's default lanes cap
+    speed = {k: ns_per_update for k in ("det", "ns", "nsos")} if ns_per_update else measure(lanes)
     print(f"config {configfile}: L={cfg['L']} steps={cfg['steps']} seeds={cfg['seeds']} "
           f"seeds_per_job={cfg['seeds_per_job']}; {len(P.curves)} curves")
-    print("kernel ns per vehicle-update: " + ", ".join(f"{k} {v:.2f}" for k, v in speed.items()))
+    print("kernel ns per vehicle-update" + ("" if ns_per_update else f" (measured now, one core, {lanes} lanes)") + ": "
+          + ", ".join(f"{k} {v:.2f}" for k, v in speed.items()))
     print(f"{'figure':<24} {'curves':>6} {'jobs':>5} {'veh-updates':>12} {'core-s':>8}")
     seen: set = set()
     tot_jobs = tot_upd = tot_s = 0.0

@@ -134,3 +134,14 @@ def sim_runtime(wildcards):
     c = PLAN.curves[wildcards.curve]
     a, b = BLOCKS[wildcards.block]
     return max(5, int(c.updates_per_seed() * (b - a + 1) * 10e-9 / 60) + 1)
+
+
+def sim_priority(wildcards):
+    """Longest simulation jobs first, so that a run does not end with one long job on one core
+    while the other idles: priority = expected kernel seconds (ns per vehicle-update measured in
+    docs/performance.md, tripled where g(r) is accumulated)."""
+    c = PLAN.curves[wildcards.curve]
+    a, b = BLOCKS[wildcards.block]
+    ns = 0.35 if c.p == 0 and c.q == 0 else (0.7 if c.q == 0 else 1.7)
+    ns *= 3 if c.rmax else 1
+    return 1 + int(c.updates_per_seed() * (b - a + 1) * ns * 1e-9)

@@ -23,6 +23,7 @@ rule simulate:
         "logs/simulate/{curve}/seeds{block}.log",
     benchmark:
         "results/benchmarks/simulate/{curve}/seeds{block}.tsv"
+    priority: sim_priority
     conda:
         "../envs/nsos.yaml"
     threads: config["threads"]
