@@ -10,9 +10,9 @@ import yaml
 from . import plan as nsplan
 from .params import ParameterError
 
-#: seconds of interpreter start, imports and numba cache load per simulation job (1.41 s measured on the
+#: seconds of interpreter start, imports and numba cache load per simulation job (1.0-1.4 s measured on the
 #: 2-core reference machine, docs/performance.md)
-JOB_OVERHEAD_S = 1.4
+JOB_OVERHEAD_S = 1.2
 
 
 def measure(lanes: int = 100) -> dict:
