@@ -10,7 +10,7 @@ discard: 10000     # the last steps - discard = 10000 steps are sampled
 seeds: 100         # random initial configurations per point
 
 # --- execution (chosen) ---
-seeds_per_job: 100  # seeds of one curve simulated by one job = SoA lanes (>= 64 keeps the vector loops full); results do not depend on it
+seeds_per_job: 100  # seeds of one curve simulated by one job = SoA lanes (speed depends on it, docs/performance.md); results do not
 threads: 1         # numba threads per simulation job (-j2 then runs two jobs at once)
 fail_curve: ""     # test-only: a simulation job of this curve id exits non-zero (tests/slurm)
 

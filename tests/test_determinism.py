@@ -2,6 +2,7 @@
 and in another process."""
 
 import json
+import os
 import subprocess
 import sys
 
@@ -71,7 +72,7 @@ def test_vector_width_does_not_change_results():
             "print(json.dumps([[r.row(), [int(x) for x in r.g]] for r in rs]))")
     outs = []
     for bits in ("256", "512"):
-        env = dict(__import__("os").environ, NSOS_VECTOR_BITS=bits)
+        env = dict(os.environ, NSOS_VECTOR_BITS=bits)
         env.pop("NUMBA_CPU_FEATURES", None)
         outs.append(subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True,
                                    env=env).stdout)

@@ -17,7 +17,7 @@ from pathlib import Path
 
 import numpy as np
 
-from . import kernels
+from . import kernels, vector_width
 from .params import ParameterError, n_vehicles, stream_state, threshold
 
 L, VMAX, P = 1000, 5, 0.25
@@ -80,16 +80,6 @@ def time_reference(ref, rho, q, steps, repeats=3):
     return _median_time(lambda: ref.run(L, N, VMAX, P, q, steps, steps // 2, 1), repeats) / (N * steps) * 1e9
 
 
-def vector_setting() -> str:
-    """Which vector width numba was told to prefer (see nsos.vector_width)."""
-    import os
-
-    feats = os.environ.get("NUMBA_CPU_FEATURES", "")
-    if "-prefer-256-bit" in feats:
-        return "512-bit vectors preferred (AVX-512, nsos.vector_width)"
-    return "LLVM's default vector width" + (" (NUMBA_CPU_FEATURES set by the user)" if feats else "")
-
-
 def pin_to_cpu(cpu: int) -> None:
     """Run this process on CPU ``cpu`` only (the bench is single-threaded; shared VMs differ per core)."""
     import os
@@ -113,7 +103,7 @@ def main(quick: bool = False, reference: bool = True, cpu: int | None = None) ->
     print(f"nsos bench: L={L} vmax={VMAX} p={P} steps={steps} one thread, median of {repeats}; "
           f"SoA kernels with {lanes} replicas")
     print(f"machine: {platform.processor() or platform.machine()}, python {sys.version.split()[0]}, numba {numba.__version__}; "
-          f"{vector_setting()}" + (f"; pinned to CPU {cpu}" if cpu is not None else ""))
+          f"{vector_width.describe()}" + (f"; pinned to CPU {cpu}" if cpu is not None else ""))
     print(f"{'model':<5} {'rho':>5} {'reference':>10} {'scalar':>8} {'SoA':>8} {'SoA/ref':>8} {'target':>7}")
     rows = []
     for q in QS:

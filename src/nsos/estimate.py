@@ -28,6 +28,11 @@ def measure(lanes: int = 100) -> dict:
             "nsos": time_group(0.17, 0.25, 4000, lanes=lanes, repeats=3, p=0.25)}
 
 
+#: ns per vehicle-update inside the jobs of the full run under the two-job load (median per kind,
+#: docs/performance.md); the workflow orders its simulation jobs by the time these predict
+LOADED_NS_PER_UPDATE = {"det": 0.38, "ns": 0.76, "nsos": 1.8}
+
+
 def kind(c) -> str:
     return "nsos" if c.q > 0 else ("det" if c.p == 0 else "ns")
 

@@ -14,6 +14,8 @@ from __future__ import annotations
 import os
 import sys
 
+_WIDE = ",-prefer-256-bit"
+
 
 def prefer_512_bit_vectors() -> bool:
     """Set ``NUMBA_CPU_FEATURES`` to the host's features minus ``prefer-256-bit``; True if it did."""
@@ -27,5 +29,13 @@ def prefer_512_bit_vectors() -> bool:
         return False
     if "+avx512f" not in features.split(","):
         return False
-    os.environ["NUMBA_CPU_FEATURES"] = features + ",-prefer-256-bit"
+    os.environ["NUMBA_CPU_FEATURES"] = features + _WIDE
     return True
+
+
+def describe() -> str:
+    """The vector-width setting numba runs with in this process, in words (for ``nsos bench``)."""
+    feats = os.environ.get("NUMBA_CPU_FEATURES", "")
+    if _WIDE[1:] in feats.split(","):
+        return "512-bit vectors preferred (AVX-512, nsos.vector_width)"
+    return "LLVM's default vector width" + (" (NUMBA_CPU_FEATURES set by the user)" if feats else "")

@@ -5,6 +5,7 @@ import os
 from pathlib import Path
 
 import nsos
+from nsos import estimate as nsestimate
 from nsos import plan as nsplan
 from nsos.locks import clear_stale_locks
 
@@ -128,20 +129,22 @@ def all_figures():
     ]
 
 
+def job_updates(wildcards):
+    """Vehicle-updates of one simulation job (curve, seed block)."""
+    a, b = BLOCKS[wildcards.block]
+    return PLAN.curves[wildcards.curve].updates_per_seed() * (b - a + 1)
+
+
 def sim_runtime(wildcards):
     """Minutes a simulation job may take (for cluster executors): from its vehicle-updates at a
     pessimistic 10 ns per update, at least 5 minutes."""
-    c = PLAN.curves[wildcards.curve]
-    a, b = BLOCKS[wildcards.block]
-    return max(5, int(c.updates_per_seed() * (b - a + 1) * 10e-9 / 60) + 1)
+    return max(5, int(job_updates(wildcards) * 10e-9 / 60) + 1)
 
 
 def sim_priority(wildcards):
     """Longest simulation jobs first, so that a run does not end with one long job on one core
-    while the other idles: priority = expected kernel seconds (ns per vehicle-update measured in
-    docs/performance.md, tripled where g(r) is accumulated)."""
+    while the other idles: priority = expected kernel seconds (nsos.estimate's measured speeds,
+    tripled where g(r) is accumulated)."""
     c = PLAN.curves[wildcards.curve]
-    a, b = BLOCKS[wildcards.block]
-    ns = 0.35 if c.p == 0 and c.q == 0 else (0.7 if c.q == 0 else 1.7)
-    ns *= 3 if c.rmax else 1
-    return 1 + int(c.updates_per_seed() * (b - a + 1) * ns * 1e-9)
+    ns = nsestimate.LOADED_NS_PER_UPDATE[nsestimate.kind(c)] * (3 if c.rmax else 1)
+    return 1 + int(job_updates(wildcards) * ns * 1e-9)

@@ -21,7 +21,7 @@ properties:
   steps: {type: integer, minimum: 2, default: 20000, description: "time steps per stationary run"}
   discard: {type: integer, minimum: 0, default: 10000, description: "unsampled first steps (< steps)"}
   seeds: {type: integer, minimum: 2, default: 100, description: "random initial configurations per point"}
-  seeds_per_job: {type: integer, minimum: 1, default: 100, description: "seeds of one curve run by one simulation job, advanced together as SoA lanes (fewer than 64 leave the vector loops half empty); the results do not depend on it"}
+  seeds_per_job: {type: integer, minimum: 1, default: 100, description: "seeds of one curve run by one simulation job, advanced together as SoA lanes (the kernel speed depends on it, docs/performance.md); the results do not depend on it"}
   threads: {type: integer, minimum: 1, default: 1, description: "numba threads of a simulation job (snakemake threads:)"}
   fail_curve: {type: string, default: "", description: "test-only: the simulation jobs of this curve id exit non-zero"}
   grids:
