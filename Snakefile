@@ -19,32 +19,9 @@ include: "workflow/rules/analysis.smk"
 include: "workflow/rules/figures.smk"
 
 
-# Light rules stay on the submit host under a cluster executor (no effect on local runs).
-localrules:
-    all,
-    warm_numba,
-    table,
-    spacetime_table,
-    analyse,
-    reproduction,
-    fig01,
-    fig02,
-    fig03,
-    fig04,
-    fig05,
-    fig06,
-    fig07,
-    fig08,
-    fig09,
-    fig10,
-    fig11,
-    fig12,
-    fig13,
-    fig14,
-
-
 rule all:
     default_target: True
     input:
         figures=all_figures(),
         report="results/reproduction.md",
+    localrule: True

@@ -12,7 +12,6 @@ seeds: 100         # random initial configurations per point
 # --- execution (chosen) ---
 seeds_per_job: 100  # seeds of one curve simulated by one job = SoA lanes (speed depends on it, docs/performance.md); results do not
 threads: 1         # numba threads per simulation job (-j2 then runs two jobs at once)
-fail_curve: ""     # test-only: a simulation job of this curve id exits non-zero (tests/slurm)
 
 # --- density grids (chosen): numbers and "start:stop:step" segments (stop included) ---
 grids:

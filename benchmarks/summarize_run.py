@@ -17,20 +17,20 @@ from nsos import plan as nsplan
 
 cfgfile = sys.argv[1] if len(sys.argv) > 1 else "config.yaml"
 total_wall = float(sys.argv[2]) if len(sys.argv) > 2 else float("nan")
-P = nsplan.build(yaml.safe_load(open(cfgfile)))
+the_plan = nsplan.build(yaml.safe_load(open(cfgfile)))
 rows, seen = [], set()
 all_s = all_k = 0.0
 max_rss = 0.0
 njobs = 0
-for fig in sorted(P.figure_curves):
-    new = [i for i in P.figure_curves[fig] if i not in seen]
+for fig in sorted(the_plan.figure_curves):
+    new = [i for i in the_plan.figure_curves[fig] if i not in seen]
     seen.update(new)
     s = k = 0.0
     jobs = 0
     upd = 0
     for cid in new:
-        upd += P.curves[cid].updates_per_seed() * P.seeds
-        for b in P.block_names():
+        upd += the_plan.curves[cid].updates_per_seed() * the_plan.seeds
+        for b in the_plan.block_names():
             bench = Path(f"results/benchmarks/simulate/{cid}/seeds{b}.tsv")
             log = Path(f"logs/simulate/{cid}/seeds{b}.log")
             if not bench.exists():
@@ -44,7 +44,7 @@ for fig in sorted(P.figure_curves):
     all_s += s
     all_k += k
     njobs += jobs
-    rows.append((nsplan.fig_name(fig), jobs, upd, s, k))
+    rows.append((the_plan.figure_names[fig], jobs, upd, s, k))
 print("| figure | new sim. jobs | vehicle-updates | job wall (core-s) | kernel (core-s) | start-up share |")
 print("| --- | --- | --- | --- | --- | --- |")
 for name, jobs, upd, s, k in rows:

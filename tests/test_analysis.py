@@ -96,3 +96,39 @@ def test_bootstrap_is_reproducible():
     a = analysis.bootstrap(lambda i: x[i].mean(), 40, 100)
     b = analysis.bootstrap(lambda i: x[i].mean(), 40, 100)
     assert a == b and abs(a - x.std(ddof=1) / np.sqrt(40)) < 0.05
+
+
+def _table(by, values, rhos, mean, se):
+    import pandas as pd
+
+    rows = [{by: v, "rho": r, "x_mean": mean(v, r), "x_se": se} for v in values for r in rhos]
+    return pd.DataFrame(rows)
+
+
+def test_onsets_by_group():
+    rhos = np.round(np.arange(0.05, 0.5, 0.05), 2)
+    d = _table("q", [0.2, 0.5], rhos, lambda q, r: max(0.0, r - (0.3 - q / 2)), 0.01)
+    on = analysis.onsets_by(d, "q", 3, obs="x")
+    # S > 3 SE = 0.03 first where r - (0.3 - q/2) > 0.03
+    assert on == {0.2: pytest.approx(0.25), 0.5: pytest.approx(0.1)}
+
+
+def test_monotone_in_with_and_without_slack():
+    rhos = [0.1, 0.2]
+    up = _table("q", [0.0, 0.5, 1.0], rhos, lambda q, r: r + q, 0.01)
+    assert analysis.monotone_in(up, "q", "x") == [True, True]
+    assert analysis.monotone_in(up, "q", "x", sign=-1) == [False, False]
+    dip = _table("q", [0.0, 0.5, 1.0], rhos, lambda q, r: r + {0.0: 0.1, 0.5: 0.09, 1.0: 0.5}[q], 0.01)
+    # a step of -0.01 (then up again): not strictly monotone, monotone within 2 combined SE (0.028)
+    assert analysis.monotone_in(dip, "q", "x") == [False, False]
+    assert analysis.monotone_in(dip, "q", "x", sigmas=2) == [True, True]
+    flat = _table("q", [0.0, 1.0], rhos, lambda q, r: r, 0.01)
+    assert analysis.monotone_in(flat, "q", "x", sigmas=2) == [True, True]
+    assert analysis.monotone_in(flat, "q", "x", sigmas=2, net=True) == [False, False]
+
+
+def test_flow_max_density_se_on_an_exact_triangle():
+    rho = np.linspace(0.05, 0.5, 46)
+    f = np.minimum(5 * rho, 1 - rho)
+    x0, se, step = analysis.flow_max_density_se(rho, f, np.zeros_like(f), B=20)
+    assert abs(x0 - 1 / 6) <= step and se == 0 and step == pytest.approx(0.01)

@@ -6,6 +6,7 @@ import sys
 
 import pytest
 
+from nsos import figures
 from nsos.simulate import CSV_COLUMNS
 
 
@@ -79,7 +80,7 @@ def test_bench_and_estimate_run():
     ci = str(__import__("pathlib").Path(__file__).resolve().parents[1] / "config" / "ci.yaml")
     e = nsos("estimate", "--configfile", ci, "--ns-per-update", "2")
     assert e.returncode == 0, e.stderr
-    assert "predicted wall time" in e.stdout and "fig14_corr_length_max" in e.stdout
+    assert "predicted wall time" in e.stdout and figures.fig_name(14) in e.stdout
     bad = nsos("estimate", "--configfile", "no/such.yaml", "--ns-per-update", "2")
     assert bad.returncode == 2 and "configfile" in bad.stderr
     nocpu = nsos("bench", "--quick", "--cpu", "4096")

@@ -3,7 +3,8 @@
 Checks: the DAG builds, lint and formatting are clean, a bad config stops before any job, the
 whole reduced workflow produces all 14 figures (PDF + PNG), tables with their columns and sane
 values and a report with a verdict per claim; tables are bit-identical for -j1/-j2 and any
-seeds_per_job; a kill -9 mid-run loses nothing; editing one figure reruns only that figure.
+seeds_per_job; a kill -9 mid-run loses nothing; editing one figure reruns only that figure, and a
+config key reruns exactly the rules whose registry entries declare it.
 """
 
 import os
@@ -19,13 +20,14 @@ import pandas as pd
 import pytest
 import yaml
 
+from nsos import figures
+
 pytestmark = pytest.mark.workflow
 
 REPO = Path(__file__).resolve().parents[1]
 BIN = Path(sys.executable).parent
 SNAKEMAKE = str(BIN / "snakemake")
 COPY = ["Snakefile", "config.yaml", "config", "workflow", "profiles"]
-FIGS = [f"fig{n:02d}" for n in range(1, 15)]
 
 
 def env():
@@ -67,7 +69,9 @@ def test_dry_run_builds_the_dag(tmp_path):
     wd = make_copy(tmp_path / "wf")
     r = smk(wd, "-n", *CI, "all")
     out = r.stdout + r.stderr
-    assert re.search(r"simulate\s+\d+", out) and re.search(r"fig14\s+1", out)
+    assert re.search(r"simulate\s+\d+", out)
+    for f in figures.FIGURES:
+        assert re.search(rf"^{f.key}\s+1$", out, re.M), f.key
 
 
 def test_lint_and_format_are_clean():
@@ -107,10 +111,10 @@ def test_bad_config_is_rejected_before_any_job(tmp_path, patch, key):
 
 
 def test_every_figure_and_report(full_run):
-    for n in range(1, 15):
-        for ext in ("pdf", "png"):
-            files = list((full_run / "paper_figures").glob(f"fig{n:02d}_*.{ext}"))
-            assert len(files) == 1 and files[0].stat().st_size > 1000, (n, ext)
+    for f in figures.FIGURES:
+        for path in f.outputs().values():
+            assert (full_run / path).stat().st_size > 1000, path
+    assert len(list((full_run / "paper_figures").iterdir())) == 2 * len(figures.FIGURES)
     text = (full_run / "results/reproduction.md").read_text()
     rows = [line for line in text.splitlines() if re.match(r"\| \d+ \|", line)]
     assert len(rows) == 12
@@ -119,9 +123,8 @@ def test_every_figure_and_report(full_run):
 
 
 def test_tables_have_columns_and_sane_values(full_run):
-    t = full_run / "results/tables"
     for n in (3, 4, 5, 6, 7, 8):
-        d = pd.read_csv(next(t.glob(f"fig{n:02d}_*.csv")))
+        d = pd.read_csv(full_run / figures.figure(n).table_path)
         for col in ("rho", "n_seeds", "flow_mean", "flow_se", "success_rate_mean", "order_parameter_mean"):
             assert col in d.columns
         assert (d["n_seeds"] == 8).all()
@@ -129,30 +132,42 @@ def test_tables_have_columns_and_sane_values(full_run):
         assert ((d["order_parameter_mean"] >= 0) & (d["order_parameter_mean"] <= d["rho"] + 1e-12)).all()
         S = d["success_rate_mean"].dropna()
         assert ((S >= 0) & (S <= 1)).all() and (d["flow_se"] >= 0).all()
-    d9 = pd.read_csv(t / "fig09_relaxation_det.csv")
+    d9 = pd.read_csv(full_run / figures.figure(9).table_path)
     assert {"L", "rho", "tau", "tau_se", "vinf_mean", "n_seeds"} <= set(d9.columns) and d9["L"].nunique() == 3
-    d11 = pd.read_csv(t / "fig11_correlation.csv")
+    d11 = pd.read_csv(full_run / figures.figure(11).table_path)
     assert {"r", "g_mean", "g_se"} <= set(d11.columns)
     g0 = d11[d11["r"] == 0]
     assert (g0["g_mean"] - (g0["N"] / g0["L"]) * (1 - g0["N"] / g0["L"])).abs().max() < 1e-12  # g(0) = rho - rho^2
-    fit = pd.read_csv(full_run / "results/analysis/fig09_relaxation_det_fit.csv")
+    fit = pd.read_csv(full_run / figures.figure(9).fit_path)
     assert {"rho_peak", "tau_m", "sigma", "z", "z_se", "mu"} <= set(fit.columns)
 
 
-def test_editing_one_figure_reruns_only_that_figure(full_run):
+def test_a_plot_key_reruns_only_its_figure(full_run):
     r = smk(full_run, "-n", *CI, "all")
     assert "Nothing to be done" in r.stdout + r.stderr
-    script = full_run / "workflow/scripts/fig08.py"
-    script.write_text(script.read_text() + "\n# an edit\n")
-    r = smk(full_run, "-n", *CI, "paper_figures/fig08_order_success.pdf")
-    out = r.stdout + r.stderr
-    jobs = re.findall(r"^rule (\w+):", out, re.M)
-    assert jobs == ["fig08"], out[-2000:]
+    cfg = yaml.safe_load((full_run / "config/ci.yaml").read_text())
+    assert "rho" in figures.figure(11).plot_keys
+    cfg["figures"]["fig11"]["rho"] = 0.16  # the density of panels (b), (c): read by the plot alone
+    assert planned_jobs(full_run, cfg) == ["fig11"]
+
+
+def planned_jobs(wd: Path, cfg: dict) -> list[str]:
+    """The rules a dry run of ``all`` would run with the config ``cfg`` (sorted)."""
+    (wd / "config/changed.yaml").write_text(yaml.safe_dump(cfg))
+    out = smk(wd, "-n", "--configfile=config/changed.yaml", "all").stdout
+    return sorted(j for j in re.findall(r"^rule (\w+):", out, re.M) if j != "all")
+
+
+def test_an_analysis_key_reruns_only_the_figures_that_read_it(full_run):
+    cfg = yaml.safe_load((full_run / "config/ci.yaml").read_text())
+    cfg["correlation"]["noise_sigmas"] = 2.5
+    readers = [f for f in figures.FIGURES if "correlation.noise_sigmas" in f.table_keys]
+    assert [f.number for f in readers] == [12, 13, 14]
+    assert planned_jobs(full_run, cfg) == sorted(["analyse"] * 3 + [f.key for f in readers] + ["reproduction"])
 
 
 def _run_subset(wd, jobs, seeds_per_job):
-    targets = ["results/tables/fig08_order_success.csv", "results/tables/fig10_relaxation_nsos.csv",
-               "results/tables/fig12_corr_length_q.csv"]
+    targets = [figures.figure(n).table_path for n in (8, 10, 12)]
     smk(wd, f"-j{jobs}", *targets, *CI, f"--config=seeds_per_job={seeds_per_job}")
     return {p: (wd / p).read_bytes() for p in targets}
 
@@ -186,4 +201,4 @@ def test_kill_9_then_rerun_loses_nothing(tmp_path):
     assert done, "nothing finished before the kill"
     smk(wd, "-j2", *CI, "all")
     assert all(f.stat().st_mtime_ns == t for f, t in done.items()), "finished jobs were redone"
-    assert len(list((wd / "paper_figures").glob("*.png"))) == 14
+    assert len(list((wd / "paper_figures").glob("*.png"))) == len(figures.FIGURES)

@@ -206,3 +206,42 @@ def grid_step_at(rho, x):
         return np.nan
     k = int(np.clip(np.searchsorted(rho, x), 1, len(rho) - 1))
     return float(rho[k] - rho[k - 1])
+
+
+def flow_max_density_se(rho, f, f_se, B: int, seed: int = BOOTSTRAP_SEED):
+    """rho(f_max) of a curve, its SE (parametric bootstrap: the mean flows redrawn within their SEs,
+    B times) and the grid step there.  Returns (rho_fmax, se, step)."""
+    rho, f, f_se = (np.asarray(a, float) for a in (rho, f, f_se))
+    x0 = flow_max_density(rho, f)
+    rng = np.random.default_rng(seed)
+    boots = [flow_max_density(rho, f + rng.normal(0, 1, len(f)) * f_se) for _ in range(B)]
+    return x0, float(np.std(boots, ddof=1)), grid_step_at(rho, x0)
+
+
+# --- measures on tables (one row per curve and density: rho, {obs}_mean, {obs}_se) ---------------
+
+def onsets_by(d, by: str, sigmas: float, obs: str = "success_rate") -> dict:
+    """The onset density (``onset_density``) of ``obs`` for each value of the column ``by``."""
+    out = {}
+    for v, e in d.groupby(by):
+        e = e.sort_values("rho")
+        out[v] = onset_density(e["rho"], e[f"{obs}_mean"], e[f"{obs}_se"], sigmas)
+    return out
+
+
+def monotone_in(d, by: str, obs: str, sign: int = 1, sigmas: float = 0.0, net: bool = False) -> list[bool]:
+    """Per density (ascending): whether ``obs`` rises (sign = +1) or falls (-1) from one value of
+    ``by`` to the next, each step allowed to go the other way by ``sigmas`` combined standard
+    errors (0: strictly monotone); with ``net``, the last value must also lie beyond the first."""
+    out = []
+    for _, e in d.groupby("rho"):
+        e = e.sort_values(by)
+        m = e[f"{obs}_mean"].to_numpy()
+        se = e[f"{obs}_se"].to_numpy()
+        steps = sign * np.diff(m)
+        slack = sigmas * np.hypot(se[1:], se[:-1]) if sigmas else 0.0
+        ok = bool(np.all(steps > -slack))
+        if net:
+            ok = ok and sign * (m[-1] - m[0]) > 0
+        out.append(ok)
+    return out

@@ -1,40 +1,28 @@
 """``nsos bench``: ns per vehicle-update of the kernels, median of repeated runs, on one core.
 
 Kernels timed (all with f, S and m accumulated, L = 1000, vmax = 5, p = 0.25):
-  reference   benchmarks/reference_kernel.py, plain numba with np.random per vehicle
+  reference   nsos.kernels.reference, plain numba with np.random per vehicle
   scalar      the production scalar kernel (kernels.run_replica), one replica
   NS / NSOS   the production structure-of-arrays kernel (kernels.run_group), LANES replicas
 """
 
 from __future__ import annotations
 
-import importlib.util
 import platform
 import statistics
 import sys
 import time
-from pathlib import Path
 
 import numpy as np
 
 from . import kernels, vector_width
+from .kernels import reference as reference_kernel
 from .params import ParameterError, n_vehicles, stream_state, threshold
 
-L, VMAX, P = 1000, 5, 0.25
+L, VMAX, P_BRAKE = 1000, 5, 0.25
 RHOS = (0.1, 0.17, 0.5)
 QS = (0.0, 0.25)
 LANES = 100  # the paper's 100 initial configurations per point
-
-
-def _load_reference():
-    path = Path(__file__).resolve().parents[2] / "benchmarks" / "reference_kernel.py"
-    if not path.exists():
-        return None
-    spec = importlib.util.spec_from_file_location("nsos_reference_kernel", path)
-    mod = importlib.util.module_from_spec(spec)
-    sys.modules[spec.name] = mod
-    spec.loader.exec_module(mod)
-    return mod
 
 
 def _median_time(fn, repeats):
@@ -47,7 +35,7 @@ def _median_time(fn, repeats):
     return statistics.median(ts)
 
 
-def time_group(rho, q, steps, lanes=LANES, repeats=3, p=P, L=L, vmax=VMAX):
+def time_group(rho, q, steps, lanes=LANES, repeats=3, p=P_BRAKE, L=L, vmax=VMAX):
     """Median ns per vehicle-update of run_group for one point (lanes replicas)."""
     N = n_vehicles(L, rho)
     st = [stream_state(L, N, vmax, p, q, s) for s in range(lanes)]
@@ -64,20 +52,20 @@ def time_group(rho, q, steps, lanes=LANES, repeats=3, p=P, L=L, vmax=VMAX):
 
 def time_scalar(rho, q, steps, repeats=3):
     N = n_vehicles(L, rho)
-    s0, s1 = stream_state(L, N, VMAX, P, q, 0)
+    s0, s1 = stream_state(L, N, VMAX, P_BRAKE, q, 0)
     c = np.zeros(kernels.N_COUNTERS, np.int64)
     g = np.zeros(1, np.int64)
     e = np.zeros(0, np.int64)
 
     def fn():
-        kernels.run_replica(L, N, VMAX, threshold(P), threshold(q), steps, steps // 2, s0, s1, 0, 1, c, g, e, 0)
+        kernels.run_replica(L, N, VMAX, threshold(P_BRAKE), threshold(q), steps, steps // 2, s0, s1, 0, 1, c, g, e, 0)
 
     return _median_time(fn, repeats) / (N * steps) * 1e9
 
 
 def time_reference(ref, rho, q, steps, repeats=3):
     N = n_vehicles(L, rho)
-    return _median_time(lambda: ref.run(L, N, VMAX, P, q, steps, steps // 2, 1), repeats) / (N * steps) * 1e9
+    return _median_time(lambda: ref.run(L, N, VMAX, P_BRAKE, q, steps, steps // 2, 1), repeats) / (N * steps) * 1e9
 
 
 def pin_to_cpu(cpu: int) -> None:
@@ -99,8 +87,8 @@ def main(quick: bool = False, reference: bool = True, cpu: int | None = None) ->
     steps = 2000 if quick else 20000
     repeats = 1 if quick else 3
     lanes = 16 if quick else LANES
-    ref = _load_reference() if reference else None
-    print(f"nsos bench: L={L} vmax={VMAX} p={P} steps={steps} one thread, median of {repeats}; "
+    ref = reference_kernel if reference else None
+    print(f"nsos bench: L={L} vmax={VMAX} p={P_BRAKE} steps={steps} one thread, median of {repeats}; "
           f"SoA kernels with {lanes} replicas")
     print(f"machine: {platform.processor() or platform.machine()}, python {sys.version.split()[0]}, numba {numba.__version__}; "
           f"{vector_width.describe()}" + (f"; pinned to CPU {cpu}" if cpu is not None else ""))
@@ -121,7 +109,7 @@ def main(quick: bool = False, reference: bool = True, cpu: int | None = None) ->
         print(f"median {name} SoA: {med:.2f} ns per vehicle-update")
     det = statistics.median(time_group(rho, 0.0, steps, lanes, repeats, p=0.0) for rho in RHOS)
     print(f"deterministic p = q = 0 (no random numbers) SoA: {det:.2f} ns per vehicle-update")
-    print("(ns per vehicle-update; 'SoA/ref' = production / reference; targets from issue 5)")
+    print("(ns per vehicle-update; 'SoA/ref' = production / reference; targets: docs/performance.md)")
     return 0
 
 

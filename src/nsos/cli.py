@@ -33,18 +33,15 @@ def parse_seeds(text: str) -> list[int]:
 
 
 def parse_rhos(text: str) -> list[float]:
-    """'0.3', '0.1,0.2', or 'start:stop:step' (stop included when it lies on the grid)."""
+    """'0.3', '0.1,0.2', 'start:stop:step' (stop included when it lies on the grid), or a comma list
+    of these: the densities of ``nsos.plan.expand_grid``, sorted, each once."""
+    from .plan import expand_grid
+
     try:
-        if ":" in text:
-            a, b, c = (float(t) for t in text.split(":"))
-            if c <= 0 or b < a:
-                raise ValueError
-            n = int((b - a) / c + 1e-9)  # the tolerance keeps a stop that lies on the grid
-            return [round(a + k * c, 12) for k in range(n + 1)]
-        return [float(t) for t in text.split(",")]
+        return expand_grid([t if ":" in t else float(t) for t in text.split(",")])
     except ValueError:
-        raise ParameterError(f"rho={text!r} is invalid: expected a number, a comma list, or start:stop:step "
-                             "with step > 0 and stop >= start") from None
+        raise ParameterError(f"rho={text!r} is invalid: expected a number, start:stop:step with step > 0 and "
+                             "stop >= start, or a comma list of these") from None
 
 
 def _add_point_args(p, defaults):

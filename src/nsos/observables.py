@@ -48,10 +48,3 @@ def transient_velocity_sum(counters, N: int):
     """sum_{t=0}^{discard-1} v̄(t) of one run (v̄(0) = 0): the run-dependent part of eq. (2)."""
     return counters[..., C_VSUM_TRANSIENT] / N
 
-
-def relaxation_time(transient_sum_mean: float, vinf_mean: float, p: float, t_relax: int) -> float:
-    """Relaxation time, eq. (2): tau = sum_{t=0}^{t_relax-1} [min(v*(t), <v̄_∞>) - <v̄(t)>],
-    v*(t) = (1-p) t.  tau is linear in <v̄(t)>, so only the seed mean of ``transient_velocity_sum``
-    and of v̄_∞ (``mean_velocity`` over the T stationary steps) are needed."""
-    t = np.arange(t_relax)
-    return float(np.minimum((1.0 - p) * t, vinf_mean).sum() - transient_sum_mean)

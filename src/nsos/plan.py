@@ -12,16 +12,6 @@ from dataclasses import dataclass, field
 
 from .params import n_vehicles
 
-FIGURES = {
-    1: "mechanism", 2: "spacetime", 3: "fundamental_q", 4: "fundamental_vmax", 5: "success_q",
-    6: "success_p", 7: "order_q", 8: "order_success", 9: "relaxation_det", 10: "relaxation_nsos",
-    11: "correlation", 12: "corr_length_q", 13: "corr_length_rho", 14: "corr_length_max",
-}
-
-
-def fig_name(n: int) -> str:
-    return f"fig{n:02d}_{FIGURES[n]}"
-
 
 def _num(x) -> str:
     """Compact, exact-enough label of a parameter value for file names ('0.25', '0', '0.008')."""
@@ -29,12 +19,18 @@ def _num(x) -> str:
 
 
 def expand_grid(items) -> list[float]:
-    """A grid is a list of numbers and 'start:stop:step' strings (stop included when on the grid)."""
+    """A grid is a list of numbers and 'start:stop:step' strings (stop included when on the grid);
+    the densities come back sorted, each once.  ValueError names a malformed segment."""
     out: list[float] = []
     for it in items:
         if isinstance(it, str):
-            a, b, c = (float(t) for t in it.split(":"))
-            n = int((b - a) / c + 1e-9)
+            try:
+                a, b, c = (float(t) for t in it.split(":"))
+            except ValueError:
+                raise ValueError(f"malformed 'start:stop:step' segment {it!r}") from None
+            if not c > 0 or b < a:
+                raise ValueError(f"segment {it!r} needs step > 0 and stop >= start")
+            n = int((b - a) / c + 1e-9)  # the tolerance keeps a stop that lies on the grid
             out += [round(a + k * c, 12) for k in range(n + 1)]
         else:
             out.append(float(it))
@@ -71,6 +67,7 @@ class Plan:
     config: dict
     curves: dict = field(default_factory=dict)  # id -> Curve
     figure_curves: dict = field(default_factory=dict)  # fig number -> [curve ids]
+    figure_names: dict = field(default_factory=dict)  # fig number -> file stem (Figure.name)
 
     def add(self, fig: int, c: Curve):
         self.curves.setdefault(c.id, c)
@@ -92,50 +89,115 @@ class Plan:
         return [f"{a:04d}-{b:04d}" for a, b in self.seed_blocks()]
 
 
-def build(config: dict) -> Plan:
-    """All curves of Figs. 3-14 for a validated config (see workflow/schemas/config.schema.yaml)."""
-    P = Plan(config)
-    L, vmax, steps, discard = config["L"], config["vmax"], config["steps"], config["discard"]
-    grids = {k: tuple(expand_grid(v)) for k, v in config["grids"].items()}
-    F = config["figures"]
-
-    def curve(fig, grid, p, q, vm=vmax, LL=L, st=steps, dc=discard, rmax=0, g_every=1):
-        P.add(fig, Curve(int(LL), int(vm), float(p), float(q), int(st), int(dc), grid, grids[grid],
-                         int(rmax), int(g_every) if rmax else 1))
-
-    for p in F["fig03"]["p"]:
-        for q in F["fig03"]["q"]:
-            curve(3, F["fig03"]["grid"], p, q)
-    for p, q in F["fig04"]["pq"]:
-        for vm in F["fig04"]["vmax"]:
-            curve(4, F["fig04"]["grid"], p, q, vm=vm)
-    for q in F["fig05"]["q"]:
-        curve(5, F["fig05"]["grid"], F["fig05"]["p"], q)
-    for p in F["fig06"]["p"]:
-        curve(6, F["fig06"]["grid"], p, F["fig06"]["q"])
-    for q in F["fig07"]["q"]:
-        curve(7, F["fig07"]["grid"], F["fig07"]["p"], q)
-    curve(8, F["fig08"]["grid"], F["fig08"]["p"], F["fig08"]["q"])
-    for n in (9, 10):
-        f = F[f"fig{n:02d}"]
-        for LL in f["L"]:
-            for q in f["q"]:
-                t_relax = int(f["relax_factor"]) * int(LL)
-                curve(n, f["grid"], f["p"], q, LL=LL, st=t_relax + int(f["T"]), dc=t_relax)
-    corr = config["correlation"]
-    f11 = F["fig11"]
-    curve(11, f11["det_grid"], 0.0, 0.0, LL=f11["det_L"], rmax=corr["rmax"], g_every=corr["g_every"])
-    for q in f11["q"]:
-        curve(11, f11["grid"], f11["p"], q, rmax=corr["rmax"], g_every=corr["g_every"])
-    for n in (12, 13, 14):
-        f = F[f"fig{n:02d}"]
-        for q in f["q"]:
-            curve(n, f["grid"], f["p"], q, rmax=corr["rmax"], g_every=corr["g_every"])
-    return P
+class ConfigError(ValueError):
+    """A config value the schema cannot rule out; the message names the key."""
 
 
-def summary(plan: Plan) -> list[dict]:
-    """Per figure: curves, simulation jobs and vehicle-updates (shared curves counted where first used)."""
+class CurveMaker:
+    """Builds the curves of a figure from the config-wide defaults (L, vmax, steps, discard, the
+    named grids and the g(r) settings); handed to each registry entry's ``curves``."""
+
+    def __init__(self, config: dict):
+        self.config = config
+        self.grids = {k: tuple(expand_grid(v)) for k, v in config["grids"].items()}
+
+    def stationary(self, grid, p, q, vmax=None, L=None, steps=None, discard=None, g=False) -> Curve:
+        c = self.config
+        corr = c["correlation"]
+        return Curve(int(c["L"] if L is None else L), int(c["vmax"] if vmax is None else vmax), float(p), float(q),
+                     int(c["steps"] if steps is None else steps), int(c["discard"] if discard is None else discard),
+                     grid, self.grids[grid], int(corr["rmax"]) if g else 0, int(corr["g_every"]) if g else 1)
+
+    def relaxation(self, grid, p, q, L, relax_factor, T) -> Curve:
+        """A run of relax_factor * L transient steps (sampled for eq. 2), then T stationary steps."""
+        t_relax = int(relax_factor) * int(L)
+        return self.stationary(grid, p, q, L=L, steps=t_relax + int(T), discard=t_relax)
+
+
+def check_config(config: dict, figures=None) -> None:
+    """Cross-key checks the JSON schema cannot express; ConfigError names the offending key."""
+    from .figures import FIGURES
+
+    c = config
+    if c["discard"] >= c["steps"]:
+        raise ConfigError(f"config key 'discard' ({c['discard']}) must be smaller than 'steps' ({c['steps']})")
+    for name, items in c["grids"].items():
+        try:
+            vals = expand_grid(items)
+        except ValueError as e:
+            raise ConfigError(f"config key 'grids.{name}' has a malformed 'start:stop:step' entry: {items} ({e})") from None
+        bad = [v for v in vals if not 0 < v <= 1]
+        if bad or not vals:
+            raise ConfigError(f"config key 'grids.{name}' has densities outside (0, 1]: {bad or items}")
+    for fig in FIGURES if figures is None else figures:
+        spec = c["figures"].get(fig.key, {})
+        for key in ("grid", "det_grid"):
+            if key in spec and spec[key] not in c["grids"]:
+                raise ConfigError(f"config key 'figures.{fig.key}.{key}' names an unknown grid '{spec[key]}'")
+        msg = fig.check(spec, c) if fig.check else None
+        if msg:
+            raise ConfigError(f"config key 'figures.{fig.key}.{msg}")
+    rings = [c["L"]] + [spec["det_L"] for spec in c["figures"].values() if "det_L" in spec]
+    if c["correlation"]["rmax"] >= min(rings):
+        raise ConfigError(f"config key 'correlation.rmax' ({c['correlation']['rmax']}) must be smaller than L")
+
+
+def build(config: dict, figures=None) -> Plan:
+    """All simulated curves of the registry's figures (``nsos.figures.FIGURES`` unless given) for a
+    validated config (workflow/schemas/config.schema.yaml)."""
+    from .figures import FIGURES
+
+    plan = Plan(config)
+    make = CurveMaker(config)
+    for fig in FIGURES if figures is None else figures:
+        if fig.curves is not None:
+            plan.figure_names[fig.number] = fig.name
+            for curve in fig.curves(config["figures"][fig.key], make):
+                plan.add(fig.number, curve)
+    return plan
+
+
+# --- the cost model: what a job costs, for scheduling and for ``nsos estimate`` -----------------
+
+#: ns per vehicle-update inside the jobs of the full run under the two-job load (median per kind,
+#: docs/performance.md); the workflow orders its simulation jobs by the time these predict
+LOADED_NS_PER_UPDATE = {"det": 0.38, "ns": 0.76, "nsos": 1.8}
+#: curves that accumulate g(r) cost about this many times more per update (docs/performance.md)
+G_COST_FACTOR = 3
+#: seconds of interpreter start, imports and numba cache load per simulation job (1.0-1.4 s measured
+#: on the 2-core reference machine, docs/performance.md)
+JOB_OVERHEAD_S = 1.2
+
+
+def kind(c: Curve) -> str:
+    """Which kernel path a curve runs: deterministic (p = q = 0), NS (q = 0) or NSOS."""
+    return "nsos" if c.q > 0 else ("det" if c.p == 0 else "ns")
+
+
+def job_updates(plan: Plan, curve_id: str, block: tuple[int, int]) -> int:
+    """Vehicle-updates of one simulation job (curve, inclusive seed block)."""
+    a, b = block
+    return plan.curves[curve_id].updates_per_seed() * (b - a + 1)
+
+
+def job_runtime_min(plan: Plan, curve_id: str, block) -> int:
+    """Minutes a simulation job may take (for cluster executors): its vehicle-updates at a
+    pessimistic 10 ns per update, at least 5 minutes."""
+    return max(5, int(job_updates(plan, curve_id, block) * 10e-9 / 60) + 1)
+
+
+def job_priority(plan: Plan, curve_id: str, block) -> int:
+    """Longest simulation jobs first, so that a run does not end with one long job on one core
+    while the other idles: priority = 1 + expected kernel seconds."""
+    c = plan.curves[curve_id]
+    ns = LOADED_NS_PER_UPDATE[kind(c)] * (G_COST_FACTOR if c.rmax else 1)
+    return 1 + int(job_updates(plan, curve_id, block) * ns * 1e-9)
+
+
+def summary(plan: Plan, ns_per_update: dict | None = None) -> list[dict]:
+    """Per figure: curves, new curves, simulation jobs, vehicle-updates, NSOS updates and, with
+    ``ns_per_update`` per kernel kind, the core-seconds they cost (shared curves counted where
+    first used)."""
     seen: set = set()
     rows = []
     nblocks = len(plan.seed_blocks())
@@ -143,9 +205,11 @@ def summary(plan: Plan) -> list[dict]:
         ids = plan.figure_curves[fig]
         new = [i for i in ids if i not in seen]
         seen.update(ids)
-        rows.append({"figure": fig_name(fig), "curves": len(ids), "new_curves": len(new),
-                     "jobs": len(new) * nblocks,
-                     "updates": sum(plan.curves[i].updates_per_seed() for i in new) * plan.seeds,
-                     "nsos_updates": sum(plan.curves[i].updates_per_seed() for i in new if plan.curves[i].q > 0)
-                     * plan.seeds})
+        upd = {i: plan.curves[i].updates_per_seed() * plan.seeds for i in new}
+        row = {"figure": plan.figure_names[fig], "curves": len(ids), "new_curves": len(new), "jobs": len(new) * nblocks,
+               "updates": sum(upd.values()),
+               "nsos_updates": sum(u for i, u in upd.items() if plan.curves[i].q > 0)}
+        if ns_per_update is not None:
+            row["core_s"] = sum(u * ns_per_update[kind(plan.curves[i])] * 1e-9 for i, u in upd.items())
+        rows.append(row)
     return rows

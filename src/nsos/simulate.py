@@ -13,6 +13,8 @@ from .params import ParameterError, Params, check_params, n_vehicles, stream_sta
 #: The columns of one CSV row per (rho, seed); ``nsos simulate`` writes exactly these.
 CSV_COLUMNS = ["L", "N", "rho", "vmax", "p", "q", "steps", "discard", "seed",
                "flow", "mean_velocity", "success_rate", "order_parameter"]
+#: Most replicas advanced together by one structure-of-arrays group (kernels.run_group).
+LANES_MAX = 128
 #: Extra per-seed scalars the workflow keeps (relaxation, eq. 2; raw counts behind S).
 EXTRA_COLUMNS = ["transient_velocity_sum", "draws", "successes"]
 
@@ -92,7 +94,7 @@ def simulate(L: int, rho: float, vmax: int, p: float, q: float, steps: int, disc
 
 def simulate_batch(L: int, rhos: Iterable[float], seeds: Iterable[int], vmax: int, p: float, q: float,
                    steps: int, discard: int, rmax: int = 0, g_every: int = 1, threads: int | None = None,
-                   lanes: int = 128) -> list[Result]:
+                   lanes: int = LANES_MAX) -> list[Result]:
     """Every (rho, seed) pair (rho-major order) in one numba call.
 
     The seeds of one density advance together in structure-of-arrays groups of at most ``lanes``
@@ -132,6 +134,29 @@ def simulate_batch(L: int, rhos: Iterable[float], seeds: Iterable[int], vmax: in
     counters, gcount = kernels.run_batch(L, np.array(Ns, np.int64), np.array(starts, np.int64), vmax,
                                          threshold(p), threshold(q), steps, discard, s0s, s1s, rmax, g_every)
     return [_result(P, s, counters[i], gcount[i]) for i, (P, s) in enumerate(pairs)]
+
+
+def curve_frame(L: int, rhos: Sequence[float], seeds: Sequence[int], vmax: int, p: float, q: float, steps: int,
+                discard: int, rmax: int = 0, g_every: int = 1, threads: int | None = None, progress=None):
+    """One tidy table of a density sweep: a row per (rho, seed) with CSV_COLUMNS + EXTRA_COLUMNS, plus
+    g0..g<rmax> when ``rmax > 0`` (the workflow's simulation output).  The densities run one after the
+    other; ``progress(i, rho, seconds)`` is called after each."""
+    import time
+
+    import pandas as pd
+
+    frames = []
+    for i, rho in enumerate(rhos):
+        t = time.perf_counter()
+        res = simulate_batch(L, [rho], seeds, vmax, p, q, steps, discard, rmax=rmax, g_every=g_every, threads=threads)
+        df = pd.DataFrame([r.row() for r in res])[CSV_COLUMNS + EXTRA_COLUMNS]
+        if rmax:
+            g = pd.DataFrame([r.g for r in res], columns=[f"g{k}" for k in range(rmax + 1)])
+            df = pd.concat([df, g], axis=1)
+        frames.append(df)
+        if progress is not None:
+            progress(i, rho, time.perf_counter() - t)
+    return pd.concat(frames, ignore_index=True)
 
 
 @dataclass

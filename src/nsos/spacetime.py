@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import numpy as np
-
 from .simulate import Record
 
 EMPTY, ORDINARY, SUCCESS, FAILED = " * ", " {} ", "[{}]", "({})"
@@ -35,7 +33,3 @@ def render(rec: Record, first: int = 0) -> str:
     lines.append(LEGEND)
     return "\n".join(lines)
 
-
-def counts(rec: Record) -> dict:
-    """Overtaker draws and successes over the recorded steps (for captions)."""
-    return {"overtakers": int(np.count_nonzero(rec.overtaker[1:])), "successes": int(np.count_nonzero(rec.success[1:]))}

@@ -1,9 +1,10 @@
 """Per-figure tables from the per-seed simulation tables: mean, standard error, seeds per point.
 
-``build(fig, runs, cfg)`` returns {"table": DataFrame} and, for the figures with fits (9, 12, 13,
-14), also {"fit": DataFrame}.  ``runs`` is the concatenation of the figure's simulation outputs;
-it is sorted here by (curve, rho, seed), so the result never depends on how seeds were split
-into jobs.
+The ``*_tables`` functions are the registry's table builders (``nsos.figures``): each takes
+``runs``, the concatenation of a figure's simulation outputs, and ``cfg``, the sub-config its
+entry declares, and returns {"table": DataFrame} plus {"fit": DataFrame} for the figures with
+fits.  ``runs`` is sorted here by (curve, rho, seed), so the result never depends on how seeds
+were split into jobs.
 """
 
 from __future__ import annotations
@@ -127,22 +128,48 @@ def xi_max(xit: pd.DataFrame) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
-def build(fig: int, runs: pd.DataFrame, cfg: dict) -> dict:
-    B = int(cfg["bootstrap"])
-    if fig in (3, 4, 5, 6, 7, 8):
-        return {"table": stationary(runs)}
-    if fig in (9, 10):
-        table, fit = relaxation(runs, B)
-        return {"table": table, "fit": fit} if fig == 9 else {"table": table}
-    if fig == 11:
-        return {"table": correlation(runs)}
-    if fig == 12:
-        xit, amps = xi(runs, cfg, B, rho_only=cfg["figures"]["fig12"]["rho"])
-        return {"table": amps, "fit": xit}
-    if fig == 13:
-        xit, _ = xi(runs, cfg, B)
-        return {"table": xit, "fit": xi_max(xit)}
-    if fig == 14:
-        xit, _ = xi(runs, cfg, B)
-        return {"table": xit, "fit": xi_max(xit)}
-    raise ValueError(f"figure {fig} has no simulation table")
+# --- the registry's table builders ---------------------------------------------------------------
+
+def stationary_tables(runs: pd.DataFrame, cfg: dict) -> dict:
+    return {"table": stationary(runs)}
+
+
+def relaxation_tables(runs: pd.DataFrame, cfg: dict) -> dict:
+    table, fit = relaxation(runs, int(cfg["bootstrap"]))
+    return {"table": table, "fit": fit}
+
+
+def relaxation_table_only(runs: pd.DataFrame, cfg: dict) -> dict:
+    return {"table": relaxation_tables(runs, cfg)["table"]}
+
+
+def correlation_tables(runs: pd.DataFrame, cfg: dict) -> dict:
+    return {"table": correlation(runs)}
+
+
+def window_maxima_tables(runs: pd.DataFrame, cfg: dict) -> dict:
+    """Fig. 12: the window maxima at the one density figures.fig12.rho, and their fits."""
+    xit, amps = xi(runs, cfg, int(cfg["bootstrap"]), rho_only=cfg["figures"]["fig12"]["rho"])
+    return {"table": amps, "fit": xit}
+
+
+def xi_tables(runs: pd.DataFrame, cfg: dict) -> dict:
+    xit, _ = xi(runs, cfg, int(cfg["bootstrap"]))
+    return {"table": xit, "fit": xi_max(xit)}
+
+
+def spacetime(spec: dict) -> dict:
+    """Fig. 2's table: the space-time record of one small ring, one row per (t, vehicle)."""
+    from .simulate import record
+
+    rec = record(spec["L"], spec["rho"], spec["vmax"], spec["p"], spec["q"], spec["discard"] + spec["steps"],
+                 spec["seed"])
+    rows = []
+    for t in range(spec["discard"] + 1 if spec["discard"] else 0, rec.x.shape[0]):
+        for j in range(rec.x.shape[1]):
+            rows.append({"t": t - spec["discard"], "slot": j, "x": int(rec.x[t, j]), "v": int(rec.v[t, j]),
+                         "overtaker": bool(rec.overtaker[t, j]), "success": bool(rec.success[t, j])})
+    df = pd.DataFrame(rows)
+    for k in ("L", "rho", "vmax", "p", "q", "seed", "discard"):
+        df[k] = spec[k]
+    return {"table": df}

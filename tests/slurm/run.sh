@@ -216,19 +216,15 @@ say "tables, fits, report and all $(ls "$WORK"/local/paper_figures | wc -l) figu
 
 # ---- a failing simulation job: reported, bounded, and only it is redone ---------------------------
 copy_repo "$WORK/fail"
-T1=results/tables/fig08_order_success.csv
-T2=results/tables/fig10_relaxation_nsos.csv
-FAIL=$(cd "$WORK/fail" && python -c "
-import yaml; from nsos import plan
-c = yaml.safe_load(open('config/ci.yaml')); print(plan.build(c).figure_curves[8][0])")
-# --config on the command line replaces the profile's config list, so repeat its seeds_per_job
-SPJ=$(python -c "import yaml; c = yaml.safe_load(open('$REPO/profiles/slurm/config.yaml'))['config']; \
-print([x.split('=')[1] for x in c if x.startswith('seeds_per_job=')][0])")
-say "failing on purpose: every simulate job of curve $FAIL (seeds_per_job=$SPJ)"
+read -r T1 T2 FAIL < <(cd "$WORK/fail" && python -c "
+import yaml; from nsos import figures, plan
+c = yaml.safe_load(open('config/ci.yaml'))
+print(figures.figure(8).table_path, figures.figure(10).table_path, plan.build(c).figure_curves[8][0])")
+say "failing on purpose: every simulate job of curve $FAIL (NSOS_FAIL_CURVE, inherited by the SLURM jobs)"
 t0=$(date +%s)
 set +e
-(cd "$WORK/fail" && timeout -s INT "$SNAKEMAKE_TIMEOUT" snakemake "${SLURM[@]}" "${CI[@]}" --keep-going \
-  --config fail_curve="$FAIL" seeds_per_job="$SPJ" -- "$T1" "$T2" >"$RUN/fail.log" 2>&1)
+(cd "$WORK/fail" && NSOS_FAIL_CURVE="$FAIL" timeout -s INT "$SNAKEMAKE_TIMEOUT" snakemake "${SLURM[@]}" "${CI[@]}" \
+  --keep-going -- "$T1" "$T2" >"$RUN/fail.log" 2>&1)
 rc=$?
 set -e
 dt=$(( $(date +%s) - t0 ))

@@ -1,4 +1,5 @@
-# Stage 2: one table per figure (mean, standard error, seeds per point) from the simulations.
+# Stage 2: one table per figure (mean, standard error, seeds per point) from the simulations,
+# and Fig. 2's space-time record.  Which figure goes where comes from the registry.
 
 
 rule table:
@@ -9,28 +10,34 @@ rule table:
     log:
         "logs/table/{fig}.log",
     wildcard_constraints:
-        fig="fig(0[3-8]|10|11)_[a-z_]+",
+        fig=names(f for f in SIM_TABLES if not f.fit),
+    localrule: True
     conda:
         "../envs/nsos.yaml"
     params:
-        fig=lambda w: fig_number(w.fig),
+        figure=lambda w: w.fig,
+        cfg=table_params,
         code=TABLE_HASH,
-        bootstrap=config["bootstrap"],
-        correlation=config["correlation"],
-        figures=config["figures"],
     script:
         "../scripts/table.py"
 
 
-rule spacetime_table:
-    output:
-        table="results/tables/fig02_spacetime.csv",
-    log:
-        "logs/table/fig02_spacetime.log",
-    conda:
-        "../envs/nsos.yaml"
-    params:
-        spec=config["figures"]["fig02"],
-        code=CORE_HASH,
-    script:
-        "../scripts/spacetime_table.py"
+for fig in FIGURES:
+    if fig.source == "spacetime":
+
+        rule:
+            name:
+                f"{fig.key}_table"
+            output:
+                table=fig.table_path,
+            log:
+                f"logs/table/{fig.name}.log",
+            localrule: True
+            conda:
+                "../envs/nsos.yaml"
+            params:
+                figure=fig.name,
+                spec=config["figures"][fig.key],
+                code=CORE_HASH,
+            script:
+                "../scripts/table.py"

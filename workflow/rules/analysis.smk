@@ -1,33 +1,21 @@
-# Stage 3: fits (tau peaks and scaling exponents, correlation lengths), critical densities and the
+# Stage 3: the figures with fits (tau peaks and scaling exponents, correlation lengths) and the
 # reproduction report.
 
 
-rule analyse:
-    input:
-        sim_files,
+use rule table as analyse with:
     output:
         table="results/tables/{fig}.csv",
         fit="results/analysis/{fig}_fit.csv",
     log:
         "logs/analyse/{fig}.log",
     wildcard_constraints:
-        fig="fig(09|12|13|14)_[a-z_]+",
-    conda:
-        "../envs/nsos.yaml"
-    params:
-        fig=lambda w: fig_number(w.fig),
-        code=TABLE_HASH,
-        bootstrap=config["bootstrap"],
-        correlation=config["correlation"],
-        figures=config["figures"],
-    script:
-        "../scripts/table.py"
+        fig=names(f for f in SIM_TABLES if f.fit),
 
 
 rule reproduction:
     input:
-        tables=[f"results/tables/{nsplan.fig_name(n)}.csv" for n in range(3, 15)],
-        fits=[f"results/analysis/{nsplan.fig_name(n)}_fit.csv" for n in (9, 12, 13, 14)],
+        tables=[f.table_path for f in SIM_TABLES],
+        fits=[f.fit_path for f in SIM_TABLES if f.fit],
     output:
         report(
             "results/reproduction.md",
@@ -36,10 +24,11 @@ rule reproduction:
         ),
     log:
         "logs/reproduction.log",
+    localrule: True
     conda:
         "../envs/nsos.yaml"
     params:
         code=REPORT_HASH,
-        config=config,
+        config=nsreport.report_config(config),
     script:
         "../scripts/reproduction.py"

@@ -6,6 +6,7 @@ rule warm_numba:
         touch(f"results/numba_cache/warm-{CORE_HASH}.flag"),
     log:
         "logs/warm_numba.log",
+    localrule: True
     conda:
         "../envs/nsos.yaml"
     params:
@@ -34,6 +35,5 @@ rule simulate:
         point=curve_params,
         seeds=block_seeds,
         code=CORE_HASH,
-        fail=lambda w: w.curve == config["fail_curve"],
     script:
         "../scripts/simulate.py"

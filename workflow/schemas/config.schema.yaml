@@ -23,7 +23,6 @@ properties:
   seeds: {type: integer, minimum: 2, default: 100, description: "random initial configurations per point"}
   seeds_per_job: {type: integer, minimum: 1, default: 100, description: "seeds of one curve run by one simulation job, advanced together as SoA lanes (the kernel speed depends on it, docs/performance.md); the results do not depend on it"}
   threads: {type: integer, minimum: 1, default: 1, description: "numba threads of a simulation job (snakemake threads:)"}
-  fail_curve: {type: string, default: "", description: "test-only: the simulation jobs of this curve id exit non-zero"}
   grids:
     type: object
     description: "named density grids: lists of numbers and 'start:stop:step' segments (stop included)"

@@ -8,9 +8,9 @@ from nsos.io import atomic_path
 sm = snakemake  # noqa: F821 (snakemake injects it)
 tables_dir = Path(sm.input.tables[0]).parent
 analysis_dir = Path(sm.input.fits[0]).parent
-claims = report.build(tables_dir, analysis_dir, sm.params.config)
+rows = report.build(tables_dir, analysis_dir, sm.params.config)
 with atomic_path(sm.output[0]) as tmp:
-    tmp.write_text(report.markdown(claims, sm.params.config))
+    tmp.write_text(report.markdown(rows, sm.params.config))
 with open(sm.log[0], "w") as log:
-    for k in claims:
+    for k in rows:
         print(f"claim {k.number}: {k.verdict}", file=log)

@@ -9,7 +9,7 @@ import numpy as np
 from numba import njit
 
 
-@njit  # no cache: the module is loaded from a file path, which numba cannot re-import
+@njit(cache=True)
 def run(L, N, vmax, p, q, steps, discard, seed):
     np.random.seed(seed)
     cells = np.random.permutation(L)[:N]

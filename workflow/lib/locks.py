@@ -1,4 +1,5 @@
-"""Workflow helper: stale Snakemake locks after a ``kill -9`` (Linux /proc based)."""
+"""Workflow infrastructure (imported by workflow/rules/common.smk): stale Snakemake locks after a
+``kill -9`` (Linux /proc based)."""
 
 import os
 from pathlib import Path

@@ -1,0 +1,328 @@
+"""Structure-of-arrays kernels: R replicas of one point (L, N, vmax, p, q) advance together.
+
+The innermost loop runs across replicas so that it vectorises (the scalar kernels of ``rules.py``
+are bound by the latency of one random stream).  Per replica the arithmetic and the order of the
+random draws are exactly those of ``rules.step_ns`` / ``rules.step_nsos``, so every replica ends
+bit-identical to its scalar run (tests/test_determinism.py and tests/test_rules.py check this).
+
+Legend.  Arrays are flat, element (slot j, replica r) at ``j*R + r``; a *row* is one slot of all
+replicas, addressed by its offset ``j*R`` (unsigned, so numba emits no negative-index wrap-around):
+
+  X, X_new     positions at t / after the step (double buffer; the caller swaps them)
+  V            velocities (in: time t; out: t+1, in the new slot order)
+  VN           velocities of the step in the old slot order; while an overtaker's row is pending,
+               the code -1 (overtaker, no brake drawn) or -2 (overtaker, brake drawn)
+  SU           1 where the vehicle of that slot overtook successfully in this step
+  FLAGS        the draws of the current row: brake + 2 * overtaker
+  S0, S1       the xoroshiro128+ state of each replica (see stream.py)
+  row          offset of the row being updated; lead: its leader's row (slot j+1);
+  ahead, ahead2  the rows of slots j+2 and j+3 (the cell in front of the leader's new cell)
+  *_w / *_r    the same array passed twice, for the row written and the rows only read: they never
+               coincide, so the ``noalias`` promise below holds and LLVM vectorises the loop
+  vs, zeros, draws, nsucc   per-replica sums of the step: velocities, zero gaps, overtaker draws,
+               successful overtakes
+
+What keeps LLVM's loop vectoriser working: one small function per row loop, unsigned offsets,
+``noalias`` on the row functions' pointer arguments, int32 arithmetic, the 64-bit random stream in a
+loop of its own, loads instead of gathers, and the NSOS movement fused into the backward
+overtaking pass.  docs/performance.md has the numbers.
+"""
+
+import numpy as np
+from numba import njit, prange, uint64
+
+from .rules import C_DRAWS, C_PAIRS, C_SUCCESS, C_VSUM, C_VSUM_TRANSIENT, N_COUNTERS, accumulate_g
+from .stream import LOW32, init_positions, rotl
+
+
+def _enable_noalias_option():
+    """Expose numba's internal ``noalias`` flag as a jit option; {} if this numba lacks it."""
+    try:
+        from numba.core import cpu, options
+
+        if not hasattr(cpu.CPUTargetOptions, "noalias"):
+            cpu.CPUTargetOptions.noalias = options.TargetOptions.Mapping("noalias")
+        return {"noalias": True}
+    except Exception:  # pragma: no cover - only slower, never different
+        return {}
+
+
+_ROW = _enable_noalias_option()
+
+# The rows compute in int32: numba widens every scalar integer operation to int64, and casting
+# each result back with _I lets LLVM narrow it again, which doubles the lanes per vector.  The
+# bounds in params.check_params keep every intermediate (at most L + 2*vmax + 1) inside int32.
+_I = np.int32
+
+
+@njit(inline="always")
+def _wrap_down(x, L):
+    return _I(x - L) if x >= L else x
+
+
+@njit(cache=True, **_ROW)
+def _row_draws(pthr, qthr, can_overtake, S0, S1, FLAGS, R):
+    """The draws of one row: FLAGS[r] = brake + 2 * overtaker (own loop: 64-bit lanes)."""
+    for r in range(R):
+        a = S0[r]
+        b = S1[r]
+        rnd = a + b
+        b ^= a
+        S0[r] = rotl(a, 24) ^ b ^ (b << uint64(16))
+        S1[r] = rotl(b, 37)
+        brake = (rnd >> uint64(32)) < pthr
+        ov = ((rnd & LOW32) < qthr) & can_overtake
+        FLAGS[r] = _I(brake + 2 * ov)
+
+
+@njit(cache=True, **_ROW)
+def _row_ns(L, vmax, X, row, X_lead, lead, V, FLAGS, vs, zeros, R):
+    """Rules 1-3 and the move of one row (NS, q = 0) given its brake flags."""
+    for r in range(R):
+        xr = X[row + r]
+        g = _I(X_lead[lead + r] - xr - 1)
+        g = _I(g + L) if g < 0 else g
+        zeros[r] += g == 0
+        vn = min(_I(V[row + r] + 1), vmax)
+        vn = min(vn, g)
+        vn = _I(vn - (FLAGS[r] & (vn > 0)))
+        V[row + r] = vn
+        X[row + r] = _wrap_down(_I(xr + vn), L)
+        vs[r] += vn
+
+
+@njit(cache=True, **_ROW)
+def _row_deterministic(L, vmax, X, row, X_lead, lead, V, vs, zeros, R):
+    """p = q = 0: the same row without any random number (kept apart: no flag load, faster)."""
+    for r in range(R):
+        xr = X[row + r]
+        g = _I(X_lead[lead + r] - xr - 1)
+        g = _I(g + L) if g < 0 else g
+        zeros[r] += g == 0
+        vn = min(_I(V[row + r] + 1), vmax)
+        vn = min(vn, g)
+        V[row + r] = vn
+        X[row + r] = _wrap_down(_I(xr + vn), L)
+        vs[r] += vn
+
+
+@njit(inline="always")
+def _step_ns(L, N, vmax, pthr, X, V, FLAGS, S0, S1, x0, vs, zeros):
+    """One NS step of all replicas in place; slot N-1 reads slot 0's position of time t from x0."""
+    R = uint64(S0.shape[0])
+    L32 = _I(L)
+    vmax32 = _I(vmax)
+    for r in range(R):
+        x0[r] = X[r]  # slot 0 moves first; slot N-1 needs where it was
+    if pthr != 0:
+        for j in range(N - 1):
+            _row_draws(pthr, uint64(0), False, S0, S1, FLAGS, R)
+            _row_ns(L32, vmax32, X, uint64(j) * R, X, uint64(j + 1) * R, V, FLAGS, vs, zeros, R)
+        _row_draws(pthr, uint64(0), False, S0, S1, FLAGS, R)
+        _row_ns(L32, vmax32, X, uint64(N - 1) * R, x0, uint64(0), V, FLAGS, vs, zeros, R)
+    else:
+        for j in range(N - 1):
+            _row_deterministic(L32, vmax32, X, uint64(j) * R, X, uint64(j + 1) * R, V, vs, zeros, R)
+        _row_deterministic(L32, vmax32, X, uint64(N - 1) * R, x0, uint64(0), V, vs, zeros, R)
+
+
+@njit(cache=True, **_ROW)
+def _row_rule_2i(L, vmax, X, row, lead, V, VN, FLAGS, zeros, draws, R):
+    """Rule 1 and 2(I) of one row given its draws.  VN gets the rule-2(I) velocity, or for an
+    overtaker the code -1 (no brake) / -2 (brake), resolved by _row_overtake."""
+    for r in range(R):
+        g = _I(X[lead + r] - X[row + r] - 1)
+        g = _I(g + L) if g < 0 else g
+        zeros[r] += g == 0
+        f = FLAGS[r]
+        brake = f & 1
+        ov = f >= 2
+        vn = min(_I(V[row + r] + 1), vmax)
+        vn = min(vn, g)
+        vn = _I(vn - (brake & (vn > 0)))
+        VN[row + r] = _I(-1 - brake) if ov else vn
+        draws[r] += ov
+
+
+@njit(cache=True, **_ROW)
+def _row_overtake(L, vmax, X, row, lead, ahead, ahead2, V_r, VN_w, VN_r, SU_w, SU_r, X_new, V_w, vs, nsucc, R):
+    """Rule 2(II) of one row, branch-free, fused with rule 4 for the new slot ``lead``, whose
+    inputs are all final once this row is: the values are in registers already."""
+    for r in range(R):
+        c = VN_w[row + r]
+        xo = X[row + r]
+        vl = VN_r[lead + r]
+        xl = X[lead + r]
+        h = _I(xl - xo)
+        h = _I(h + L) if h <= 0 else h
+        v1 = min(_I(V_r[row + r] + 1), vmax)
+        reach = _I(h + vl)  # distance to the leader's new cell
+        lead_ok = SU_r[lead + r] == 0
+        lead_passed = SU_r[lead + r] != 0  # the leader overtook slot j+2 in this step
+        ahead_passed = SU_r[ahead + r] != 0  # slot j+2 jumped over j+3: j+3 is the next vehicle
+        v_ahead = VN_r[ahead + r]
+        xa_ahead = _I(X[ahead + r] + v_ahead)
+        xa_ahead2 = _I(X[ahead2 + r] + VN_r[ahead2 + r])  # loaded unconditionally: a select, not a gather
+        xa = _wrap_down(xa_ahead2 if ahead_passed else xa_ahead, L)
+        target = _wrap_down(_I(xl + vl + 1), L)  # the cell in front of the leader's new cell
+        ov = c < 0
+        good = ov & (v1 > reach) & lead_ok & (xa != target)
+        v2 = min(_I(_I(reach - 1) - lead_passed), v1)
+        v2 = _I(v2 - ((c < -1) & (v2 > 0)))
+        vo = _I(reach + 1) if good else v2
+        vo = vo if ov else c
+        VN_w[row + r] = vo
+        SU_w[row + r] = good
+        # rule 4 for slot `lead`: its vehicle, or the one of `row` if that overtook it, or the one
+        # of `ahead` if slot lead's own vehicle overtook that one
+        xn_lead = _wrap_down(_I(xl + vl), L)
+        xn_row = _wrap_down(_I(xo + vo), L)
+        xn_ahead = _wrap_down(xa_ahead, L)
+        X_new[lead + r] = xn_ahead if lead_passed else (xn_row if good else xn_lead)
+        V_w[lead + r] = v_ahead if lead_passed else (vo if good else vl)
+        vs[r] += vl
+        nsucc[r] += lead_passed
+
+
+@njit(cache=True, **_ROW)
+def _row_move(L, X, behind, row, ahead, VN, SU, X_new, V, vs, nsucc, R):
+    """Rule 4 for new slot ``row``: movement fused with the swap of a successful overtaker and the
+    slot it passed (it takes the slot ahead); writes X_new."""
+    for r in range(R):
+        from_ahead = SU[row + r] != 0
+        from_behind = SU[behind + r] != 0
+        vo = VN[row + r]
+        va = VN[ahead + r]
+        vb = VN[behind + r]
+        xo = _wrap_down(_I(X[row + r] + vo), L)
+        xa = _wrap_down(_I(X[ahead + r] + va), L)
+        xb = _wrap_down(_I(X[behind + r] + vb), L)
+        X_new[row + r] = xa if from_ahead else (xb if from_behind else xo)
+        V[row + r] = va if from_ahead else (vb if from_behind else vo)
+        vs[r] += vo
+        nsucc[r] += from_ahead
+
+
+@njit(inline="always")
+def _step_nsos(L, N, vmax, pthr, qthr, X, X_new, V, VN, SU, FLAGS, S0, S1, vs, zeros, draws, nsucc):
+    """One NSOS step of all replicas; the new positions go to X_new (the caller swaps buffers)."""
+    R = uint64(S0.shape[0])
+    L32 = _I(L)
+    vmax32 = _I(vmax)
+    # pass 1: draws, flags and rule 2(I) for everybody (slots 0 and N-1 never overtake)
+    for j in range(N):
+        jl = j + 1 if j + 1 < N else 0
+        can = j >= 1 and j <= N - 2
+        _row_draws(pthr, qthr, can, S0, S1, FLAGS, R)
+        _row_rule_2i(L32, vmax32, X, uint64(j) * R, uint64(jl) * R, V, VN, FLAGS, zeros, draws, R)
+    # pass 2: rule 2(II), rows from the front backwards so that the leader's row is final, and
+    # rule 4 for the leader's slot once nothing reads its time-t state any more
+    for j in range(N - 2, 0, -1):
+        k = j + 2 if j + 2 < N else j + 2 - N
+        k2 = k + 1 if k + 1 < N else 0
+        if k2 == j:  # only for N = 3, where slot k = 0 never jumped, so row k2 is never used
+            k2 = k
+        _row_overtake(L32, vmax32, X, uint64(j) * R, uint64(j + 1) * R, uint64(k) * R, uint64(k2) * R,
+                      V, VN, VN, SU, SU, X_new, V, vs, nsucc, R)
+    # rule 4 for slots 1 and 0 (SU of slots 0 and N-1 is always 0, so the wrapped rows are inert)
+    for j in range(min(N - 1, 1), -1, -1):
+        jp = j - 1 if j > 0 else N - 1
+        jn = j + 1 if j + 1 < N else 0
+        _row_move(L32, X, uint64(jp) * R, uint64(j) * R, uint64(jn) * R, VN, SU, X_new, V, vs, nsucc, R)
+
+
+@njit(cache=True)
+def _count_pairs(L, N, X, out, R):
+    for j in range(N):
+        lead = (j + 1) * R if j + 1 < N else 0
+        for r in range(R):
+            g = X[lead + r] - X[j * R + r] - 1
+            g += L * (g < 0)
+            out[r] += g == 0
+
+
+@njit(cache=True)
+def run_group(L, N, vmax, pthr, qthr, steps, discard, S0in, S1in, rmax, g_every, counters, gcount):
+    """Run R = len(S0in) replicas of one point together; fills counters[R, :], gcount[R, :].
+
+    g(r) is accumulated every ``g_every``-th sampled step (1: every step, as in eq. 3).
+    """
+    R = S0in.shape[0]
+    # one buffer, the four arrays starting 1 KiB apart modulo 4 KiB, so that malloc can never give
+    # two of them the same offset modulo 4 KiB (a store to one and a later load from the other
+    # would then falsely depend on each other, "4K aliasing")
+    n = N * R
+    stride = (n + 1023) // 1024 * 1024 + 256
+    buf = np.zeros(4 * stride, np.int32)
+    X = buf[0:n]
+    X_new = buf[stride:stride + n]
+    V = buf[2 * stride:2 * stride + n]
+    VN = buf[3 * stride:3 * stride + n]
+    SU = np.zeros(N * R, np.uint8)  # rows 0 and N-1 stay 0: those slots never overtake
+    FLAGS = np.zeros(R, np.int32)
+    S0 = np.empty(R, np.uint64)
+    S1 = np.empty(R, np.uint64)
+    xr = np.empty(N, np.int64)
+    for r in range(R):
+        a, b = init_positions(L, N, S0in[r], S1in[r], xr)
+        S0[r] = a
+        S1[r] = b
+        for j in range(N):
+            X[j * R + r] = xr[j]
+    x0 = np.zeros(R, np.int32)
+    # per-step sums (int32 keeps the row loops in int32 lanes; at most L * vmax < 2**31)
+    vs = np.zeros(R, np.int32)
+    zeros = np.zeros(R, np.int32)
+    draws = np.zeros(R, np.int32)
+    nsucc = np.zeros(R, np.int32)
+    counters[:, :] = 0
+    gcount[:, :] = 0
+    for t in range(1, steps + 1):
+        vs[:] = 0
+        zeros[:] = 0
+        draws[:] = 0
+        nsucc[:] = 0
+        if qthr == 0:
+            _step_ns(L, N, vmax, pthr, X, V, FLAGS, S0, S1, x0, vs, zeros)
+        else:
+            _step_nsos(L, N, vmax, pthr, qthr, X, X_new, V, VN, SU, FLAGS, S0, S1, vs, zeros, draws, nsucc)
+            X, X_new = X_new, X
+        # the step counted the adjacent pairs of the configuration it started from (time t-1)
+        for r in range(R):
+            if t - 1 > discard:
+                counters[r, C_PAIRS] += zeros[r]
+            if t > discard:
+                counters[r, C_VSUM] += vs[r]
+                counters[r, C_DRAWS] += draws[r]
+                counters[r, C_SUCCESS] += nsucc[r]
+            elif t < discard:
+                counters[r, C_VSUM_TRANSIENT] += vs[r]
+        if rmax > 0 and t > discard and (t - discard - 1) % g_every == 0:
+            for r in range(R):
+                for j in range(N):
+                    xr[j] = X[j * R + r]
+                accumulate_g(xr, N, L, rmax, gcount[r])
+    zeros[:] = 0
+    _count_pairs(L, N, X, zeros, R)
+    for r in range(R):
+        counters[r, C_PAIRS] += zeros[r]
+
+
+@njit(cache=True, parallel=True)
+def run_batch(L, Ns, starts, vmax, pthr, qthr, steps, discard, s0s, s1s, rmax, g_every):
+    """Many groups of replicas in one call: group i is replicas starts[i]:starts[i+1], all with
+    Ns[i] vehicles, advanced together by ``run_group``; one prange task per group.
+
+    Each replica has its own stream, so its result is the same in any batch, group and thread
+    count.  Returns (counters[R, N_COUNTERS], gcount[R, rmax+1]) for all R = starts[-1] replicas.
+    """
+    G = Ns.shape[0]
+    R = starts[G]
+    counters = np.zeros((R, N_COUNTERS), np.int64)
+    gcount = np.zeros((R, rmax + 1), np.int64)
+    for i in prange(G):
+        a = starts[i]
+        b = starts[i + 1]
+        run_group(L, Ns[i], vmax, pthr, qthr, steps, discard, s0s[a:b], s1s[a:b], rmax, g_every,
+                  counters[a:b], gcount[a:b])
+    return counters, gcount

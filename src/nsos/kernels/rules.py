@@ -1,0 +1,263 @@
+"""The rules of the NS and NSOS ring automata, one replica at a time: the specification.
+
+These scalar kernels are the code a reader maps onto ``docs/model.md`` (the paper's section 2 with
+rule II read with the headway ``h = gap + 1``); ``tests/reference.py`` is an independent
+pure-Python implementation of the same text and ``tests/test_rules.py`` compares them step by
+step.  The fast structure-of-arrays kernels in ``lanes.py`` must (and are tested to) give the
+same bits as these.
+
+State of one replica: ``x[j]`` (cell, 0 <= x < L) and ``v[j]`` of the vehicle in ring slot ``j``;
+the leader of slot ``j`` is slot ``j+1`` and the leader of ``N-1`` is ``0``.  With p = q = 0 no
+random number is drawn at all (``stream.py`` describes the stream).
+"""
+
+import numpy as np
+from numba import njit, uint64
+
+from .stream import LOW32, init_positions, next_draw
+
+# Counter slots of the per-replica accumulator (see ``observables.py`` for what is built from them).
+C_VSUM = 0  # sum of v_j(t) over the sampled steps                         -> flow, eq. (f)
+C_VSUM_TRANSIENT = 1  # sum of v_j(t) over 1 <= t < discard                 -> relaxation, eq. (2)
+C_PAIRS = 2  # sum over sampled t of #(adjacent occupied pairs)             -> m, eq. (1)
+C_DRAWS = 3  # overtaker draws in the sampled steps                        -> S, eq. (4)
+C_SUCCESS = 4  # successful overtakes in the sampled steps                 -> S, eq. (4)
+N_COUNTERS = 5
+
+
+@njit(inline="always")
+def _gap(x, j, N, L):
+    jl = j + 1
+    if jl == N:
+        jl = 0
+    g = x[jl] - x[j] - 1
+    if g < 0:
+        g += L
+    return g
+
+
+@njit(cache=True)
+def step_ns(L, N, vmax, pthr, x, v, s0, s1):
+    """One parallel NS step (q = 0) in place.
+
+    Returns (s0, s1, sum of new v, number of zero gaps *before* the step = sum_i n_i n_{i+1} at t).
+    """
+    x0_old = x[0]
+    vs = 0
+    zeros = 0
+    use_rng = pthr != 0
+    for j in range(N):
+        # the leader's position must be the one of time t; only slot 0 was moved already
+        xl = x[j + 1] if j + 1 < N else x0_old
+        g = xl - x[j] - 1
+        if g < 0:
+            g += L
+        zeros += g == 0
+        vn = min(v[j] + 1, vmax)
+        vn = min(vn, g)
+        if use_rng:
+            r, s0, s1 = next_draw(s0, s1)
+            vn -= ((r >> uint64(32)) < pthr) & (vn > 0)
+        v[j] = vn
+        xn = x[j] + vn
+        if xn >= L:
+            xn -= L
+        x[j] = xn
+        vs += vn
+    return s0, s1, vs, zeros
+
+
+@njit(cache=True)
+def step_nsos(L, N, vmax, pthr, qthr, x, v, ov, succ, vnew, brk, idx, s0, s1):
+    """One parallel NSOS step in place (rules 1-4 of docs/model.md).
+
+    ``ov``/``succ`` (uint8, length N) come back with the overtaker and success flags of this step,
+    indexed by the ring slots *before* the swaps; ``vnew``, ``brk``, ``idx`` are scratch arrays.
+    Returns (s0, s1, sum of new v, zero gaps before the step, draws, successes).
+    """
+    use_rng = pthr != 0 or qthr != 0
+    nov = 0
+    zeros = 0
+    # rule 1, and rule 2(I) for every vehicle (overwritten below for the overtakers); branch-free
+    # so that the random flags cost no mispredictions
+    for j in range(N):
+        g = _gap(x, j, N, L)
+        zeros += g == 0
+        brake = False
+        o = False
+        if use_rng:
+            r, s0, s1 = next_draw(s0, s1)
+            brake = (r >> uint64(32)) < pthr
+            # slots 0 and N-1 are ordinary all the time (paper, end of section 2)
+            o = ((r & LOW32) < qthr) & (j >= 1) & (j <= N - 2)
+        vn = min(v[j] + 1, vmax)
+        vn = min(vn, g)
+        vn -= brake & (vn > 0)
+        vnew[j] = vn
+        brk[j] = brake
+        ov[j] = o
+        succ[j] = 0
+        idx[nov] = j
+        nov += o
+    # rule 2(II): overtakers from the front of each chain backwards.  Slots N-1 and 0 are
+    # ordinary, so descending order always finds the leader (and the leader's leader) done.
+    nsucc = 0
+    for i in range(nov - 1, -1, -1):
+        j = idx[i]
+        jl = j + 1
+        vl = vnew[jl]
+        h = x[jl] - x[j]
+        if h <= 0:
+            h += L
+        v1 = min(v[j] + 1, vmax)
+        reach = h + vl  # distance to the leader's new cell
+        lead_ok = succ[jl] == 0
+        if v1 > reach and lead_ok:
+            # the cell in front of the leader's new cell must be empty at t+1: its nearest
+            # vehicle ahead at t+1 is slot j+2, or j+3 when j+2 itself jumped over j+3
+            k = jl + 1
+            if k == N:
+                k = 0
+            if succ[k] != 0:
+                k += 1
+                if k == N:
+                    k = 0
+            xa = x[k] + vnew[k]
+            if xa >= L:
+                xa -= L
+            target = x[jl] + vl + 1
+            if target >= L:
+                target -= L
+            if xa != target:
+                vnew[j] = reach + 1
+                succ[j] = 1
+                nsucc += 1
+                continue
+        v2 = min(reach - (1 if lead_ok else 2), v1)
+        if brk[j] and v2 > 0:
+            v2 -= 1
+        vnew[j] = v2
+    # rule 4: movement, then successful overtakers swap slots with the vehicle they passed
+    vs = 0
+    for j in range(N):
+        vn = vnew[j]
+        v[j] = vn
+        xn = x[j] + vn
+        if xn >= L:
+            xn -= L
+        x[j] = xn
+        vs += vn
+    if nsucc > 0:
+        for i in range(nov):
+            j = idx[i]
+            if succ[j] != 0:
+                tx = x[j]
+                x[j] = x[j + 1]
+                x[j + 1] = tx
+                tv = v[j]
+                v[j] = v[j + 1]
+                v[j + 1] = tv
+    return s0, s1, vs, zeros, nov, nsucc
+
+
+@njit(inline="always")
+def _count_pairs(x, N, L):
+    """Number of vehicles whose front neighbour cell is occupied (sum_i n_i n_{i+1})."""
+    c = 0
+    for j in range(N):
+        c += _gap(x, j, N, L) == 0
+    return c
+
+
+@njit(cache=True)
+def accumulate_g(x, N, L, rmax, gcount):
+    """gcount[r] += #{(i, i+r) both occupied} for r = 1..rmax, walking the vehicle list."""
+    for j in range(N):
+        xj = x[j]
+        for k in range(1, N):
+            jk = j + k
+            if jk >= N:
+                jk -= N
+            d = x[jk] - xj
+            if d < 0:
+                d += L
+            if d > rmax:
+                break
+            gcount[d] += 1
+    gcount[0] += N
+
+
+@njit(inline="always")
+def _initial_state(L, N, s0, s1):
+    """The random initial configuration (v = 0), the scratch arrays of ``step_nsos`` (ov, succ,
+    vnew, brk, idx) and the advanced stream."""
+    x = np.empty(N, np.int64)
+    s0, s1 = init_positions(L, N, s0, s1, x)
+    scratch = (np.zeros(N, np.uint8), np.zeros(N, np.uint8), np.zeros(N, np.int64), np.zeros(N, np.uint8),
+               np.zeros(N, np.int64))
+    return x, np.zeros(N, np.int64), scratch, s0, s1
+
+
+@njit(inline="always")
+def _step(L, N, vmax, pthr, qthr, x, v, scratch, s0, s1):
+    """One step of the NS (q = 0) or NSOS model: (s0, s1, sum of new v, zero gaps before the step,
+    overtaker draws, successes); the flags of the step are in scratch[0], scratch[1]."""
+    ov, succ, vnew, brk, idx = scratch
+    if qthr == 0:
+        s0, s1, vs, zeros = step_ns(L, N, vmax, pthr, x, v, s0, s1)
+        return s0, s1, vs, zeros, 0, 0
+    return step_nsos(L, N, vmax, pthr, qthr, x, v, ov, succ, vnew, brk, idx, s0, s1)
+
+
+@njit(cache=True)
+def run_replica(L, N, vmax, pthr, qthr, steps, discard, s0, s1, rmax, g_every, counters, gcount, series, series_every):
+    """Run one replica from the random initial state (v = 0) for ``steps`` steps.
+
+    Fills ``counters`` (N_COUNTERS int64), ``gcount`` (rmax+1 int64, only when rmax > 0, every
+    ``g_every``-th sampled step) and, when ``series_every > 0``, ``series[k] = sum_j v_j(t)`` at
+    t = k * series_every (t = 0 included).
+    """
+    x, v, scratch, s0, s1 = _initial_state(L, N, s0, s1)
+    for c in range(N_COUNTERS):
+        counters[c] = 0
+    if series_every > 0 and series.shape[0] > 0:
+        series[0] = 0
+    for t in range(1, steps + 1):
+        # the step reports the adjacent pairs of the configuration it starts from (time t-1)
+        s0, s1, vs, zeros, dr, ns = _step(L, N, vmax, pthr, qthr, x, v, scratch, s0, s1)
+        if t - 1 > discard:
+            counters[C_PAIRS] += zeros
+        if t > discard:
+            counters[C_VSUM] += vs
+            counters[C_DRAWS] += dr
+            counters[C_SUCCESS] += ns
+            if rmax > 0 and (t - discard - 1) % g_every == 0:
+                accumulate_g(x, N, L, rmax, gcount)
+        elif t < discard:
+            counters[C_VSUM_TRANSIENT] += vs
+        if series_every > 0 and t % series_every == 0:
+            k = t // series_every
+            if k < series.shape[0]:
+                series[k] = vs
+    counters[C_PAIRS] += _count_pairs(x, N, L)  # the final configuration, t = steps
+    return s0, s1
+
+
+@njit(cache=True)
+def run_record(L, N, vmax, pthr, qthr, steps, s0, s1, xs, vs, ovs, succs):
+    """Like ``run_replica`` but stores the state of every step (space-time diagrams, tests).
+
+    Row t of ``xs``/``vs`` is the configuration at time t in ring-slot order (t = 0 is the initial
+    one); row t of ``ovs``/``succs`` holds the flags drawn in step t, indexed by the slot order of
+    row t-1 (row 0 is unused; all zero for q = 0).
+    """
+    x, v, scratch, s0, s1 = _initial_state(L, N, s0, s1)
+    xs[0, :] = x
+    vs[0, :] = v
+    for t in range(1, steps + 1):
+        s0, s1, _, _, _, _ = _step(L, N, vmax, pthr, qthr, x, v, scratch, s0, s1)
+        xs[t, :] = x
+        vs[t, :] = v
+        ovs[t, :] = scratch[0]
+        succs[t, :] = scratch[1]
+    return s0, s1
