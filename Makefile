@@ -6,7 +6,7 @@ SNAKEMAKE := $(VENV)/bin/snakemake
 export NUMBA_CACHE_DIR ?= $(CURDIR)/.numba_cache
 JOBS ?= 2
 
-.PHONY: venv test test-unit figures figures-ci docs-figures report lint format bench estimate clean
+.PHONY: venv test test-unit figures figures-ci figures-from-tables docs-figures report lint format bench estimate clean
 
 venv: $(VENV)/.installed
 
@@ -31,11 +31,17 @@ figures: venv
 figures-ci: venv
 	$(SNAKEMAKE) -j$(JOBS) --configfile=config/ci.yaml all
 
-## make docs-figures: the full run, then its PNGs and report copied under docs/ (committed)
+## make figures-from-tables: all figures and the report from the published tables (docs/results), no simulation
+figures-from-tables: venv
+	$(VENV)/bin/nsos render --from docs/results
+
+## make docs-figures: the full run, then its tables, PNGs and report copied under docs/ (committed)
 docs-figures: figures
-	mkdir -p docs/figures
+	mkdir -p docs/figures docs/results/tables docs/results/analysis
 	cp paper_figures/*.png docs/figures/
 	cp results/reproduction.md docs/reproduction.md
+	cp results/tables/*.csv results/tables/provenance.json docs/results/tables/
+	cp results/analysis/*.csv docs/results/analysis/
 
 report: venv
 	$(SNAKEMAKE) -j$(JOBS) all

@@ -1,8 +1,9 @@
-"""The ``nsos`` command line: simulate, spacetime, bench, estimate."""
+"""The ``nsos`` command line: simulate, spacetime, bench, estimate, render."""
 
 from __future__ import annotations
 
 import argparse
+import os
 import re
 import sys
 
@@ -44,6 +45,17 @@ def parse_rhos(text: str) -> list[float]:
                              "stop >= start, or a comma list of these") from None
 
 
+def progress(iterable, desc: str, total: int | None = None):
+    """A progress bar on stderr (tqdm) when stderr is a terminal and the work lasts over
+    NSOS_PROGRESS_DELAY seconds (default 2); the plain iterable otherwise.  It only watches:
+    results are the same either way."""
+    from tqdm import tqdm
+
+    delay = float(os.environ.get("NSOS_PROGRESS_DELAY", "2"))
+    return tqdm(iterable, desc=desc, total=total, disable=not sys.stderr.isatty(), delay=delay, leave=False,
+                file=sys.stderr)
+
+
 def _add_point_args(p, defaults):
     p.add_argument("--L", type=int, default=defaults.get("L", 1000), help="ring length (cells)")
     p.add_argument("--rho", type=str, default=defaults.get("rho", "0.3"),
@@ -63,7 +75,9 @@ def _cmd_simulate(a) -> int:
     rhos = parse_rhos(a.rho)
     seeds = parse_seeds(a.seeds)
     discard = a.steps // 2 if a.discard is None else a.discard
-    results = simulate_batch(a.L, rhos, seeds, a.vmax, a.p, a.q, a.steps, discard, threads=a.threads)
+    results = []
+    for rho in progress(rhos, "nsos simulate: densities"):  # one density at a time: same bits as one batch
+        results += simulate_batch(a.L, [rho], seeds, a.vmax, a.p, a.q, a.steps, discard, threads=a.threads)
     cols = CSV_COLUMNS + (EXTRA_COLUMNS if a.extra else [])
     df = pd.DataFrame([r.row() for r in results])[cols]
     if a.out == "-":
@@ -99,11 +113,26 @@ def _cmd_bench(a) -> int:
 def _cmd_estimate(a) -> int:
     from . import estimate
 
-    return estimate.main(a.configfile, a.ns_per_update, a.cores)
+    return estimate.main(a.configfile, a.ns_per_update, a.cores, progress=progress)
+
+
+def _cmd_render(a) -> int:
+    from .render import from_tables
+
+    numbers = None if a.figure is None else [a.figure]
+    try:
+        files = from_tables(a.source, a.figures, a.report, numbers, log=lambda m: print(m, file=sys.stderr))
+    except FileNotFoundError as e:
+        raise ParameterError(f"source={a.source!r} is invalid: {e.strerror}: {e.filename}") from None
+    print(f"nsos: wrote {len(files)} files from the tables in {a.source}", file=sys.stderr)
+    return 0
 
 
 def build_parser() -> argparse.ArgumentParser:
+    from . import __version__
+
     ap = _Parser(prog="nsos", description="NS / NSOS traffic cellular automata (Su et al., EPJ B 89, 2016)")
+    ap.add_argument("--version", action="version", version=f"nsos {__version__}")
     sub = ap.add_subparsers(dest="cmd", required=True, parser_class=_Parser)
 
     s = sub.add_parser("simulate", help="run seeds of a parameter point (or a rho sweep); one CSV row per (rho, seed)")
@@ -133,6 +162,14 @@ def build_parser() -> argparse.ArgumentParser:
                    help="kernel cost to predict with (default: measure it now)")
     e.add_argument("--cores", type=int, default=2)
     e.set_defaults(func=_cmd_estimate)
+
+    r = sub.add_parser("render", help="every figure and the report from published tables, without simulating")
+    r.add_argument("--from", dest="source", default="docs/results",
+                   help="folder with tables/ (and its provenance.json) and analysis/ (default docs/results)")
+    r.add_argument("--figures", default="paper_figures", help="folder for the PDF/PNG files")
+    r.add_argument("--report", default="results/reproduction.md", help="where to write the report")
+    r.add_argument("--figure", type=int, default=None, help="only this figure number (no report)")
+    r.set_defaults(func=_cmd_render)
     return ap
 
 
@@ -141,6 +178,9 @@ def main(argv=None) -> int:
     a = ap.parse_args(argv)
     try:
         return a.func(a)
+    except BrokenPipeError:  # the reader of --out - closed early (| head): stop quietly
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 0
     except (ParameterError, OSError, ValueError) as e:  # bad parameter, unwritable --out, unreadable config
         print(f"nsos: error: {e}", file=sys.stderr)
         return 2

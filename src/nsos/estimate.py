@@ -15,20 +15,24 @@ from .simulate import LANES_MAX
 KINDS = ("det", "ns", "nsos")
 
 
-def measure(lanes: int = 100) -> dict:
+#: (q, p) of the point timed for each kernel kind
+_TIMED = {"det": (0.0, 0.0), "ns": (0.0, 0.25), "nsos": (0.25, 0.25)}
+
+
+def measure(lanes: int = 100, progress=None) -> dict:
     """ns per vehicle-update of the three kernel paths at L = 1000, rho = 0.17 with ``lanes`` replicas
-    advanced together (a simulation job runs its seeds as one group, so lanes = seeds per job)."""
+    advanced together (a simulation job runs its seeds as one group, so lanes = seeds per job);
+    ``progress(iterable, desc)`` may wrap the loop in a progress bar."""
     import numba
 
     from .bench import time_group
 
     numba.set_num_threads(1)
-    return {"det": time_group(0.17, 0.0, 4000, lanes=lanes, repeats=3, p=0.0),
-            "ns": time_group(0.17, 0.0, 4000, lanes=lanes, repeats=3, p=0.25),
-            "nsos": time_group(0.17, 0.25, 4000, lanes=lanes, repeats=3, p=0.25)}
+    kinds = KINDS if progress is None else progress(KINDS, "nsos estimate: timing kernels")
+    return {k: time_group(0.17, _TIMED[k][0], 4000, lanes=lanes, repeats=3, p=_TIMED[k][1]) for k in kinds}
 
 
-def main(configfile: str, ns_per_update: float | None = None, cores: int = 2) -> int:
+def main(configfile: str, ns_per_update: float | None = None, cores: int = 2, progress=None) -> int:
     try:
         with open(configfile) as fh:
             cfg = yaml.safe_load(fh)
@@ -40,7 +44,7 @@ def main(configfile: str, ns_per_update: float | None = None, cores: int = 2) ->
     if cores < 1:
         raise ParameterError(f"cores={cores!r} is invalid: cores must be >= 1")
     lanes = max(1, min(int(cfg["seeds_per_job"]), int(cfg["seeds"]), LANES_MAX))
-    speed = {k: ns_per_update for k in KINDS} if ns_per_update else measure(lanes)
+    speed = {k: ns_per_update for k in KINDS} if ns_per_update else measure(lanes, progress)
     print(f"config {configfile}: L={cfg['L']} steps={cfg['steps']} seeds={cfg['seeds']} "
           f"seeds_per_job={cfg['seeds_per_job']}; {len(plan.curves)} curves")
     print("kernel ns per vehicle-update" + ("" if ns_per_update else f" (measured now, one core, {lanes} lanes)") + ": "

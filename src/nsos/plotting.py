@@ -35,10 +35,14 @@ def fmt(v) -> str:
     return format(float(v), "g")
 
 
-def save(fig, pdf: str, png: str):
+def save(fig, pdf: str, png: str, provenance: dict | None = None):
     """Write both files atomically (temp file, then rename), without time stamps, so that the same
-    data give byte-identical files (the SLURM test compares them with a local run)."""
-    for path, kw in ((pdf, {"metadata": {"CreationDate": None, "ModDate": None}}), (png, {"dpi": 200})):
+    data give byte-identical files (the SLURM test compares them with a local run); ``provenance``
+    (nsos.provenance) is stamped into their metadata."""
+    from .provenance import figure_metadata
+
+    meta = figure_metadata(provenance)
+    for path, kw in ((pdf, {"metadata": meta["pdf"]}), (png, {"dpi": 200, "metadata": meta["png"]})):
         with atomic_path(path) as tmp:
             fig.savefig(tmp, format=str(path).rsplit(".", 1)[1], **kw)
     plt.close(fig)

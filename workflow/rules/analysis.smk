@@ -16,6 +16,7 @@ rule reproduction:
     input:
         tables=[f.table_path for f in SIM_TABLES],
         fits=[f.fit_path for f in SIM_TABLES if f.fit],
+        provenance=PROVENANCE,
     output:
         report(
             "results/reproduction.md",

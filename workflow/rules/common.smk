@@ -57,6 +57,23 @@ PLAN = nsplan.build(config)
 BLOCKS = dict(zip(PLAN.block_names(), PLAN.seed_blocks()))
 FIGURES = nsfigures.FIGURES
 SIM_TABLES = [f for f in FIGURES if f.source == "sim"]
+PROVENANCE = "results/tables/provenance.json"
+
+
+def simulations_signature():
+    """What the simulations depend on: the kernel sources, every curve with its densities, the
+    seeds and the space-time record's spec (not how seeds are split into jobs)."""
+    h = hashlib.sha256(CORE_HASH.encode())
+    for cid in sorted(PLAN.curves):
+        h.update(f"{cid}|{PLAN.curves[cid].rhos}".encode())
+    h.update(f"seeds={PLAN.seeds}".encode())
+    for f in FIGURES:
+        if f.source == "spacetime":
+            h.update(repr(sorted(config["figures"][f.key].items())).encode())
+    return h.hexdigest()[:16]
+
+
+SIM_SIGNATURE = simulations_signature()
 
 
 def names(figs):

@@ -10,6 +10,7 @@ for fig in FIGURES:
             fig.key
         input:
             **fig.inputs(),
+            provenance=PROVENANCE,
         output:
             pdf=fig.outputs()["pdf"],
             png=report(

@@ -1,4 +1,23 @@
-# Stage 1: the simulation fan-out, one job per (curve, seed block).
+# Stage 1: the simulation fan-out, one job per (curve, seed block), and the provenance record of
+# the run (rerun when the simulations change, nsos.provenance).
+
+
+rule provenance:
+    output:
+        report(
+            PROVENANCE,
+            caption="../report/provenance.rst",
+            category="Provenance",
+        ),
+    log:
+        "logs/provenance.log",
+    localrule: True
+    conda:
+        "../envs/nsos.yaml"
+    params:
+        simulations=SIM_SIGNATURE,
+    script:
+        "../scripts/provenance.py"
 
 
 rule warm_numba:

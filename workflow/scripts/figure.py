@@ -2,10 +2,11 @@
 
 import contextlib
 
-from nsos import figures, render
+from nsos import figures, provenance, render
 
 sm = snakemake  # noqa: F821 (snakemake injects it)
 with open(sm.log[0], "w") as log, contextlib.redirect_stderr(log):
     fig = figures.figure(sm.params.figure)
-    render.draw(fig, dict(sm.input.items()), sm.params.spec, sm.output.pdf, sm.output.png)
+    tables = {k: v for k, v in sm.input.items() if k != "provenance"}
+    render.draw(fig, tables, sm.params.spec, sm.output.pdf, sm.output.png, provenance.load(sm.input.provenance))
     print(f"{fig.name}: {sm.output.pdf}, {sm.output.png}", file=log)

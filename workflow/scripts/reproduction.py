@@ -2,7 +2,7 @@
 
 from pathlib import Path
 
-from nsos import report
+from nsos import provenance, report
 from nsos.io import atomic_path
 
 sm = snakemake  # noqa: F821 (snakemake injects it)
@@ -10,7 +10,7 @@ tables_dir = Path(sm.input.tables[0]).parent
 analysis_dir = Path(sm.input.fits[0]).parent
 rows = report.build(tables_dir, analysis_dir, sm.params.config)
 with atomic_path(sm.output[0]) as tmp:
-    tmp.write_text(report.markdown(rows, sm.params.config))
+    tmp.write_text(report.markdown(rows, sm.params.config, provenance.load(sm.input.provenance)))
 with open(sm.log[0], "w") as log:
     for k in rows:
         print(f"claim {k.number}: {k.verdict}", file=log)

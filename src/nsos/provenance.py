@@ -1,0 +1,151 @@
+"""Provenance of a simulation run, recorded once beside its tables and stamped into every output.
+
+The record (``results/tables/provenance.json``) holds the git commit of the nsos source tree (with
+a dirty flag), the versions of nsos, numba, numpy and snakemake, the effective config and its
+SHA-256 — those of the run that *simulated* the tables.  The report's first lines, the HTML
+report and the metadata of every PDF/PNG carry it, so rendering the same tables again, at any
+later commit, gives byte-identical files.  :func:`strip` removes exactly these fields, so outputs
+can be compared across commits (tests, the registry refactor's check).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import re
+import struct
+import subprocess
+from importlib import metadata
+from pathlib import Path
+
+#: the PNG text key that carries the stamp (PDFs carry it as /Keywords)
+PNG_KEY = "nsos-provenance"
+#: the report line that carries it
+REPORT_PREFIX = "Provenance: "
+
+
+def _version(dist: str) -> str:
+    try:
+        return metadata.version(dist)
+    except metadata.PackageNotFoundError:
+        return "n/a"
+
+
+def source_root() -> Path:
+    import nsos
+
+    return Path(nsos.__file__).resolve().parents[2]
+
+
+def git_state(root: Path) -> tuple[str, bool]:
+    """(commit, dirty) of the checkout at ``root``; ("unknown", False) outside a git checkout."""
+    try:
+        commit = subprocess.run(["git", "-C", str(root), "rev-parse", "HEAD"], capture_output=True, text=True,
+                                check=True).stdout.strip()
+        status = subprocess.run(["git", "-C", str(root), "status", "--porcelain", "--untracked-files=no"],
+                                capture_output=True, text=True, check=True).stdout
+    except (OSError, subprocess.CalledProcessError):
+        return "unknown", False
+    return commit, bool(status.strip())
+
+
+def config_hash(config: dict) -> str:
+    return hashlib.sha256(json.dumps(config, sort_keys=True, separators=(",", ":")).encode()).hexdigest()
+
+
+def collect(config: dict, root: Path | None = None) -> dict:
+    """The provenance record of a run with ``config`` from the source tree ``root``."""
+    import nsos
+
+    commit, dirty = git_state(source_root() if root is None else root)
+    return {"commit": commit, "dirty": dirty,
+            "versions": {"nsos": nsos.__version__, "numba": _version("numba"), "numpy": _version("numpy"),
+                         "snakemake": _version("snakemake")},
+            "config_sha256": config_hash(config), "config": config}
+
+
+def write(record: dict, path) -> None:
+    from .io import atomic_path
+
+    with atomic_path(path) as tmp:
+        tmp.write_text(json.dumps(record, indent=1, sort_keys=True) + "\n")
+
+
+def load(path) -> dict:
+    return json.loads(Path(path).read_text())
+
+
+def stamp(record: dict) -> str:
+    """One line: commit (dirty flag), versions, config hash."""
+    v = record["versions"]
+    commit = record["commit"] + (" (dirty)" if record["dirty"] else "")
+    return (f"commit {commit}; nsos {v['nsos']}, numba {v['numba']}, numpy {v['numpy']}, snakemake {v['snakemake']}; "
+            f"config sha256 {record['config_sha256'][:16]}")
+
+
+def figure_metadata(record: dict | None) -> dict:
+    """savefig metadata per format (no time stamps, so the same data give the same bytes)."""
+    pdf = {"CreationDate": None, "ModDate": None}
+    png = {}
+    if record is not None:
+        pdf["Keywords"] = stamp(record)
+        png[PNG_KEY] = stamp(record)
+    return {"pdf": pdf, "png": png}
+
+
+# --- comparing outputs across commits ---------------------------------------------------------
+
+def _strip_png(data: bytes) -> bytes:
+    out, i = [data[:8]], 8
+    while i < len(data):
+        n = struct.unpack(">I", data[i:i + 4])[0]
+        kind, body = data[i + 4:i + 8], data[i + 8:i + 8 + n]
+        chunk = data[i:i + 12 + n]
+        if not (kind in (b"tEXt", b"iTXt", b"zTXt") and body.split(b"\0", 1)[0] == PNG_KEY.encode()):
+            out.append(chunk)
+        i += 12 + n
+    return b"".join(out)
+
+
+def _strip_pdf(data: bytes) -> bytes:
+    """Everything before the document information dictionary (matplotlib writes it, the xref
+    table and the trailer last; the page content before it does not depend on the stamp)."""
+    m = re.search(rb"/Info (\d+) 0 R", data)
+    if not m:
+        return data
+    start = data.rfind(b"\n" + m.group(1) + b" 0 obj")
+    return data[:start] if start > 0 else data
+
+
+def _strip_text(data: bytes) -> bytes:
+    """Without the provenance line and the blank line that follows it."""
+    lines = data.split(b"\n")
+    for i, line in enumerate(lines):
+        if line.startswith(REPORT_PREFIX.encode()):
+            del lines[i:i + (2 if i + 1 < len(lines) and not lines[i + 1] else 1)]
+            break
+    return b"\n".join(lines)
+
+
+def strip(data: bytes, suffix: str) -> bytes:
+    """``data`` of a file of type ``suffix`` ('.png', '.pdf', '.md', ...) without its provenance fields."""
+    return {".png": _strip_png, ".pdf": _strip_pdf, ".md": _strip_text}.get(suffix, lambda b: b)(data)
+
+
+def same_output(a, b) -> bool:
+    """Whether two output files are identical apart from their provenance fields."""
+    a, b = Path(a), Path(b)
+    return strip(a.read_bytes(), a.suffix) == strip(b.read_bytes(), b.suffix)
+
+
+def png_text(data: bytes) -> dict:
+    """The tEXt entries of a PNG (for tests and readers)."""
+    out, i = {}, 8
+    while i < len(data):
+        n = struct.unpack(">I", data[i:i + 4])[0]
+        if data[i + 4:i + 8] == b"tEXt":
+            k, v = data[i + 8:i + 8 + n].split(b"\0", 1)
+            out[k.decode("latin-1")] = v.decode("latin-1")
+        i += 12 + n
+    return out
+
