@@ -42,6 +42,7 @@ docs-figures: figures
 	cp results/reproduction.md docs/reproduction.md
 	cp results/tables/*.csv results/tables/provenance.json docs/results/tables/
 	cp results/analysis/*.csv docs/results/analysis/
+	$(PY) -c "from nsos import report; report.update_readme('README.md', 'docs/reproduction.md')"
 
 report: venv
 	$(SNAKEMAKE) -j$(JOBS) all

@@ -2,16 +2,21 @@
 # The full paper-fidelity run, measured: wall time, peak memory, per-job costs.
 #   benchmarks/full_run.sh            (from the repository root; `make venv` first)
 # Writes benchmarks/full_run.log (snakemake + /usr/bin/time -v) and prints the summary tables.
+# The log is written to logs/ during the run and moved into place at the end, so that the
+# checkout stays clean while the provenance record of the run is taken (nsos.provenance).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export PATH="$PWD/.venv/bin:$PATH"
+mkdir -p logs
+LOG=logs/full_run.log
 {
   date -u +"run started %Y-%m-%dT%H:%M:%SZ"
   echo "machine: $(nproc) cores, $(awk '/MemTotal/ {printf "%.0f GiB", $2/1048576}' /proc/meminfo), $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2)"
-} | tee benchmarks/full_run.log
+} | tee "$LOG"
 t0=$(date +%s)
-/usr/bin/time -v snakemake -j2 all >>benchmarks/full_run.log 2>&1
+/usr/bin/time -v snakemake -j2 all >>"$LOG" 2>&1
 t1=$(date +%s)
-echo "wall: $((t1 - t0)) s" | tee -a benchmarks/full_run.log
-grep -E "Maximum resident|Elapsed" benchmarks/full_run.log | tail -2
+echo "wall: $((t1 - t0)) s" | tee -a "$LOG"
+grep -E "Maximum resident|Elapsed" "$LOG" | tail -2
+mv "$LOG" benchmarks/full_run.log
 python benchmarks/summarize_run.py config.yaml $((t1 - t0))

@@ -151,3 +151,9 @@ def test_select_nests_dotted_keys():
 def test_analysis_config_reaches_only_the_figures_that_read_it():
     readers = {f.number for f in figures.FIGURES if any(k.startswith("correlation.") for k in f.table_keys)}
     assert readers == {12, 13, 14}
+
+
+def test_readme_verdicts_are_those_of_the_committed_report():
+    table = report.verdict_table((REPO / "docs/reproduction.md").read_text())
+    assert table.count("\n| ") == 13  # header rule + 12 claims
+    assert table in (REPO / "README.md").read_text()

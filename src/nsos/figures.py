@@ -3,7 +3,7 @@
 An entry says what the figure needs from a config (its curves), how its table (and fit table) is
 built from the simulations, which config keys its table and its plot read, its plot function, its
 caption and the paper values it is compared with.  ``plan`` (the curves), ``tables`` (via
-``Figure.table``), the Snakemake rules (one generated rule per figure, ``localrules``, the
+``Figure.table``), the Snakemake rules (one generated rule per figure, ``localrule``, the
 params that trigger reruns), the report and the tests all derive from :data:`FIGURES`.
 
 Adding a figure (docs/figures.md, "Adding a figure"): one :class:`Figure` entry here, one plot
@@ -132,6 +132,7 @@ def _rho_on_grid(spec, config):
 
 
 _XI_KEYS = ("bootstrap", "correlation.noise_sigmas", "correlation.min_points")
+_XI_QS = ", ".join(format(q, "g") for q in paper.XI)
 
 FIGURES: tuple[Figure, ...] = (
     Figure(1, "mechanism", source="none", plot=_plot("fig01"),
@@ -173,19 +174,19 @@ FIGURES: tuple[Figure, ...] = (
            plot=_plot("fig11"), plot_keys=("p", "q", "rho"),
            caption="Fig. 11 — correlation function g(r): (a) p = q = 0 near rho_c (at rho_c exactly: "
                    "rho_c - rho_c^2 at multiples of vmax+1, else -rho_c^2), (b) q = 0 and (c) q = 0.1, both "
-                   "p = 0.008 at rho = 0.1666. Bands: standard error over seeds."),
+                   f"p = {paper.XI_P} at rho = 0.1666. Bands: standard error over seeds."),
     Figure(12, "corr_length_q", curves=partial(_each, "q", g=True), table=tables.window_maxima_tables, fit=True,
            table_keys=_XI_KEYS + ("figures.fig12.rho",), plot=_plot("fig12"), paper=("XI",), check=_rho_on_grid,
-           caption="Fig. 12 — maximum amplitude of g(r) in each window of vmax+1 consecutive r, p = 0.008 at "
-                   "rho_c = 0.1666, for q = 0, 0.1, 0.3, 0.5, with exponential fits; the fitted correlation "
+           caption="Fig. 12 — maximum amplitude of g(r) in each window of vmax+1 consecutive r, "
+                   f"p = {paper.XI_P} at rho_c = 0.1666, for q = {_XI_QS}, with exponential fits; the fitted correlation "
                    f"lengths (paper: {', '.join(str(v) for v in paper.XI.values())}) are in the legend."),
     Figure(13, "corr_length_rho", curves=partial(_each, "q", g=True), table=tables.xi_tables, fit=True,
            table_keys=_XI_KEYS, plot=_plot("fig13"),
-           caption="Fig. 13 — correlation length xi(rho) near the transition, p = 0.008, q = 0 (bootstrap errors "
-                   "over seeds)."),
+           caption=f"Fig. 13 — correlation length xi(rho) near the transition, p = {paper.XI_P}, q = 0 (bootstrap "
+                   "errors over seeds)."),
     Figure(14, "corr_length_max", curves=partial(_each, "q", g=True), table=tables.xi_tables, fit=True,
            table_keys=_XI_KEYS, plot=_plot("fig14"), paper=("Q_C", "XI_MAX_MIN"),
-           caption="Fig. 14 — maximum correlation length xi_max over rho as a function of q, p = 0.008 (paper: "
+           caption=f"Fig. 14 — maximum correlation length xi_max over rho as a function of q, p = {paper.XI_P} (paper: "
                    f"minimum {paper.XI_MAX_MIN} near q_c = {paper.Q_C})."),
 )
 

@@ -419,3 +419,28 @@ def markdown(rows: list[Row], config: dict, record: dict | None = None) -> str:
     tail = ["", f"Summary: {counts[OK]} reproduced, {counts[PARTLY]} partly, {counts[NOT]} not reproduced "
                 f"of {len(rows)} claims.", ""]
     return "\n".join(head + body + tail)
+
+
+# --- the README's verdict table (kept in step with docs/reproduction.md by `make docs-figures`) ----
+
+README_START, README_END = "<!-- verdicts: generated from docs/reproduction.md -->", "<!-- /verdicts -->"
+
+
+def verdict_table(report_md: str) -> str:
+    """The claims of a report as a short table: number, claim, figure, verdict."""
+    rows = ["| # | claim of the paper | figure | verdict |", "| --- | --- | --- | --- |"]
+    for line in report_md.splitlines():
+        cells = [c.strip() for c in line.strip().strip("|").split(" | ")]
+        if len(cells) == 7 and cells[0].isdigit():
+            rows.append(f"| {cells[0]} | {cells[1]} | {cells[2]} | {cells[5]} |")
+    summary = next((line for line in report_md.splitlines() if line.startswith("Summary: ")), "")
+    return "\n".join(rows + ["", summary])
+
+
+def update_readme(readme_path, report_path) -> bool:
+    """Replace the README's verdict block by the table of the report; True if it changed."""
+    readme = Path(readme_path).read_text()
+    a, b = readme.index(README_START) + len(README_START), readme.index(README_END)
+    new = readme[:a] + "\n" + verdict_table(Path(report_path).read_text()) + "\n" + readme[b:]
+    Path(readme_path).write_text(new)
+    return new != readme

@@ -205,14 +205,17 @@ t0=$(date +%s)
 say "cluster run finished in $(( $(date +%s) - t0 )) s; $(sacct -n -X -o JobID | wc -l) SLURM jobs in slurmdbd so far (earlier runs included)"
 grep -q "slurm" "$RUN/cluster.log" || die "the cluster log shows no SLURM submission"
 
+# the provenance record differs (the profile sets seeds_per_job, part of the effective config), so
+# it is left out and the report and figures are compared without their provenance stamps
 for d in results/tables results/analysis; do
-  diff -r "$WORK/local/$d" "$WORK/cluster/$d" >/dev/null || die "$d differ between local and cluster runs"
+  diff -r -x provenance.json "$WORK/local/$d" "$WORK/cluster/$d" >/dev/null || die "$d differ between local and cluster runs"
 done
-cmp -s "$WORK/local/results/reproduction.md" "$WORK/cluster/results/reproduction.md" || die "reproduction.md differs"
+same() { python -c "import sys; from nsos.provenance import same_output; sys.exit(not same_output('$1', '$2'))"; }
+same "$WORK/local/results/reproduction.md" "$WORK/cluster/results/reproduction.md" || die "reproduction.md differs"
 for f in "$WORK"/local/paper_figures/*; do
-  cmp -s "$f" "$WORK/cluster/paper_figures/$(basename "$f")" || die "$(basename "$f") differs"
+  same "$f" "$WORK/cluster/paper_figures/$(basename "$f")" || die "$(basename "$f") differs"
 done
-say "tables, fits, report and all $(ls "$WORK"/local/paper_figures | wc -l) figure files are identical to the local run"
+say "tables, fits, report and all $(ls "$WORK"/local/paper_figures | wc -l) figure files are identical to the local run (provenance stamps aside)"
 
 # ---- a failing simulation job: reported, bounded, and only it is redone ---------------------------
 copy_repo "$WORK/fail"

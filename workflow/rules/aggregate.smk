@@ -37,7 +37,7 @@ for fig in FIGURES:
                 "../envs/nsos.yaml"
             params:
                 figure=fig.name,
-                spec=config["figures"][fig.key],
+                spec=dict(sorted(config["figures"][fig.key].items())),  # key order of the file is no change
                 code=CORE_HASH,
             script:
                 "../scripts/table.py"
