@@ -85,3 +85,13 @@ def test_bench_and_estimate_run():
     assert bad.returncode == 2 and "configfile" in bad.stderr
     nocpu = nsos("bench", "--quick", "--cpu", "4096")
     assert nocpu.returncode == 2 and "cpu=4096" in nocpu.stderr and nocpu.stdout == ""
+
+
+def test_out_to_a_device_writes_through_it():
+    """--out /dev/null must not replace the device by a file (the atomic rename is for files)."""
+    import os
+    import stat
+
+    r = nsos("simulate", "--L", "100", "--rho", "0.3", "--seeds", "0-1", "--steps", "20", "--out", os.devnull)
+    assert r.returncode == 0, r.stderr
+    assert stat.S_ISCHR(os.stat(os.devnull).st_mode)

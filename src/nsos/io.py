@@ -11,8 +11,13 @@ from pathlib import Path
 @contextmanager
 def atomic_path(path: str | os.PathLike):
     """Yield a temporary path next to ``path``; rename it onto ``path`` only if the block succeeds,
-    so a killed or failed writer never leaves a complete-looking file behind."""
+    so a killed or failed writer never leaves a complete-looking file behind.  An existing path
+    that is no regular file (``/dev/null``, a FIFO, a terminal) is written in place: renaming over
+    it would replace the device by a file."""
     path = Path(path)
+    if path.exists() and not path.is_file():
+        yield path
+        return
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
     os.close(fd)
