@@ -1,4 +1,4 @@
-"""Shared plotting style and helpers of the figure scripts (workflow/scripts/figNN.py)."""
+"""Shared plotting style and helpers of the plot functions (nsos.plots) and their saving."""
 
 from __future__ import annotations
 
