@@ -67,19 +67,16 @@ def _add_point_args(p, defaults):
 
 
 def _cmd_simulate(a) -> int:
-    import pandas as pd
-
     from .io import write_csv
-    from .simulate import CSV_COLUMNS, EXTRA_COLUMNS, simulate_batch
+    from .simulate import CSV_COLUMNS, EXTRA_COLUMNS, curve_frame
 
     rhos = parse_rhos(a.rho)
     seeds = parse_seeds(a.seeds)
     discard = a.steps // 2 if a.discard is None else a.discard
-    results = []
-    for rho in progress(rhos, "nsos simulate: densities"):  # one density at a time: same bits as one batch
-        results += simulate_batch(a.L, [rho], seeds, a.vmax, a.p, a.q, a.steps, discard, threads=a.threads)
-    cols = CSV_COLUMNS + (EXTRA_COLUMNS if a.extra else [])
-    df = pd.DataFrame([r.row() for r in results])[cols]
+    with progress(None, "nsos simulate: densities", total=len(rhos)) as bar:
+        df = curve_frame(a.L, rhos, seeds, a.vmax, a.p, a.q, a.steps, discard, threads=a.threads,
+                         progress=lambda *_: bar.update())
+    df = df[CSV_COLUMNS + (EXTRA_COLUMNS if a.extra else [])]
     if a.out == "-":
         df.to_csv(sys.stdout, index=False)
     else:

@@ -38,6 +38,7 @@ class Context:
     tables: Path
     analysis: Path
     config: dict
+    _read: dict = field(default_factory=dict, repr=False)  # each file read once; checks get copies
 
     @property
     def sigmas(self) -> float:
@@ -52,11 +53,16 @@ class Context:
         """The density of the correlation study (the paper's rho_c = 0.1666), from the config."""
         return float(self.config["figures"]["fig12"]["rho"])
 
+    def _csv(self, path: Path) -> pd.DataFrame:
+        if path not in self._read:
+            self._read[path] = pd.read_csv(path)
+        return self._read[path].copy()
+
     def table(self, n: int) -> pd.DataFrame:
-        return pd.read_csv(self.tables / f"{fig_name(n)}.csv")
+        return self._csv(self.tables / f"{fig_name(n)}.csv")
 
     def fit(self, n: int) -> pd.DataFrame:
-        return pd.read_csv(self.analysis / f"{fig_name(n)}_fit.csv")
+        return self._csv(self.analysis / f"{fig_name(n)}_fit.csv")
 
     def words(self) -> dict:
         """Values the claim and criterion texts may name as {placeholders}."""

@@ -45,10 +45,10 @@ def _per_seed_matrix(d: pd.DataFrame, col: str):
     return w.columns.to_numpy(float), w.to_numpy(float)
 
 
-def relaxation(runs: pd.DataFrame, B: int):
-    """tau(rho) per curve (eq. 2) with bootstrap SE, and per curve the peak (position, height
-    tau_m, FWHM sigma) with bootstrap SEs; then the power laws tau_m ~ L^z, sigma ~ L^(-1/mu)
-    over L for each (p, q)."""
+def relaxation(runs: pd.DataFrame, B: int, with_fit: bool = True):
+    """tau(rho) per curve (eq. 2) with bootstrap SE, and (``with_fit``) per curve the peak
+    (position, height tau_m, FWHM sigma) with bootstrap SEs and the power laws tau_m ~ L^z,
+    sigma ~ L^(-1/mu) over L for each (p, q); without it the fit table is None."""
     rows, peaks = [], []
     for key, d in _sorted(runs).groupby(KEY, sort=True):
         k = dict(zip(KEY, key))
@@ -61,6 +61,8 @@ def relaxation(runs: pd.DataFrame, B: int):
         for i, r in enumerate(rho):
             rows.append({**k, "rho": r, "N": int(Ns[i]), "n_seeds": int(n[i]), "t_relax": t_relax,
                          "vinf_mean": vm[i], "vinf_se": vse[i], "tau": tau[i], "tau_se": tau_se[i]})
+        if not with_fit:
+            continue
 
         def pk(idx):
             return analysis.peak(rho, analysis.tau_from_means(S[idx].mean(0), V[idx].mean(0), k["p"], t_relax))
@@ -70,6 +72,8 @@ def relaxation(runs: pd.DataFrame, B: int):
         peaks.append({**k, "rho_peak": x0, "rho_peak_se": se[0], "tau_m": h, "tau_m_se": se[1],
                       "sigma": w, "sigma_se": se[2], "n_seeds": S.shape[0]})
     table = pd.DataFrame(rows)
+    if not with_fit:
+        return table, None
     fit = pd.DataFrame(peaks)
     laws = []
     for (p, q, vmax), d in fit.groupby(["p", "q", "vmax"], sort=True):
@@ -140,7 +144,7 @@ def relaxation_tables(runs: pd.DataFrame, cfg: dict) -> dict:
 
 
 def relaxation_table_only(runs: pd.DataFrame, cfg: dict) -> dict:
-    return {"table": relaxation_tables(runs, cfg)["table"]}
+    return {"table": relaxation(runs, int(cfg["bootstrap"]), with_fit=False)[0]}
 
 
 def correlation_tables(runs: pd.DataFrame, cfg: dict) -> dict:
