@@ -31,8 +31,10 @@ figures:
   fig06: {q: 0.5, p: [0.0, 0.1, 0.25, 0.5, 0.75], grid: fd}                             # p values chosen
   fig07: {p: 0.25, q: [0.0, 0.25, 0.5, 0.75, 1.0], grid: fd}                            # q values chosen
   fig08: {p: 0.25, q: 0.25, grid: near}
-  fig09: {p: 0.0, q: [0.0], L: [1000, 2000, 5000, 10000, 20000], relax_factor: 10, T: 5000, grid: relax}  # L list chosen
-  fig10: {p: 0.05, q: [0.0, 0.1], L: [1000], relax_factor: 10, T: 5000, grid: relax10}
+  fig09: {p: 0.0, q: [0.0], L: [1002, 1998, 4998, 9996, 19998], relax_factor: 10, T: 5000,  # L list chosen
+          scaled_grid: {c: 0.09, k: 10},                                # rho_c ± j·0.09/sqrt(L), chosen
+          paper_grid: {L: [1000, 2000, 5000, 10000, 20000], grid: relax, seeds: 25}}  # the old protocol
+  fig10: {p: 0.05, q: [0.0, 0.1], L: [1000], relax_factor: 10, T: 5000, grid: relax10, seeds: 2000}  # seeds chosen: claim 10 at 3σ
   fig11: {det_L: 1002, det_grid: det, p: 0.008, q: [0.0, 0.1], grid: corr, rho: 0.1666}  # det_L chosen
   fig12: {p: 0.008, q: [0.0, 0.1, 0.3, 0.5], grid: corr, rho: 0.1666}
   fig13: {p: 0.008, q: [0.0], grid: corr}
@@ -46,3 +48,4 @@ correlation:
   min_points: 3    # fewest windows an exponential fit needs
 bootstrap: 200     # bootstrap resamples over seeds for the uncertainties of tau, xi and fits
 onset_sigmas: 3    # S "exceeds its noise" when it is this many standard errors above 0
+onset_fraction: 0.1  # the onset of S: where S first reaches this fraction of its maximum

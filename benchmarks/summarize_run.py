@@ -29,8 +29,8 @@ for fig in sorted(the_plan.figure_curves):
     jobs = 0
     upd = 0
     for cid in new:
-        upd += the_plan.curves[cid].updates_per_seed() * the_plan.seeds
-        for b in the_plan.block_names():
+        upd += the_plan.curves[cid].updates_per_seed() * the_plan.curves[cid].seeds
+        for b in the_plan.block_names(cid):
             bench = Path(f"results/benchmarks/simulate/{cid}/seeds{b}.tsv")
             log = Path(f"logs/simulate/{cid}/seeds{b}.log")
             if not bench.exists():

@@ -22,8 +22,9 @@ figures:
   fig06: {q: 0.5, p: [0.0, 0.25, 0.5], grid: fd}
   fig07: {p: 0.25, q: [0.0, 0.5, 1.0], grid: fd}
   fig08: {p: 0.25, q: 0.25, grid: near}
-  fig09: {p: 0.0, q: [0.0], L: [60, 120, 240], relax_factor: 10, T: 300, grid: relax}
-  fig10: {p: 0.05, q: [0.0, 0.1], L: [120], relax_factor: 10, T: 300, grid: relax10}
+  fig09: {p: 0.0, q: [0.0], L: [60, 120, 240], relax_factor: 10, T: 300, scaled_grid: {c: 0.09, k: 6},
+          paper_grid: {L: [50, 100, 200], grid: relax, seeds: 4}}
+  fig10: {p: 0.05, q: [0.0, 0.1], L: [120], relax_factor: 10, T: 300, grid: relax10, seeds: 12}
   fig11: {det_L: 198, det_grid: det, p: 0.008, q: [0.0, 0.1], grid: corr, rho: 0.1666}
   fig12: {p: 0.008, q: [0.0, 0.1, 0.5], grid: corr, rho: 0.1666}
   fig13: {p: 0.008, q: [0.0], grid: corr}
@@ -35,3 +36,4 @@ correlation:
   min_points: 3
 bootstrap: 50
 onset_sigmas: 3
+onset_fraction: 0.1

@@ -46,7 +46,7 @@ def test_a_toy_figure_end_to_end(tmp_path):
     assert list(pl.figure_curves) == [99] and len(pl.curves) == 1
     c = next(iter(pl.curves.values()))
     assert (c.L, c.p, c.q, c.rhos) == (cfg["L"], 0.25, 0.0, (0.1, 0.2, 0.3))
-    runs = curve_frame(c.L, c.rhos, range(pl.seeds), c.vmax, c.p, c.q, c.steps, c.discard)
+    runs = curve_frame(c.L, c.rhos, range(c.seeds), c.vmax, c.p, c.q, c.steps, c.discard)
     out = TOY.table(runs, figures.table_config(TOY, cfg))
     assert list(out) == ["table"] and (out["table"]["n_seeds"] == 3).all()
     table = tmp_path / TOY.table_path

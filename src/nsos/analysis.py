@@ -26,14 +26,15 @@ def mean_se(x):
     return m, se, n
 
 
+def bootstrap_values(fn, n_seeds: int, B: int, seed: int = BOOTSTRAP_SEED) -> np.ndarray:
+    """``fn(idx)`` for B resamples ``idx`` of the seed indices (fixed generator seed)."""
+    rng = np.random.default_rng(seed)
+    return np.asarray([fn(rng.integers(0, n_seeds, n_seeds)) for _ in range(B)], float)
+
+
 def bootstrap(fn, n_seeds: int, B: int, seed: int = BOOTSTRAP_SEED):
     """Standard deviation of ``fn(idx)`` over B resamples ``idx`` of the seed indices (NaNs dropped)."""
-    rng = np.random.default_rng(seed)
-    vals = []
-    for _ in range(B):
-        idx = rng.integers(0, n_seeds, n_seeds)
-        vals.append(fn(idx))
-    vals = np.asarray(vals, float)
+    vals = bootstrap_values(fn, n_seeds, B, seed)
     with warnings.catch_warnings(), np.errstate(invalid="ignore"):
         warnings.simplefilter("ignore", RuntimeWarning)
         return np.nanstd(vals, axis=0, ddof=1)
@@ -164,23 +165,60 @@ def exp_fit(r, amp, amp_se, noise_sigmas: float, min_points: int):
     return float(-1 / slope), float(np.exp(icpt)), n
 
 
-def correlation_length(G, window: int, noise_sigmas: float, min_points: int, B: int):
-    """xi from per-seed g(r) (seeds x r): window maxima of the seed mean, fitted by ``exp_fit``;
-    the SE of each window maximum is the SE over seeds of g at that r; bootstrap SE of xi.
-    Returns dict(xi, xi_se, A, n_fit, r, amp, amp_se)."""
+def correlation_length(G, window: int, noise_sigmas: float, min_points: int, B: int, sensitivity: bool = False):
+    """xi from per-seed g(r) (seeds x r): the window maxima of the seed mean (the SE of each is the SE
+    over seeds of g at its r), fitted by :func:`leading_decay`; bootstrap SEs of xi and xi_tail.
+    Returns dict(xi, xi_se, xi_tail, xi_tail_se, A, B, n_fit, chi2_red, model, r, amp, amp_se) and,
+    with ``sensitivity``, ``rules``: the same for today's single exponential over every window above
+    noise (:func:`exp_fit`, rule 'all') and for the first K windows (:func:`first_windows_fit`,
+    rules 'K2' .. 'K8'), each with its bootstrap SE."""
     G = np.asarray(G, float)
 
-    def estimate(idx):
+    def maxima(idx):
         Gi = G[idx]
         m = Gi.mean(axis=0)
         se = Gi.std(axis=0, ddof=1) / np.sqrt(len(idx)) if len(idx) > 1 else np.zeros_like(m)
         r, amp = window_maxima(m, window)
-        return r, amp, se[r], exp_fit(r, amp, se[r], noise_sigmas, min_points)
+        return r, amp, se[r]
+
+    def leading(idx):
+        res = leading_decay(*maxima(idx), noise_sigmas, min_points)
+        return np.array([res["xi"], res["xi_tail"]])
 
     allidx = np.arange(G.shape[0])
-    r, amp, amp_se, (xi, A, n) = estimate(allidx)
-    xi_se = bootstrap(lambda i: estimate(i)[3][0], G.shape[0], B) if G.shape[0] > 1 else np.nan
-    return {"xi": xi, "xi_se": float(xi_se), "A": A, "n_fit": n, "r": r, "amp": amp, "amp_se": amp_se}
+    r, amp, amp_se = maxima(allidx)
+    out = leading_decay(r, amp, amp_se, noise_sigmas, min_points)
+    se = bootstrap(leading, G.shape[0], B) if G.shape[0] > 1 else np.array([np.nan, np.nan])
+    out.update(xi_se=float(se[0]), xi_tail_se=float(se[1]) if out["model"] == "two" else np.nan,
+               r=r, amp=amp, amp_se=amp_se)
+    if sensitivity:
+        def others(idx):
+            rr, a, s = maxima(idx)
+            return np.array([exp_fit(rr, a, s, noise_sigmas, min_points)[0]]
+                            + [first_windows_fit(rr, a, s, K)[0] for K in SENSITIVITY_K])
+        vals = others(allidx)
+        ses = bootstrap(others, G.shape[0], B) if G.shape[0] > 1 else np.full(len(vals), np.nan)
+        xi_all, A_all, n_all = exp_fit(r, amp, amp_se, noise_sigmas, min_points)
+        rules = [{"rule": "all", "xi": vals[0], "xi_se": ses[0], "A": A_all, "n_fit": n_all,
+                  "chi2_red": _log_chi2(r[:n_all], amp[:n_all], amp_se[:n_all], xi_all, A_all)}]
+        for k, K in enumerate(SENSITIVITY_K):
+            xi_k, A_k, c_k = first_windows_fit(r, amp, amp_se, K)
+            rules.append({"rule": f"K{K}", "xi": vals[k + 1], "xi_se": ses[k + 1], "A": A_k, "n_fit": K,
+                          "chi2_red": c_k})
+        out["rules"] = rules
+    return out
+
+
+#: the numbers of leading windows of Fig. 12's sensitivity table
+SENSITIVITY_K = tuple(range(2, 9))
+
+
+def _log_chi2(r, amp, se, xi, A):
+    """Reduced chi^2 of a log-linear exponential fit (as :func:`exp_fit` weighs it)."""
+    if not np.isfinite(xi) or len(r) <= 2:
+        return np.nan
+    rel = np.where(se > 0, se / amp, 1.0)
+    return float((((np.log(amp) - np.log(A) + r / xi) / rel) ** 2).sum() / (len(r) - 2))
 
 
 # --- critical densities ------------------------------------------------------------------------
@@ -220,13 +258,28 @@ def flow_max_density_se(rho, f, f_se, B: int, seed: int = BOOTSTRAP_SEED):
 
 # --- measures on tables (one row per curve and density: rho, {obs}_mean, {obs}_se) ---------------
 
-def onsets_by(d, by: str, sigmas: float, obs: str = "success_rate") -> dict:
-    """The onset density (``onset_density``) of ``obs`` for each value of the column ``by``."""
+def onsets_by(d, by: str, sigmas: float | None = None, obs: str = "success_rate", fraction: float | None = None) -> dict:
+    """The onset density of ``obs`` for each value of the column ``by``: where it first reaches
+    ``fraction`` of its maximum (:func:`onset_fraction`) or, without a fraction, the first density
+    where it exceeds ``sigmas`` standard errors (:func:`onset_density`)."""
     out = {}
     for v, e in d.groupby(by):
         e = e.sort_values("rho")
-        out[v] = onset_density(e["rho"], e[f"{obs}_mean"], e[f"{obs}_se"], sigmas)
+        if fraction is not None:
+            out[v] = onset_fraction(e["rho"], e[f"{obs}_mean"], fraction)
+        else:
+            out[v] = onset_density(e["rho"], e[f"{obs}_mean"], e[f"{obs}_se"], sigmas)
     return out
+
+
+def onset_fraction_se(rho, S, S_se, frac: float, B: int, seed: int = BOOTSTRAP_SEED):
+    """:func:`onset_fraction` and its SE (parametric bootstrap: S redrawn within its SEs, B times)."""
+    rho, S, S_se = (np.nan_to_num(np.asarray(a, float)) for a in (rho, S, S_se))
+    rng = np.random.default_rng(seed)
+    boots = [onset_fraction(rho, S + rng.normal(0, 1, len(S)) * S_se, frac) for _ in range(B)]
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)
+        return onset_fraction(rho, S, frac), float(np.nanstd(boots, ddof=1))
 
 
 def monotone_in(d, by: str, obs: str, sign: int = 1, sigmas: float = 0.0, net: bool = False) -> list[bool]:
@@ -245,3 +298,177 @@ def monotone_in(d, by: str, obs: str, sign: int = 1, sigmas: float = 0.0, net: b
             ok = ok and sign * (m[-1] - m[0]) > 0
         out.append(ok)
     return out
+
+
+# --- estimators of the leading regime (Figs. 9, 12-14, claims 5-8) ------------------------------
+
+def fwhm_at(rho, y, h):
+    """Full width of a sampled peak at half of the height ``h`` (baseline 0): the half-height
+    crossings on either side of the maximum, each by linear interpolation between the two grid points
+    that bracket it; NaN where the curve does not fall below h/2 within the grid on a side."""
+    rho = np.asarray(rho, float)
+    y = np.asarray(y, float)
+    k = int(np.nanargmax(y))
+    half = h / 2
+    left = right = np.nan
+    for i in range(k, 0, -1):
+        if y[i - 1] < half <= y[i]:
+            left = rho[i - 1] + (half - y[i - 1]) * (rho[i] - rho[i - 1]) / (y[i] - y[i - 1])
+            break
+    for i in range(k, len(y) - 1):
+        if y[i + 1] < half <= y[i]:
+            right = rho[i] + (y[i] - half) * (rho[i + 1] - rho[i]) / (y[i] - y[i + 1])
+            break
+    return float(right - left)
+
+
+def peak_at(rho, y, x_c):
+    """The peak measured at a known position x_c on the grid (Fig. 9 at rho_c = N_c/L, where the
+    deterministic tau has a cusp a parabola cannot follow): height = y at the grid point nearest
+    x_c, width = :func:`fwhm_at` at that height, and the grid maximum's position."""
+    rho = np.asarray(rho, float)
+    y = np.asarray(y, float)
+    i = int(np.argmin(np.abs(rho - x_c)))
+    return float(rho[int(np.nanargmax(y))]), float(y[i]), fwhm_at(rho, y, y[i])
+
+
+def power_law_chi2(L, y, yerr):
+    """Weighted fit of log y = e log L + log A (errors yerr/y): returns (e, A, reduced chi^2)."""
+    L, y, s = (np.asarray(a, float) for a in (L, y, yerr))
+    ok = (y > 0) & np.isfinite(y) & (s > 0)
+    if ok.sum() < 2:
+        return np.nan, np.nan, np.nan
+    X, Y, w = np.log(L[ok]), np.log(y[ok]), (y[ok] / s[ok]) ** 2
+    e, a = np.polyfit(X, Y, 1, w=np.sqrt(w))
+    dof = ok.sum() - 2
+    chi2 = float((w * (Y - e * X - a) ** 2).sum() / dof) if dof > 0 else np.nan
+    return float(e), float(np.exp(a)), chi2
+
+
+def _leading_run(amp, se, noise_sigmas):
+    """Length of the run of windows, from the first one on, standing noise_sigmas SEs above 0."""
+    good = (amp > noise_sigmas * se) & (amp > 0)
+    n = 0
+    while n < len(good) and good[n]:
+        n += 1
+    return n
+
+
+#: two regimes means two well-separated scales: the tail's decay length is at least this many times
+#: the leading one (otherwise a curved single decay, as at q = 0, would be split in two)
+SCALE_SEPARATION = 3.0
+
+_RATES = np.geomspace(1 / 1000, 2.0, 161)  # candidate 1/xi: xi from 0.5 to 1000 windows of r
+
+
+def _best_exponentials(r, y, w, two: bool):
+    """Weighted least squares of y by A e^{-a r} (+ B e^{-b r}, a > b, A, B >= 0) over a log grid of
+    the rates, refined twice around the best cell (variable projection: A, B are linear).
+    Returns (chi2, a, A, b, B)."""
+    def solve(a_grid, b_grid):
+        E1 = np.exp(-np.outer(a_grid, r))  # (na, n)
+        S11 = (E1 * E1 * w).sum(1)
+        y1 = (E1 * y * w).sum(1)
+        yy = float((w * y * y).sum())
+        if not two:
+            A = y1 / S11
+            chi = np.where(A >= 0, yy - A * y1, np.inf)
+            i = int(np.argmin(chi))
+            return chi[i], a_grid[i], A[i], np.nan, 0.0, i, 0
+        E2 = np.exp(-np.outer(b_grid, r))
+        S22 = (E2 * E2 * w).sum(1)
+        y2 = (E2 * y * w).sum(1)
+        S12 = (E1 * w) @ E2.T  # (na, nb)
+        det = S11[:, None] * S22[None, :] - S12 ** 2
+        with np.errstate(invalid="ignore", divide="ignore"):
+            A = (S22[None, :] * y1[:, None] - S12 * y2[None, :]) / det
+            B = (S11[:, None] * y2[None, :] - S12 * y1[:, None]) / det
+            chi = yy - A * y1[:, None] - B * y2[None, :]
+        bad = ~((A > 0) & (B > 0) & (a_grid[:, None] >= b_grid[None, :] * SCALE_SEPARATION) & (det > 0))
+        chi = np.where(bad, np.inf, chi)
+        i, j = np.unravel_index(int(np.argmin(chi)), chi.shape)
+        return chi[i, j], a_grid[i], A[i, j], b_grid[j], B[i, j], i, j
+
+    a_grid = b_grid = _RATES
+    best = solve(a_grid, b_grid)
+    for _ in range(2):  # refine on a finer grid around the best rates
+        _, a, _, b, _, _, _ = best
+        if not np.isfinite(best[0]):
+            break
+        step = a_grid[1] / a_grid[0] if len(a_grid) > 1 else 1.05
+        a_grid = a * np.geomspace(1 / step, step, 21)
+        if two:
+            bstep = b_grid[1] / b_grid[0] if len(b_grid) > 1 else 1.05
+            b_grid = b * np.geomspace(1 / bstep, bstep, 21)
+        best = solve(a_grid, b_grid)
+    return best[:5]
+
+
+#: the two-scale model replaces the single exponential only when it lowers chi^2 (scaled by its own
+#: reduced chi^2 where that exceeds 1) by more than this: the 3-sigma (99.73%) point of a chi^2
+#: with 2 degrees of freedom, the two parameters it adds
+TWO_SCALE_DCHI2 = -2 * np.log(1 - 0.9973)
+
+
+def leading_decay(r, amp, amp_se, noise_sigmas: float, min_points: int) -> dict:
+    """The decay length xi of the *leading* window maxima of g(r) (Fig. 12's "maximum amplitude").
+
+    Fitted in amplitude space, weighted by the SEs, over the run of windows that stand
+    ``noise_sigmas`` SEs above zero (as :func:`exp_fit`): a single exponential A e^{-r/xi}, and —
+    with 5 windows or more — the two-scale decay A e^{-r/xi} + B e^{-r/xi_tail} (xi_tail >= SCALE_SEPARATION * xi,
+    A, B > 0).  The two-scale model is taken when its fast part carries the first window and it lowers
+    chi^2 by more than ``TWO_SCALE_DCHI2`` (after scaling by its reduced chi^2 where > 1); xi is then the short, leading scale and xi_tail the
+    slow tail's.  Returns dict(xi, A, xi_tail, B, n_fit, chi2_red, model = 'one' | 'two' | 'none').
+    """
+    r, amp, se = (np.asarray(a, float) for a in (r, amp, amp_se))
+    n = _leading_run(amp, se, noise_sigmas)
+    out = {"xi": np.nan, "A": np.nan, "xi_tail": np.nan, "B": np.nan, "n_fit": n, "chi2_red": np.nan,
+           "model": "none"}
+    if n < min_points:
+        return out
+    x, y = r[:n], amp[:n]
+    w = 1 / np.where(se[:n] > 0, se[:n], np.nanmin(se[:n][se[:n] > 0]) if np.any(se[:n] > 0) else 1.0) ** 2
+    c1, a1, A1, _, _ = _best_exponentials(x, y, w, two=False)
+    out.update(xi=1 / a1, A=A1, model="one", chi2_red=c1 / (n - 2) if n > 2 else np.nan)
+    if n >= 5:
+        c2, a2, A2, b2, B2 = _best_exponentials(x, y, w, two=True)
+        if np.isfinite(c2):
+            scale = max(1.0, c2 / (n - 4)) if n > 4 else 1.0
+            leads = A2 * np.exp(-a2 * x[0]) > B2 * np.exp(-b2 * x[0])  # the fast part carries window 1
+            if leads and (c1 - c2) / scale > TWO_SCALE_DCHI2:
+                out.update(xi=1 / a2, A=A2, xi_tail=1 / b2, B=B2, model="two",
+                           chi2_red=c2 / (n - 4) if n > 4 else np.nan)
+    return out
+
+
+def first_windows_fit(r, amp, amp_se, K: int):
+    """Single exponential through the first K window maxima (log-linear, weighted): (xi, A, chi2_red);
+    NaN when one of them is not positive or the amplitude does not decay (Fig. 12's sensitivity
+    table)."""
+    r, amp, se = (np.asarray(a, float)[:K] for a in (r, amp, amp_se))
+    if len(amp) < K or K < 2 or np.any(amp <= 0):
+        return np.nan, np.nan, np.nan
+    rel = np.where(se > 0, se / amp, 1.0)
+    slope, icpt = np.polyfit(r, np.log(amp), 1, w=1 / rel)
+    if slope >= 0:
+        return np.nan, np.nan, np.nan
+    chi2 = float((((np.log(amp) - slope * r - icpt) / rel) ** 2).sum() / (K - 2)) if K > 2 else np.nan
+    return float(-1 / slope), float(np.exp(icpt)), chi2
+
+
+def onset_fraction(rho, S, frac: float):
+    """The onset of a rising curve where it first reaches ``frac`` of its maximum: the density,
+    interpolated linearly between the two grid points that bracket the first crossing (claims 5-7;
+    the tiny S that random braking produces at low density stays below any fixed fraction).
+    NaN when the curve starts above the level or has no positive maximum."""
+    rho = np.asarray(rho, float)
+    S = np.nan_to_num(np.asarray(S, float), nan=0.0)
+    top = S.max() if len(S) else 0.0
+    if not top > 0:
+        return np.nan
+    level = frac * top
+    hit = np.flatnonzero(S >= level)
+    i = int(hit[0])
+    if i == 0:
+        return float(rho[0]) if S[0] == level else np.nan
+    return float(rho[i - 1] + (level - S[i - 1]) * (rho[i] - rho[i - 1]) / (S[i] - S[i - 1]))

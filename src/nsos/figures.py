@@ -118,6 +118,36 @@ def _relaxation(spec, make):
             yield make.relaxation(spec["grid"], spec["p"], q, L, spec["relax_factor"], spec["T"])
 
 
+def _relaxation_critical(spec, make):
+    """Fig. 9: on grids around rho_c scaled with L (``scaled_grid``), and the paper's apparent protocol
+    (``paper_grid``: its ring lengths on a fixed grid, fewer seeds) for comparison."""
+    from .plan import critical_grid
+
+    g = spec["scaled_grid"]
+    vmax = make.config["vmax"]
+    for L in spec["L"]:
+        for q in spec["q"]:
+            yield make.relaxation(f"rc{g['c']:g}x{g['k']}", spec["p"], q, L, spec["relax_factor"], spec["T"],
+                                  rhos=critical_grid(L, vmax, g["c"], g["k"]), seeds=spec.get("seeds", 0))
+    old = spec["paper_grid"]
+    for L in old["L"]:
+        for q in spec["q"]:
+            yield make.relaxation(old["grid"], spec["p"], q, L, spec["relax_factor"], spec["T"], seeds=old["seeds"])
+
+
+def _critical_rings(spec, config):
+    n = config["vmax"] + 1
+    bad = [L for L in spec["L"] if L % n]
+    if bad:
+        return f"L' ({bad}) must be multiples of vmax + 1 = {n}, so that rho_c L is a whole number of vehicles"
+    both = set(spec["L"]) & set(spec["paper_grid"]["L"])
+    if both:
+        return f"paper_grid.L' shares ring lengths {sorted(both)} with 'L'; the table tells the protocols apart by L"
+    if spec["paper_grid"]["grid"] not in config["grids"]:
+        return f"paper_grid.grid' names an unknown grid '{spec['paper_grid']['grid']}'"
+    return None
+
+
 def _correlation_det_and_q(spec, make):
     yield make.stationary(spec["det_grid"], 0.0, 0.0, L=spec["det_L"], g=True)
     yield from _each("q", spec, make, g=True)
@@ -162,11 +192,14 @@ FIGURES: tuple[Figure, ...] = (
            caption="Fig. 7 — order parameter m(rho) at L = 1000, p = 0.25 for several q."),
     Figure(8, "order_success", curves=_one, table=tables.stationary_tables, plot=_plot("fig08"),
            caption="Fig. 8 — order parameter m and success rate S near the critical density, p = q = 0.25."),
-    Figure(9, "relaxation_det", curves=_relaxation, table=tables.relaxation_tables, fit=True,
-           table_keys=("bootstrap",), plot=_plot("fig09"), paper=("Z", "MU"),
-           caption="Fig. 9 — relaxation time tau(rho) near the transition for several L, deterministic case "
-                   "p = q = 0 (runs of 10 L steps for v(t), then T = 5000 for v_inf). Right: peak height tau_m(L) "
-                   f"and FWHM sigma(L) with the power-law fits (paper: z = {paper.Z}, mu = {paper.MU})."),
+    Figure(9, "relaxation_det", curves=_relaxation_critical, table=tables.relaxation_critical_tables, fit=True,
+           table_keys=("bootstrap", "vmax", "figures.fig09.L", "figures.fig09.paper_grid.L"), plot=_plot("fig09"),
+           paper=("Z", "MU"), check=_critical_rings,
+           caption="Fig. 9 — relaxation time tau(rho) of the deterministic case p = q = 0 around rho_c = 1/6, on "
+                   "rings with L divisible by 6 and density grids scaled with L (runs of 10 L steps for v(t), then "
+                   "T = 5000 for v_inf). (b) tau_m = tau(rho_c) and the FWHM sigma against L with the power-law fits, "
+                   "filled: these grids, open: the paper's apparent protocol (fixed grid, parabola vertex). "
+                   f"(c) data collapse tau/L^z against (rho - rho_c) L^(1/mu) (paper: z = {paper.Z}, mu = {paper.MU})."),
     Figure(10, "relaxation_nsos", curves=_relaxation, table=tables.relaxation_table_only,
            table_keys=("bootstrap",), plot=_plot("fig10"),
            caption="Fig. 10 — relaxation time tau(rho) for NSOS (q = 0.1) and NS (q = 0) at p = 0.05."),

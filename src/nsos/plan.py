@@ -8,7 +8,8 @@ p = q = 0.25, vmax = 5 in Figs. 3, 4 and 7) is simulated once.  Used by ``workfl
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+import math
+from dataclasses import dataclass, field, replace
 
 from .params import n_vehicles
 
@@ -49,6 +50,7 @@ class Curve:
     rhos: tuple
     rmax: int = 0
     g_every: int = 1
+    seeds: int = 0  # seeds simulated per density (0: the figure's ``seeds``); not part of the id
 
     @property
     def id(self) -> str:
@@ -70,23 +72,42 @@ class Plan:
     figure_names: dict = field(default_factory=dict)  # fig number -> file stem (Figure.name)
 
     def add(self, fig: int, c: Curve):
-        self.curves.setdefault(c.id, c)
+        """Add a figure's curve; a curve shared by figures asking for different seed counts is
+        simulated with the largest (seed s is the same run whichever figure asks for it)."""
+        old = self.curves.get(c.id)
+        if old is None or old.seeds < c.seeds:
+            self.curves[c.id] = c
         self.figure_curves.setdefault(fig, [])
         if c.id not in self.figure_curves[fig]:
             self.figure_curves[fig].append(c.id)
 
     @property
     def seeds(self) -> int:
+        """The config-wide default number of seeds (a figure's ``seeds`` overrides it)."""
         return int(self.config["seeds"])
 
-    def seed_blocks(self) -> list[tuple[int, int]]:
-        """Inclusive (first, last) seed of each job; the blocks tile 0 .. seeds-1 (seeds_per_job
-        larger than seeds means one job per curve)."""
-        k = min(int(self.config["seeds_per_job"]), self.seeds)
-        return [(a, min(a + k, self.seeds) - 1) for a in range(0, self.seeds, k)]
+    def seed_blocks(self, curve_id: str) -> list[tuple[int, int]]:
+        """Inclusive (first, last) seed of each job of a curve; the blocks tile 0 .. seeds-1 in
+        steps of seeds_per_job (larger than seeds: one job per curve)."""
+        n = self.curves[curve_id].seeds
+        k = min(int(self.config["seeds_per_job"]), n)
+        return [(a, min(a + k, n) - 1) for a in range(0, n, k)]
 
-    def block_names(self) -> list[str]:
-        return [f"{a:04d}-{b:04d}" for a, b in self.seed_blocks()]
+    def block_names(self, curve_id: str) -> list[str]:
+        return [block_name(b) for b in self.seed_blocks(curve_id)]
+
+    def jobs(self) -> int:
+        return sum(len(self.seed_blocks(i)) for i in self.curves)
+
+
+def block_name(block: tuple[int, int]) -> str:
+    """'0000-0099' for the inclusive seed block (0, 99); :func:`parse_block` inverts it."""
+    return f"{block[0]:04d}-{block[1]:04d}"
+
+
+def parse_block(name: str) -> tuple[int, int]:
+    a, b = name.split("-")
+    return int(a), int(b)
 
 
 class ConfigError(ValueError):
@@ -108,10 +129,22 @@ class CurveMaker:
                      int(c["steps"] if steps is None else steps), int(c["discard"] if discard is None else discard),
                      grid, self.grids[grid], int(corr["rmax"]) if g else 0, int(corr["g_every"]) if g else 1)
 
-    def relaxation(self, grid, p, q, L, relax_factor, T) -> Curve:
-        """A run of relax_factor * L transient steps (sampled for eq. 2), then T stationary steps."""
+    def relaxation(self, grid, p, q, L, relax_factor, T, rhos=None, seeds=0) -> Curve:
+        """A run of relax_factor * L transient steps (sampled for eq. 2), then T stationary steps; on
+        the named grid, or on ``rhos`` (then ``grid`` only names them in the curve id)."""
         t_relax = int(relax_factor) * int(L)
-        return self.stationary(grid, p, q, L=L, steps=t_relax + int(T), discard=t_relax)
+        return Curve(int(L), int(self.config["vmax"]), float(p), float(q), t_relax + int(T), t_relax, grid,
+                     self.grids[grid] if rhos is None else tuple(rhos), seeds=int(seeds))
+
+
+def critical_grid(L: int, vmax: int, c: float, k: int) -> tuple:
+    """Densities N/L around rho_c = 1/(vmax+1) scaled with the ring (Fig. 9): N = L/(vmax+1) +
+    round(j c sqrt(L)) for j = -k .. k, i.e. rho_c + j c / sqrt(L) rounded to whole vehicles, so the
+    grid contains rho_c itself and resolves a peak whose width shrinks like 1/sqrt(L) equally well
+    at every L.  L must be a multiple of vmax + 1."""
+    n_c = L // (vmax + 1)
+    ns = sorted({n_c + int(math.floor(j * c * math.sqrt(L) + 0.5)) for j in range(-k, k + 1)})
+    return tuple(n / L for n in ns if 0 < n <= L)
 
 
 def check_config(config: dict, figures=None) -> None:
@@ -152,8 +185,10 @@ def build(config: dict, figures=None) -> Plan:
     for fig in FIGURES if figures is None else figures:
         if fig.curves is not None:
             plan.figure_names[fig.number] = fig.name
-            for curve in fig.curves(config["figures"][fig.key], make):
-                plan.add(fig.number, curve)
+            spec = config["figures"][fig.key]
+            seeds = int(spec.get("seeds", config["seeds"]))
+            for curve in fig.curves(spec, make):
+                plan.add(fig.number, curve if curve.seeds else replace(curve, seeds=seeds))
     return plan
 
 
@@ -200,13 +235,13 @@ def summary(plan: Plan, ns_per_update: dict | None = None) -> list[dict]:
     first used)."""
     seen: set = set()
     rows = []
-    nblocks = len(plan.seed_blocks())
     for fig in sorted(plan.figure_curves):
         ids = plan.figure_curves[fig]
         new = [i for i in ids if i not in seen]
         seen.update(ids)
-        upd = {i: plan.curves[i].updates_per_seed() * plan.seeds for i in new}
-        row = {"figure": plan.figure_names[fig], "curves": len(ids), "new_curves": len(new), "jobs": len(new) * nblocks,
+        upd = {i: plan.curves[i].updates_per_seed() * plan.curves[i].seeds for i in new}
+        row = {"figure": plan.figure_names[fig], "curves": len(ids), "new_curves": len(new),
+               "jobs": sum(len(plan.seed_blocks(i)) for i in new),
                "updates": sum(upd.values()),
                "nsos_updates": sum(u for i, u in upd.items() if plan.curves[i].q > 0)}
         if ns_per_update is not None:

@@ -43,8 +43,8 @@ def from_tables(source="docs/results", figures_dir="paper_figures", report_path=
         if log:
             log(f"{fig.name}: {out['png']}")
     if numbers is None:
-        rows = report.build(src / "tables", src / "analysis", report.report_config(config))
+        _, text = report.document(src / "tables", src / "analysis", report.report_config(config), record)
         with atomic_path(report_path) as tmp:
-            tmp.write_text(report.markdown(rows, report.report_config(config), record))
+            tmp.write_text(text)
         written.append(str(report_path))
     return written

@@ -3,8 +3,12 @@ and a verdict computed from the tables by the stated criterion (never written by
 
 A claim is data (:class:`Claim`: number, text, figure, paper value, criterion, check function);
 the checks are short and use the shared measures of ``nsos.analysis``.  Verdicts: "reproduced"
-(every part of the claim meets its criterion), "partly" (some parts do), "not reproduced" (none
-does).  Differences are judged in units of the combined standard error sigma.
+(every part of the claim meets its criterion), "partly" (some parts do, some are contradicted),
+"not reproduced" (none does), "unresolved at n seeds" (no part is contradicted, but some cannot be
+decided at the sigma reached with n seeds: a part is then None).  Differences are judged in units
+of the combined standard error sigma.  Every claim not reproduced carries a computed reason: the
+estimator (with its sensitivity table below the claims), the reading of the rules, statistics, or
+a contradiction with the paper.
 """
 
 from __future__ import annotations
@@ -19,11 +23,37 @@ import pandas as pd
 from . import analysis, paper, provenance
 from .figures import fig_name, select
 
-OK, PARTLY, NOT = "reproduced", "partly", "not reproduced"
+OK, PARTLY, NOT, UNRESOLVED = "reproduced", "partly", "not reproduced", "unresolved"
+KINDS = (OK, PARTLY, NOT, UNRESOLVED)
 
 #: the config keys the report reads (its rule's params: nothing else reruns it)
 REPORT_KEYS = ("L", "vmax", "steps", "discard", "seeds", "figures.fig09.L", "figures.fig12.rho", "onset_sigmas",
-               "bootstrap")
+               "onset_fraction", "bootstrap")
+
+#: the onset rules of the sensitivity table (fractions of the maximum of S; None = the first rho
+#: with S above onset_sigmas standard errors, the rule before)
+ONSET_RULES = (0.05, 0.1, 0.2, 0.5, None)
+
+
+def decide(diff: float, se: float, agree: float = 2.0, contradict: float = 3.0):
+    """A quantitative part: True when |diff| <= agree sigma, False beyond contradict sigma, None
+    (undecided at this sigma) in between; False when diff is not finite."""
+    if not np.isfinite(diff):
+        return False
+    if not np.isfinite(se) or se <= 0:
+        return bool(abs(diff) <= 1e-12)
+    z = abs(diff) / se
+    return True if z <= agree else (False if z > contradict else None)
+
+
+def directional(delta: float, se: float, k: float = 3.0):
+    """A directional part ("A exceeds B"): True when delta > k sigma, False when delta < -k sigma,
+    None (undecided) in between."""
+    if not np.isfinite(delta):
+        return False
+    if delta > k * se:
+        return True
+    return False if delta < -k * se else None
 
 
 def report_config(config: dict) -> dict:
@@ -49,6 +79,10 @@ class Context:
         return int(self.config["bootstrap"])
 
     @property
+    def fraction(self) -> float:
+        return float(self.config["onset_fraction"])
+
+    @property
     def rho_corr(self) -> float:
         """The density of the correlation study (the paper's rho_c = 0.1666), from the config."""
         return float(self.config["figures"]["fig12"]["rho"])
@@ -66,7 +100,7 @@ class Context:
 
     def words(self) -> dict:
         """Values the claim and criterion texts may name as {placeholders}."""
-        return {"sig": self.sigmas, "rho_corr": format(self.rho_corr, "g")}
+        return {"sig": self.sigmas, "rho_corr": format(self.rho_corr, "g"), "frac": f"{self.fraction:.0%}"}
 
 
 @dataclass
@@ -78,6 +112,8 @@ class Outcome:
     parts: list
     detail: dict = field(default_factory=dict)
     note: str | None = None
+    reason: str = ""  # why, where the claim is not reproduced (computed by the check)
+    seeds: int = 0  # seeds behind the undecided parts (for "unresolved at n seeds")
 
 
 @dataclass(frozen=True)
@@ -101,13 +137,24 @@ class Row:
     value: str
     verdict: str
     note: str
+    reason: str = ""
 
 
-def verdict(parts: list) -> str:
-    parts = [bool(p) for p in parts]
-    if parts and all(parts):
+def verdict(parts: list, seeds: int = 0) -> str:
+    """OK / PARTLY / NOT from the parts met (True) and contradicted (False); "unresolved at n seeds"
+    when none is contradicted and some are undecided (None)."""
+    parts = [None if p is None else bool(p) for p in parts]
+    if parts and all(p is True for p in parts):
         return OK
-    return PARTLY if any(parts) else NOT
+    if any(p is False for p in parts):
+        return PARTLY if any(p is True for p in parts) else NOT
+    if not parts:
+        return NOT
+    return f"{UNRESOLVED} at {seeds} seeds" if seeds else UNRESOLVED
+
+
+def kind_of(v: str) -> str:
+    return UNRESOLVED if v.startswith(UNRESOLVED) else v
 
 
 def _pm(x, s, nd=3) -> str:
@@ -173,7 +220,14 @@ def fmax_density(ctx: Context) -> Outcome:
                 still_q.append(abs(a[0] - b[0]) <= max(2 * np.hypot(a[1], b[1]), max(a[2], b[2])))
     vm5 = vms[-1]
     value = "; ".join(f"(p={p:g},q={q:g}) vmax={vm5}: {_pm(*est[(p, q, vm5)][:2])}" for p, q in pqs)
-    return Outcome(value, [falls_v, all(falls_p) and falls_p != [], all(still_q) and still_q != []],
+    moved = [(q, vm) for vm in vms for q in qs[1:] if (ps[0], q, vm) in est
+             and abs(est[(ps[0], q, vm)][0] - est[(ps[0], qs[0], vm)][0]) > est[(ps[0], q, vm)][2] + 1e-12]
+    reason = (f"estimator: rho(f_max) is a parabola vertex on a grid of step {analysis.grid_step_at(d['rho'].unique(), 0.2):g}; "
+              "its shifts with p are below 2σ or a step" if not moved else
+              f"rule reading: at p = {ps[0]:g} overtaking moves rho(f_max) by more than a grid step at "
+              f"{len(moved)} (q, vmax) (docs/model.md: the headway reading's platoons)")
+    return Outcome(value, [falls_v, all(falls_p) and falls_p != [], all(still_q) and still_q != []], reason=reason,
+                   detail=
                    {"falls_v": falls_v, "falls_p": sum(falls_p), "n_p": len(falls_p), "still_q": sum(still_q),
                     "n_q": len(still_q)})
 
@@ -187,7 +241,7 @@ def _plateau_width(e: pd.DataFrame) -> float:
 
 def flow_vs_q(ctx: Context) -> Outcome:
     d = ctx.table(3)
-    parts, notes = [], []
+    parts, notes, higher = [], [], []
     for p, dp in d.groupby("p"):
         qs = sorted(dp["q"].unique())
         fmax = {q: dp[dp["q"] == q].sort_values("flow_mean").iloc[-1] for q in qs}
@@ -196,11 +250,15 @@ def flow_vs_q(ctx: Context) -> Outcome:
         grows = analysis.monotone_in(dp[dp["rho"] >= 0.5], "q", "flow", sigmas=2, net=True)
         w0, w1 = _plateau_width(dp[dp["q"] == qs[0]]), _plateau_width(dp[dp["q"] == qs[-1]])
         parts += [all(lower), all(grows), w1 > w0]
+        higher += [q for q in qs[1:] if fmax[q]["flow_mean"] > fmax[qs[0]]["flow_mean"]]
         notes.append(f"p={p:g}: f_max(q=0)={fmax[qs[0]]['flow_mean']:.4f}, f_max(q={qs[-1]:g})="
                      f"{fmax[qs[-1]]['flow_mean']:.4f}; lower for {sum(lower)}/{len(lower)} q>0; "
                      f"f grows with q at {sum(grows)}/{len(grows)} rho≥0.5; width of f≥0.95 f_max: "
                      f"{w0:.2f} (q=0) vs {w1:.2f} (q={qs[-1]:g})")
-    return Outcome("; ".join(notes), parts)
+    reason = ("rule reading: f_max rises above the NS value for q = " + ", ".join(f"{q:g}" for q in sorted(set(higher)))
+              + " (the headway reading's rigid platoons, docs/model.md)" if higher else
+              "contradiction: the flow does not behave as stated in the jammed regime")
+    return Outcome("; ".join(notes), parts, reason=reason)
 
 
 def _S_above(d: pd.DataFrame, onsets: dict) -> pd.DataFrame:
@@ -208,52 +266,109 @@ def _S_above(d: pd.DataFrame, onsets: dict) -> pd.DataFrame:
     return d[d["rho"] > max(finite)] if finite else d
 
 
+def _onsets(ctx: Context, d: pd.DataFrame, by: str, fraction) -> dict:
+    """{value of by: (onset, se)} under one onset rule (a fraction of max S, or None: > sigmas SE)."""
+    out = {}
+    for v, e in d.groupby(by):
+        e = e.sort_values("rho")
+        if fraction is None:
+            out[v] = (analysis.onset_density(e["rho"], e["success_rate_mean"], e["success_rate_se"], ctx.sigmas),
+                      np.nan)
+        else:
+            out[v] = analysis.onset_fraction_se(e["rho"], e["success_rate_mean"], e["success_rate_se"], fraction,
+                                                ctx.B)
+    return out
+
+
+def _rule_name(fraction) -> str:
+    return f"{fraction:.0%} of max S" if fraction is not None else "first S > {sig:g}σ"
+
+
 def success_vs_q(ctx: Context) -> Outcome:
     d = ctx.table(5)
-    onsets = analysis.onsets_by(d, "q", ctx.sigmas)
+    on = _onsets(ctx, d, "q", ctx.fraction)
     parts, notes = [], []
     for q, e in d.groupby("q"):
         e = e.sort_values("rho")
-        on = onsets[q]
-        zero_below = bool((e[e["rho"] < on]["success_rate_mean"] == 0).all()) if np.isfinite(on) else False
-        k = int(np.nanargmax(e["success_rate_mean"].to_numpy()))
-        parts += [zero_below, 0 < k < len(e) - 1]
-        notes.append(f"q={q:g}: onset {on:.3g}, max S={e['success_rate_mean'].iloc[k]:.3g} at rho={e['rho'].iloc[k]:.3g}")
-    order = analysis.monotone_in(_S_above(d, onsets), "q", "success_rate")
+        S = e["success_rate_mean"].fillna(0).to_numpy()
+        k = int(np.nanargmax(S))
+        below = e[e["rho"] < on[q][0]]["success_rate_mean"].fillna(0)
+        tail = float(below.max() / S[k]) if len(below) else 0.0
+        parts.append(0 < k < len(e) - 1)
+        notes.append(f"q={q:g}: onset {_pm(*on[q])} (S below it ≤ {tail:.1%} of max), max S = {S[k]:.3g} at "
+                     f"rho = {e['rho'].iloc[k]:.3g}")
+    order = analysis.monotone_in(_S_above(d, {q: v[0] for q, v in on.items()}), "q", "success_rate")
     parts.append(bool(order) and np.mean(order) >= 0.9)
-    return Outcome("; ".join(notes) + f"; S increasing in q at {sum(order)}/{len(order)} rho above onset", parts)
+    reason = "" if all(parts) else "contradiction: the maximum or the order in q is not as the paper states"
+    return Outcome("; ".join(notes) + f"; S increasing in q at {sum(order)}/{len(order)} rho above the onsets",
+                   parts, reason=reason)
 
 
 def success_vs_p(ctx: Context) -> Outcome:
     d = ctx.table(6)
-    on = analysis.onsets_by(d, "p", ctx.sigmas)
+    on = _onsets(ctx, d, "p", ctx.fraction)
     ps = sorted(on)
-    falls = all(on[a] >= on[b] for a, b in zip(ps, ps[1:])) and on[ps[0]] > on[ps[-1]]
-    finite = [v for v in on.values() if np.isfinite(v)]
+    steps = [directional(on[a][0] - on[b][0], np.hypot(on[a][1], on[b][1])) for a, b in zip(ps, ps[1:])]
+    # falls: the onset at the smallest p lies above that at the largest, and no step rises
+    falls = directional(on[ps[0]][0] - on[ps[-1]][0], np.hypot(on[ps[0]][1], on[ps[-1]][1]))
+    if falls and any(x is False for x in steps):
+        falls = False
+    finite = [v[0] for v in on.values() if np.isfinite(v[0])]
     order = analysis.monotone_in(d[d["rho"] > (max(finite) if finite else 0)], "p", "success_rate", sign=-1)
-    v = ", ".join(f"p={p:g}: {on[p]:.3g}" for p in ps)
-    return Outcome(f"onsets {v}; S decreasing in p at {sum(order)}/{len(order)} rho above all onsets",
-                   [falls, bool(order) and np.mean(order) >= 0.9])
+    v = ", ".join(f"p={p:g}: {_pm(*on[p])}" for p in ps)
+    parts = [falls, bool(order) and np.mean(order) >= 0.9]
+    loose = analysis.monotone_in(d[d["rho"] > (max(finite) if finite else 0)], "p", "success_rate", sign=-1, sigmas=2)
+    reason = ""
+    if not parts[1]:
+        reason = (f"statistics: S decreases in p at {sum(loose)}/{len(loose)} densities within 2σ"
+                  if loose and np.mean(loose) >= 0.9 else
+                  f"contradiction: S rises with p beyond 2σ at {len(loose) - sum(loose)} densities") + "; "
+    if parts[0] is False:
+        reason += "contradiction: the onset does not fall with p (see the onset sensitivity table)"
+    elif parts[0] is None:
+        reason += "statistics: the onsets at the smallest and largest p differ by less than 3σ"
+    reason = reason.rstrip("; ")
+    return Outcome(f"onsets ({ctx.fraction:.0%} of max S) {v}; S decreasing in p at {sum(order)}/{len(order)} rho "
+                   "above all onsets", parts, reason=reason, seeds=int(d["n_seeds"].min()))
+
+
+def _m_markers(d7: pd.DataFrame) -> dict:
+    """The rho where m first exceeds 10% of its maximum: a q-comparable marker of the transition."""
+    out = {}
+    for q, e in d7.groupby("q"):
+        e = e.sort_values("rho")
+        out[q] = float(e["rho"][e["order_parameter_mean"] > 0.1 * e["order_parameter_mean"].max()].iloc[0])
+    return out
+
+
+def _agree_within_step(ctx: Context, d, on: dict) -> bool:
+    vals = np.array([v[0] for v in on.values()], float)
+    if not np.isfinite(vals).all():
+        return False
+    step = max(analysis.grid_step_at(e.sort_values("rho")["rho"], on[q][0]) for q, e in d.groupby("q"))
+    return bool(np.ptp(vals) <= step + 1e-12)
 
 
 def critical_density_q(ctx: Context) -> Outcome:
     d = ctx.table(5)
-    on = analysis.onsets_by(d, "q", ctx.sigmas)
-    steps = [analysis.grid_step_at(e.sort_values("rho")["rho"], on[q]) for q, e in d.groupby("q")]
-    vals = np.array(list(on.values()), float)
-    spread = np.nanmax(vals) - np.nanmin(vals) if np.isfinite(vals).any() else np.nan
-    step = np.nanmax(steps) if steps else np.nan
+    on = _onsets(ctx, d, "q", ctx.fraction)
+    s_ok = _agree_within_step(ctx, d, on)
     d7 = ctx.table(7)
-    m_on = {}
-    for q, e in d7.groupby("q"):
-        e = e.sort_values("rho")
-        # the rho where m first exceeds 10% of its maximum: a q-comparable marker of the transition
-        m_on[q] = float(e["rho"][e["order_parameter_mean"] > 0.1 * e["order_parameter_mean"].max()].iloc[0])
+    m_on = _m_markers(d7)
     mvals = np.array(list(m_on.values()))
-    mstep = analysis.grid_step_at(d7["rho"].unique(), float(np.median(mvals)))
-    return Outcome("S onset: " + ", ".join(f"q={q:g}: {v:.3g}" for q, v in on.items())
-                   + "; m > 10% of max from: " + ", ".join(f"q={q:g}: {v:.3g}" for q, v in m_on.items()),
-                   [np.isfinite(spread) and spread <= step, np.ptp(mvals) <= mstep])
+    m_ok = bool(np.ptp(mvals) <= analysis.grid_step_at(d7["rho"].unique(), float(np.median(mvals))))
+    fmax = {q: _fmax(e, ctx.B)[0] for q, e in d7.groupby("q")}
+    others = [r for r in ONSET_RULES if r != ctx.fraction]
+    holds = [_rule_name(r).format(sig=ctx.sigmas) for r in others if _agree_within_step(ctx, d, _onsets(ctx, d, "q", r))]
+    reason = ""
+    if not (s_ok and m_ok):
+        reason = ("estimator: " if holds else "contradiction: ") + (
+            "the S onsets agree under " + ", ".join(holds) if holds else
+            "no onset rule of the sensitivity table makes the S onsets agree") +             ("" if m_ok else "; the m markers differ by more than a grid step")
+    return Outcome("S onset (" + f"{ctx.fraction:.0%}" + " of max): " + ", ".join(f"q={q:g}: {_pm(*v)}" for q, v in on.items())
+                   + "; m > 10% of max from: " + ", ".join(f"q={q:g}: {v:.3g}" for q, v in m_on.items())
+                   + "; rho(f_max), Fig. 7: " + ", ".join(f"q={q:g}: {v:.3g}" for q, v in fmax.items()),
+                   [s_ok, m_ok], reason=reason)
 
 
 def order_parameter(ctx: Context) -> Outcome:
@@ -265,7 +380,7 @@ def order_parameter(ctx: Context) -> Outcome:
         grows.append(b["order_parameter_mean"] - a["order_parameter_mean"]
                      > 2 * np.hypot(a["order_parameter_se"], b["order_parameter_se"]))
     d8 = ctx.table(8).sort_values("rho")
-    on = analysis.onset_density(d8["rho"], d8["success_rate_mean"], d8["success_rate_se"], ctx.sigmas)
+    on = analysis.onset_fraction(d8["rho"], d8["success_rate_mean"], ctx.fraction)
     near = d8[(d8["rho"] >= on - 0.03) & (d8["rho"] <= on + 0.01)] if np.isfinite(on) else d8.iloc[:0]
     diff = (near["order_parameter_mean"] - near["success_rate_mean"]).abs()
     comb = np.hypot(near["order_parameter_se"], near["success_rate_se"])
@@ -276,17 +391,31 @@ def order_parameter(ctx: Context) -> Outcome:
 
 
 def relaxation_deterministic(ctx: Context) -> Outcome:
-    f = ctx.fit(9).sort_values("L")
-    r = f.iloc[0]
-    d = ctx.table(9)
-    rc = paper.rho_c(int(d["vmax"].iloc[0]))
-    step = analysis.grid_step_at(d["rho"].unique(), rc)
-    at_rc = [abs(x - rc) <= max(step, 2 * s) for x, s in zip(f["rho_peak"], f["rho_peak_se"])]
-    z_ok = abs(r["z"] - float(paper.Z)) <= 2 * r["z_se"]
-    mu_ok = abs(r["mu"] - float(paper.MU)) <= 2 * r["mu_se"]
-    return Outcome("peak at " + ", ".join(f"{x:.4f}" for x in f["rho_peak"])
-                   + f" (L = {', '.join(str(int(x)) for x in f['L'])}); "
-                   f"z = {_pm(r['z'], r['z_se'])}, mu = {_pm(r['mu'], r['mu_se'])}", [all(at_rc), z_ok, mu_ok])
+    f = ctx.fit(9)
+    new = f[f["protocol"] == "rho_c"].sort_values("L")
+    old = f[f["protocol"] == "paper_grid"].sort_values("L")
+    r = new.iloc[0]
+    rc = paper.rho_c(int(r["vmax"]))
+    at_rc = [abs(x - rc) <= st + 1e-12 for x, st in zip(new["rho_peak"], new["grid_step"])]
+    z_ok = decide(r["z"] - float(paper.Z), r["z_se"])
+    mu_ok = decide(r["mu"] - float(paper.MU), r["mu_se"])
+    half = (r["z"] - 0.5) / r["z_se"], (1 / r["mu"] - 0.5) / (r["sigma_exponent_se"])
+    value = (f"grid maximum at rho_c for {sum(at_rc)}/{len(at_rc)} L; at rho_c: z = {_pm(r['z'], r['z_se'])} "
+             f"(χ²/dof {r['z_chi2_red']:.2g}), mu = {_pm(r['mu'], r['mu_se'])} (χ²/dof {r['sigma_chi2_red']:.2g}); "
+             f"z − 1/2 = {half[0]:+.1f}σ, 1/mu − 1/2 = {half[1]:+.1f}σ")
+    if not old.empty:
+        o = old.iloc[0]
+        value += f"; paper's grid: z = {_pm(o['z'], o['z_se'])}, mu = {_pm(o['mu'], o['mu_se'])}"
+    parts = [all(at_rc), z_ok, mu_ok]
+    reason = ""
+    if not all(p is True for p in parts):
+        bad = [n for n, p in (("z", z_ok), ("mu", mu_ok)) if p is not True]
+        if not old.empty and all(decide(o[n] - float(getattr(paper, n.upper())), o[f"{n}_se"]) is True for n in bad):
+            reason = "estimator: the paper's apparent protocol gives its " + ", ".join(bad) + " (sensitivity: Fig. 9 protocols)"
+        else:
+            reason = ("contradiction: neither protocol gives the paper's " + ", ".join(bad)
+                      + " (sensitivity: Fig. 9 protocols)")
+    return Outcome(value, parts, reason=reason, seeds=int(new["n_seeds"].min()))
 
 
 def relaxation_with_overtaking(ctx: Context) -> Outcome:
@@ -299,41 +428,134 @@ def relaxation_with_overtaking(ctx: Context) -> Outcome:
         res[q] = (e.at[k, "tau"], e.at[k, "tau_se"], e.at[k, "rho"], e.at[j, "tau"], e.at[j, "tau_se"])
     qs = sorted(res)
     a, b = res[qs[0]], res[qs[-1]]
-    larger = b[0] - a[0] > 2 * np.hypot(a[1], b[1])
+    sig = float(np.hypot(a[1], b[1]))
+    larger = directional(b[0] - a[0], sig)
     negative = all(v[3] + 3 * v[4] < 0 for v in res.values())
+    n = int(d["n_seeds"].min())
+    reason = ""
+    if larger is None:
+        reason = f"statistics: the peak heights differ by {b[0] - a[0]:+.3g} ± {sig:.2g} (< 3σ) at {n} seeds"
+    elif larger is False:
+        reason = f"contradiction: the peak is lower with overtaking by {(a[0] - b[0]) / sig:.1f}σ"
+    elif not negative:
+        reason = "contradiction: tau does not turn negative above the peak by 3σ"
     return Outcome("; ".join(f"q={q:g}: tau_peak = {_pm(v[0], v[1])} at rho = {v[2]:.3g}, "
-                             f"min tau above = {_pm(v[3], v[4])}" for q, v in res.items()), [larger, negative])
+                             f"min tau above = {_pm(v[3], v[4])}" for q, v in res.items())
+                   + f"; difference {b[0] - a[0]:+.3g} ± {sig:.2g} ({n} seeds)", [larger, negative], reason=reason,
+                   seeds=n)
+
+
+def _xi_rules(f12: pd.DataFrame, q: float) -> pd.DataFrame:
+    return f12[np.isclose(f12["q"], q)]
 
 
 def correlation_lengths(ctx: Context) -> Outcome:
     f = ctx.fit(12)
-    parts, vals = [], []
+    parts, vals, est_qs, contra_qs = [], [], [], []
     for q, want in paper.XI.items():
-        e = f[np.isclose(f["q"], q)]
+        e = _xi_rules(f, q)
         if e.empty:
             continue
-        x, s = float(e["xi"].iloc[0]), float(e["xi_se"].iloc[0])
-        parts.append(np.isfinite(x) and abs(x - float(want)) <= 2 * s)
-        vals.append(f"q={q:g}: {_pm(x, s)}")
-    return Outcome("; ".join(vals), parts, {"met": sum(parts), "n": len(parts)})
+        lead = e[e["rule"] == "leading"].iloc[0]
+        x, s = float(lead["xi"]), float(lead["xi_se"])
+        ok = decide(x - float(want), s)
+        parts.append(ok)
+        tail = f", tail {lead['xi_tail']:.0f}" if lead["model"] == "two" else ""
+        vals.append(f"q={q:g}: {_pm(x, s)}{tail} (χ²/dof {lead['chi2_red']:.2g})")
+        if ok is not True:
+            alt = e[e["rule"] != "leading"]
+            spans = ((alt["xi"] - 2 * alt["xi_se"] <= float(want)) & (alt["xi"] + 2 * alt["xi_se"] >= float(want))).any()
+            (est_qs if spans else contra_qs).append(format(q, "g"))
+    reason = []
+    if est_qs:
+        reason.append("estimator: another fit range of the sensitivity table gives the paper's xi for q = "
+                      + ", ".join(est_qs))
+    if contra_qs:
+        reason.append("contradiction: no fit range of the sensitivity table gives the paper's xi for q = "
+                      + ", ".join(contra_qs))
+    return Outcome("; ".join(vals), parts, {"met": sum(p is True for p in parts), "n": len(parts)},
+                   reason="; ".join(reason))
 
 
 def correlation_length_max(ctx: Context) -> Outcome:
     f13 = ctx.fit(13)
     r13 = f13.iloc[0]
     step = analysis.grid_step_at(ctx.table(13)["rho"].unique(), ctx.rho_corr)
-    parts = [np.isfinite(r13["rho_at_max"]) and abs(r13["rho_at_max"] - ctx.rho_corr) <= step + 1e-9]
+    parts = [bool(np.isfinite(r13["rho_at_max"]) and abs(r13["rho_at_max"] - ctx.rho_corr) <= step + 1e-9)]
     f14 = ctx.fit(14).sort_values("q")
     part = f14[f14["q"] > 0]
     if not part["xi_max"].notna().any():
-        return Outcome(f"xi(rho) max at rho = {r13['rho_at_max']:.4g}; xi_max(q) not measurable", parts + [False, False])
+        return Outcome(f"xi(rho) max at rho = {r13['rho_at_max']:.4g}; xi_max(q) not measurable", parts + [False, False],
+                       reason="estimator: no correlation length could be fitted for q > 0")
     i = part["xi_max"].idxmin()
     qmin, xmin, smin = f14.at[i, "q"], f14.at[i, "xi_max"], f14.at[i, "xi_max_se"]
     qstep = float(np.median(np.diff(f14["q"].to_numpy()))) if len(f14) > 1 else 0.1
-    parts += [abs(qmin - float(paper.Q_C)) <= qstep + 1e-9 and qmin < f14["q"].max(),
-              abs(xmin - float(paper.XI_MAX_MIN)) <= 2 * smin]
+    parts += [bool(abs(qmin - float(paper.Q_C)) <= qstep + 1e-9 and qmin < f14["q"].max()),
+              decide(xmin - float(paper.XI_MAX_MIN), smin)]
+    reason = ""
+    if not all(p is True for p in parts):
+        reason = ("estimator: xi_max comes from the leading-regime fit at every rho (its sensitivity to the fit "
+                  "range is in the correlation-length table)" if parts[0] else
+                  "contradiction: xi(rho) does not peak at rho_c")
     return Outcome(f"xi(rho) max at rho = {r13['rho_at_max']:.4g} (xi = {_pm(r13['xi_max'], r13['xi_max_se'])}); "
-                   f"min of xi_max(q) = {_pm(xmin, smin)} at q = {qmin:g}", parts)
+                   f"min of xi_max(q) = {_pm(xmin, smin)} at q = {qmin:g}", parts, reason=reason)
+
+
+# --- sensitivity tables (printed below the claims; the reasons point at them) ---------------------
+
+def onset_sensitivity(ctx: Context) -> list[str]:
+    d5, d6 = ctx.table(5), ctx.table(6)
+    qs, ps = sorted(d5["q"].unique()), sorted(d6["p"].unique())
+    head = ("| onset rule | " + " | ".join(f"Fig. 5 q={q:g}" for q in qs) + " | "
+            + " | ".join(f"Fig. 6 p={p:g}" for p in ps) + " | claim 7: S onsets within a grid step |")
+    out = ["### Onsets of S (claims 5–8)", "", head, "|" + " --- |" * (len(qs) + len(ps) + 2)]
+    for r in ONSET_RULES:
+        o5, o6 = _onsets(ctx, d5, "q", r), _onsets(ctx, d6, "p", r)
+        mark = " (used)" if r == ctx.fraction else ""
+        out.append(f"| {_rule_name(r).format(sig=ctx.sigmas)}{mark} | " + " | ".join(_pm(*o5[q]) for q in qs) + " | "
+                   + " | ".join(_pm(*o6[p]) for p in ps) + f" | {'yes' if _agree_within_step(ctx, d5, o5) else 'no'} |")
+    return out + [""]
+
+
+def xi_sensitivity(ctx: Context) -> list[str]:
+    f = ctx.fit(12)
+    rules = ["leading", "all"] + [f"K{k}" for k in analysis.SENSITIVITY_K]
+    names = {"leading": "leading regime (used)", "all": "one exponential, all windows > noise (before)"}
+    qs = sorted(f["q"].unique())
+    out = [f"### Correlation length at rho = {ctx.rho_corr:g} by fit range (claims 11, 12)", "",
+           "| fit | " + " | ".join(f"q={q:g}" for q in qs) + " |", "|" + " --- |" * (len(qs) + 1)]
+    for rule in rules:
+        cells = []
+        for q in qs:
+            e = f[np.isclose(f["q"], q) & (f["rule"] == rule)]
+            if e.empty:
+                cells.append("n/a")
+                continue
+            x = e.iloc[0]
+            chi = f" (χ²/dof {x['chi2_red']:.2g})" if np.isfinite(x["chi2_red"]) else ""
+            cells.append(_pm(x["xi"], x["xi_se"]) + chi)
+        out.append(f"| {names.get(rule, 'first ' + rule[1:] + ' windows')} | " + " | ".join(cells) + " |")
+    out.append("| paper | " + " | ".join(str(paper.XI.get(q, "—")) for q in qs) + " |")
+    return out + [""]
+
+
+def relaxation_sensitivity(ctx: Context) -> list[str]:
+    f = ctx.fit(9)
+    out = ["### Fig. 9 protocols (claim 9)", "",
+           "| protocol | rings L | seeds | tau_m | FWHM sigma | z | mu |", "| --- | --- | --- | --- | --- | --- | --- |"]
+    names = {"rho_c": "tau(rho_c) on L-scaled grids (used)", "paper_grid": "parabola vertex on the paper's grid"}
+    for proto, e in f.groupby("protocol", sort=False):
+        e = e.sort_values("L")
+        r = e.iloc[0]
+        out.append(f"| {names.get(proto, proto)} | {', '.join(str(int(x)) for x in e['L'])} | {int(r['n_seeds'])} | "
+                   + ", ".join(f"{x:.1f}" for x in e["tau_m"]) + " | " + ", ".join(f"{x:.4f}" for x in e["sigma"])
+                   + f" | {_pm(r['z'], r['z_se'])} (χ²/dof {r['z_chi2_red']:.2g}) | {_pm(r['mu'], r['mu_se'])} "
+                   f"(χ²/dof {r['sigma_chi2_red']:.2g}) |")
+    out.append(f"| paper | | | | | {paper.Z} | {paper.MU} |")
+    return out + [""]
+
+
+SENSITIVITY = (onset_sensitivity, xi_sensitivity, relaxation_sensitivity)
 
 
 # --- the claims ---------------------------------------------------------------------------------
@@ -356,27 +578,31 @@ CLAIMS: tuple[Claim, ...] = (
           "f(q_max) > f(0) at every rho ≥ 0.5; plateau: the density interval with f ≥ 0.95 f_max is wider at the "
           "largest q than at q = 0", flow_vs_q),
     Claim(5, "S = 0 below the critical density, then rises to a maximum and falls; larger q gives larger S", "5",
-          "qualitative", "S exactly 0 at every rho below the onset (first rho with S > {sig:g}σ); maximum inside the "
-          "grid; S increasing in q at ≥ 90% of the densities above the onsets", success_vs_q),
+          "qualitative", "onset = where S first reaches {frac} of its maximum (interpolated; the tiny S of random braking "
+          "at low density stays below it, its share is shown); maximum inside the grid; S increasing in q at ≥ 90% of "
+          "the densities above the onsets", success_vs_q),
     Claim(6, "The onset density of S falls as p grows; above it S grows as p falls", "6", "qualitative",
-          "onset = first rho with S > {sig:g}σ (resolution: the grid step); falls: non-increasing in p and lower at "
-          "the largest p; order: S decreasing in p at ≥ 90% of the densities above all onsets", success_vs_p),
+          "onset = where S first reaches {frac} of its maximum (SE: S redrawn within its SEs); falls: lower at the "
+          "largest p than at the smallest by >3σ, no step up by >3σ; order: S decreasing in p at ≥ 90% of the "
+          "densities above all onsets", success_vs_p),
     Claim(7, "The critical density does not depend on q", "5, 7", "qualitative",
-          "the S onsets (Fig. 5) agree within one grid step, and so do the densities where m first exceeds 10% of "
-          "its maximum (Fig. 7)", critical_density_q),
+          "the S onsets ({frac} of max S, Fig. 5) agree within one grid step, and so do the densities where m first "
+          "exceeds 10% of its maximum (Fig. 7); rho(f_max) shown beside them", critical_density_q),
     Claim(8, "m grows slightly with q in the jammed phase; m and S coincide near rho_c", "7, 8", "qualitative",
           "grows: at every rho ≥ 0.5; coincide: |m − S| ≤ 3σ + 0.01 for rho in [onset − 0.03, onset + 0.01]",
           order_parameter),
     Claim(9, f"Deterministic case: tau peaks at rho_c; z = {paper.Z}, mu = {paper.MU}", "9",
           f"rho_c = 1/6, z = {paper.Z}, mu = {paper.MU}",
-          "peak within one grid step (or 2σ) of 1/6 for every L; z and mu within 2σ of the paper; sigma is the FWHM "
-          "of tau(rho), tau_m the parabola vertex at the maximum (docs/figures.md)", relaxation_deterministic),
+          "the grid maximum of tau within one grid step of rho_c for every L; z and mu within 2σ of the paper "
+          "(beyond 3σ: contradicted; between: undecided); tau_m = tau(rho_c) on grids through rho_c scaled with L, "
+          "sigma its FWHM, bootstrap σ (docs/figures.md)", relaxation_deterministic),
     Claim(10, "p = 0.05: tau at rho_c is larger for q = 0.1 than for q = 0; tau turns negative above rho_c", "10",
-          "qualitative", "peak heights differ by >2σ in the stated direction; the smallest tau above the peak is "
-          "below 0 by >3σ", relaxation_with_overtaking),
+          "qualitative", "peak heights differ by >3σ in the stated direction (the opposite: contradicted; less: "
+          "undecided); the smallest tau above the peak is below 0 by >3σ", relaxation_with_overtaking),
     Claim(11, f"p = {paper.XI_P}, rho = {{rho_corr}}: xi = {_XI_LIST} for q = {_XI_QS}", "12", _XI_LIST,
-          "each xi within 2σ (bootstrap over seeds) of the paper's; {met}/{n} are. xi depends on the window (vmax+1 "
-          "consecutive r) and the fit range (windows above 3σ), which the paper does not state", correlation_lengths),
+          "each xi (leading regime of the window maxima, docs/figures.md) within 2σ (bootstrap over seeds) of the "
+          "paper's, beyond 3σ contradicted; {met}/{n} are. The fit range is not stated in the paper: see the "
+          "correlation-length sensitivity table", correlation_lengths),
     Claim(12, f"xi is largest at rho_c; xi_max(q) has its minimum ≈ {paper.XI_MAX_MIN} near q_c ≈ {paper.Q_C}",
           "13, 14", f"rho_c = {{rho_corr}}; min {paper.XI_MAX_MIN} at q_c ≈ {paper.Q_C}",
           "argmax of xi(rho) within one grid step of {rho_corr}; minimum of xi_max over q > 0 inside the q range and "
@@ -393,7 +619,11 @@ def evaluate(claim: Claim, ctx: Context) -> Row:
         return Row(claim.number, text, claim.figure, paper_value, "n/a", NOT,
                    f"could not be evaluated: {type(e).__name__}: {e}")
     note = out.note if out.note is not None else claim.criterion.format(**words, **out.detail)
-    return Row(claim.number, text, claim.figure, paper_value, out.value, verdict(out.parts), note)
+    v = verdict(out.parts, out.seeds)
+    reason = out.reason.format(**words) if v != OK else ""
+    if v != OK and not reason:
+        reason = "not stated by the check"
+    return Row(claim.number, text, claim.figure, paper_value, out.value, v, note, reason)
 
 
 def build(tables_dir, analysis_dir, config: dict, claims=CLAIMS) -> list[Row]:
@@ -401,7 +631,26 @@ def build(tables_dir, analysis_dir, config: dict, claims=CLAIMS) -> list[Row]:
     return [evaluate(c, ctx) for c in claims]
 
 
-def markdown(rows: list[Row], config: dict, record: dict | None = None) -> str:
+def document(tables_dir, analysis_dir, config: dict, record: dict | None = None) -> tuple[list[Row], str]:
+    """The evaluated claims and the whole report (claims, summary, sensitivity tables)."""
+    rows = build(tables_dir, analysis_dir, config)
+    return rows, markdown(rows, config, record, sensitivity(tables_dir, analysis_dir, config))
+
+
+def sensitivity(tables_dir, analysis_dir, config: dict) -> list[str]:
+    """The sensitivity tables the reasons point at (markdown lines); a table that cannot be built
+    (a reduced config without its inputs) says so instead."""
+    ctx = Context(Path(tables_dir), Path(analysis_dir), config)
+    out = ["## Sensitivity tables", ""]
+    for fn in SENSITIVITY:
+        try:
+            out += fn(ctx)
+        except Exception as e:  # reported, not hidden
+            out += [f"({fn.__name__} could not be built: {type(e).__name__}: {e})", ""]
+    return out
+
+
+def markdown(rows: list[Row], config: dict, record: dict | None = None, extra: list[str] | None = None) -> str:
     """The report; ``record`` (nsos.provenance) of the simulation run is stated in its first lines."""
     c = config
     head = ["# Reproduction report: Su et al., EPJ B 89 (2016), arXiv:1506.04990", ""]
@@ -417,14 +666,18 @@ def markdown(rows: list[Row], config: dict, record: dict | None = None) -> str:
         "The rules follow docs/model.md (rule II read with the headway); choices the paper leaves open are listed "
         "in docs/figures.md.",
         "",
+        "Where a claim is not reproduced, **why** says whether the estimator (see its sensitivity table below), "
+        "the reading of the rules, the statistics or a contradiction with the paper decides it.",
+        "",
         "| # | claim | figure | paper | reproduced | verdict | criterion / note |",
         "| --- | --- | --- | --- | --- | --- | --- |",
     ]
-    body = [f"| {k.number} | {k.claim} | {k.figure} | {k.paper} | {k.value} | **{k.verdict}** | {k.note} |" for k in rows]
-    counts = {v: sum(k.verdict == v for k in rows) for v in (OK, PARTLY, NOT)}
-    tail = ["", f"Summary: {counts[OK]} reproduced, {counts[PARTLY]} partly, {counts[NOT]} not reproduced "
-                f"of {len(rows)} claims.", ""]
-    return "\n".join(head + body + tail)
+    body = [f"| {k.number} | {k.claim} | {k.figure} | {k.paper} | {k.value} | **{k.verdict}** | "
+            + (f"**why:** {k.reason}. " if k.reason else "") + f"{k.note} |" for k in rows]
+    counts = {v: sum(kind_of(k.verdict) == v for k in rows) for v in KINDS}
+    tail = ["", f"Summary: {counts[OK]} reproduced, {counts[PARTLY]} partly, {counts[NOT]} not reproduced, "
+                f"{counts[UNRESOLVED]} unresolved of {len(rows)} claims.", ""]
+    return "\n".join(head + body + tail + (extra or []))
 
 
 # --- the README's verdict table (kept in step with docs/reproduction.md by `make docs-figures`) ----

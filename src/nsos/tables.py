@@ -45,11 +45,9 @@ def _per_seed_matrix(d: pd.DataFrame, col: str):
     return w.columns.to_numpy(float), w.to_numpy(float)
 
 
-def relaxation(runs: pd.DataFrame, B: int, with_fit: bool = True):
-    """tau(rho) per curve (eq. 2) with bootstrap SE, and (``with_fit``) per curve the peak
-    (position, height tau_m, FWHM sigma) with bootstrap SEs and the power laws tau_m ~ L^z,
-    sigma ~ L^(-1/mu) over L for each (p, q); without it the fit table is None."""
-    rows, peaks = [], []
+def relaxation(runs: pd.DataFrame, B: int) -> pd.DataFrame:
+    """tau(rho) per curve (eq. 2) with its bootstrap SE, and v_inf."""
+    rows = []
     for key, d in _sorted(runs).groupby(KEY, sort=True):
         k = dict(zip(KEY, key))
         t_relax = int(k["discard"])
@@ -61,30 +59,57 @@ def relaxation(runs: pd.DataFrame, B: int, with_fit: bool = True):
         for i, r in enumerate(rho):
             rows.append({**k, "rho": r, "N": int(Ns[i]), "n_seeds": int(n[i]), "t_relax": t_relax,
                          "vinf_mean": vm[i], "vinf_se": vse[i], "tau": tau[i], "tau_se": tau_se[i]})
-        if not with_fit:
-            continue
+    return pd.DataFrame(rows)
 
-        def pk(idx):
-            return analysis.peak(rho, analysis.tau_from_means(S[idx].mean(0), V[idx].mean(0), k["p"], t_relax))
 
-        x0, h, w = analysis.peak(rho, tau)
-        se = analysis.bootstrap(lambda i: np.array(pk(i)), S.shape[0], B)
-        peaks.append({**k, "rho_peak": x0, "rho_peak_se": se[0], "tau_m": h, "tau_m_se": se[1],
-                      "sigma": w, "sigma_se": se[2], "n_seeds": S.shape[0]})
-    table = pd.DataFrame(rows)
-    if not with_fit:
-        return table, None
+def relaxation_critical(runs: pd.DataFrame, cfg: dict):
+    """Fig. 9: tau(rho) per ring and the finite-size scaling of its peak under two protocols.
+
+    ``rho_c`` (rings ``figures.fig09.L``, grids through rho_c = 1/(vmax+1)): tau_m = tau(rho_c) and
+    the FWHM at half of it (``analysis.peak_at``); ``paper_grid`` (rings ``figures.fig09.paper_grid.L``
+    on a fixed grid): the parabola vertex and FWHM of ``analysis.peak``, the paper's apparent
+    protocol.  Per protocol: tau_m ~ L^z and sigma ~ L^(-1/mu), weighted fits with their reduced
+    chi^2; the SEs of z and mu from refitting B bootstrap replicates (seeds resampled per ring)."""
+    B = int(cfg["bootstrap"])
+    rho_c = 1.0 / (int(cfg["vmax"]) + 1)
+    scaled = set(int(L) for L in cfg["figures"]["fig09"]["L"])
+    table = relaxation(runs, B)
+    table["protocol"] = np.where(table["L"].isin(scaled), "rho_c", "paper_grid")
+    peaks, reps = [], {}
+    for key, d in _sorted(runs).groupby(KEY, sort=True):
+        k = dict(zip(KEY, key))
+        proto = "rho_c" if int(k["L"]) in scaled else "paper_grid"
+        t_relax = int(k["discard"])
+        rho, S = _per_seed_matrix(d, "transient_velocity_sum")
+        _, V = _per_seed_matrix(d, "mean_velocity")
+
+        def estimate(idx, rho=rho, S=S, V=V, p=k["p"], t_relax=t_relax, proto=proto):
+            tau = analysis.tau_from_means(S[idx].mean(0), V[idx].mean(0), p, t_relax)
+            return analysis.peak_at(rho, tau, rho_c) if proto == "rho_c" else analysis.peak(rho, tau)
+
+        x0, h, w = estimate(np.arange(S.shape[0]))
+        boot = analysis.bootstrap_values(estimate, S.shape[0], B)
+        reps[tuple(key)] = boot
+        se = np.nanstd(boot, axis=0, ddof=1)
+        peaks.append({"protocol": proto, **k, "rho_peak": x0, "rho_peak_se": se[0], "tau_m": h, "tau_m_se": se[1],
+                      "sigma": w, "sigma_se": se[2], "n_seeds": S.shape[0], "n_rho": len(rho),
+                      "grid_step": analysis.grid_step_at(rho, rho_c)})
     fit = pd.DataFrame(peaks)
     laws = []
-    for (p, q, vmax), d in fit.groupby(["p", "q", "vmax"], sort=True):
+    for (proto, p, q, vmax), d in fit.groupby(["protocol", "p", "q", "vmax"], sort=True):
         d = d.sort_values("L")
-        z, z_se, _ = analysis.power_law(d["L"], d["tau_m"], d["tau_m_se"])
-        e, e_se, _ = analysis.power_law(d["L"], d["sigma"], d["sigma_se"])
+        boot = np.stack([reps[tuple(r[c] for c in KEY)] for _, r in d.iterrows()])  # (L, B, 3)
+        z, _, z_chi2 = analysis.power_law_chi2(d["L"], d["tau_m"], d["tau_m_se"])
+        e, _, e_chi2 = analysis.power_law_chi2(d["L"], d["sigma"], d["sigma_se"])
+        zb = [analysis.power_law_chi2(d["L"], boot[:, b, 1], d["tau_m_se"])[0] for b in range(boot.shape[1])]
+        eb = [analysis.power_law_chi2(d["L"], boot[:, b, 2], d["sigma_se"])[0] for b in range(boot.shape[1])]
+        e_se = float(np.nanstd(eb, ddof=1))
         mu = -1 / e if np.isfinite(e) and e != 0 else np.nan
-        mu_se = e_se / e**2 if np.isfinite(e) and e != 0 else np.nan
-        laws.append({"p": p, "q": q, "vmax": vmax, "z": z, "z_se": z_se, "sigma_exponent": e,
-                     "sigma_exponent_se": e_se, "mu": mu, "mu_se": mu_se, "n_L": len(d)})
-    fit = fit.merge(pd.DataFrame(laws), on=["p", "q", "vmax"], how="left") if laws else fit
+        laws.append({"protocol": proto, "p": p, "q": q, "vmax": vmax, "z": z, "z_se": float(np.nanstd(zb, ddof=1)),
+                     "z_chi2_red": z_chi2, "sigma_exponent": e, "sigma_exponent_se": e_se,
+                     "sigma_chi2_red": e_chi2, "mu": mu, "mu_se": e_se / e**2 if np.isfinite(mu) else np.nan,
+                     "n_L": len(d)})
+    fit = fit.merge(pd.DataFrame(laws), on=["protocol", "p", "q", "vmax"], how="left")
     return table, fit
 
 
@@ -100,8 +125,13 @@ def correlation(runs: pd.DataFrame) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
+XI_COLUMNS = ["xi", "xi_se", "A", "xi_tail", "xi_tail_se", "B", "n_fit", "chi2_red", "model"]
+
+
 def xi(runs: pd.DataFrame, cfg: dict, B: int, rho_only=None):
-    """Correlation length per (curve, rho), and the window maxima it was fitted to."""
+    """Correlation length per (curve, rho) (``analysis.leading_decay``), the window maxima it was
+    fitted to and, at ``rho_only``, the sensitivity rows (rule 'all', 'K2'..'K8'; the estimate itself
+    is rule 'leading')."""
     c = cfg["correlation"]
     gc = g_columns(runs)
     rows, amps = [], []
@@ -109,9 +139,12 @@ def xi(runs: pd.DataFrame, cfg: dict, B: int, rho_only=None):
         k = dict(zip(KEY + ["rho", "N"], key))
         if rho_only is not None and not np.isclose(k["rho"], rho_only):
             continue
-        res = analysis.correlation_length(d[gc].to_numpy(), int(k["vmax"]) + 1, c["noise_sigmas"], c["min_points"], B)
-        rows.append({**k, "xi": res["xi"], "xi_se": res["xi_se"], "A": res["A"], "n_fit": res["n_fit"],
-                     "n_seeds": len(d)})
+        res = analysis.correlation_length(d[gc].to_numpy(), int(k["vmax"]) + 1, c["noise_sigmas"], c["min_points"],
+                                          B, sensitivity=rho_only is not None)
+        base = {**k, "n_seeds": len(d)}
+        rows.append({**base, "rule": "leading", **{col: res[col] for col in XI_COLUMNS}})
+        for alt in res.get("rules", []):
+            rows.append({**base, **{col: np.nan for col in XI_COLUMNS}, **alt, "model": "one"})
         fitted = res["n_fit"] if np.isfinite(res["xi"]) else 0
         for i, (r, a, s) in enumerate(zip(res["r"], res["amp"], res["amp_se"])):
             amps.append({**k, "r": int(r), "amp": a, "amp_se": s, "used_in_fit": i < fitted})
@@ -138,13 +171,13 @@ def stationary_tables(runs: pd.DataFrame, cfg: dict) -> dict:
     return {"table": stationary(runs)}
 
 
-def relaxation_tables(runs: pd.DataFrame, cfg: dict) -> dict:
-    table, fit = relaxation(runs, int(cfg["bootstrap"]))
+def relaxation_critical_tables(runs: pd.DataFrame, cfg: dict) -> dict:
+    table, fit = relaxation_critical(runs, cfg)
     return {"table": table, "fit": fit}
 
 
 def relaxation_table_only(runs: pd.DataFrame, cfg: dict) -> dict:
-    return {"table": relaxation(runs, int(cfg["bootstrap"]), with_fit=False)[0]}
+    return {"table": relaxation(runs, int(cfg["bootstrap"]))}
 
 
 def correlation_tables(runs: pd.DataFrame, cfg: dict) -> dict:
@@ -159,7 +192,7 @@ def window_maxima_tables(runs: pd.DataFrame, cfg: dict) -> dict:
 
 def xi_tables(runs: pd.DataFrame, cfg: dict) -> dict:
     xit, _ = xi(runs, cfg, int(cfg["bootstrap"]))
-    return {"table": xit, "fit": xi_max(xit)}
+    return {"table": xit.drop(columns="rule"), "fit": xi_max(xit)}
 
 
 def spacetime(spec: dict) -> dict:

@@ -54,7 +54,6 @@ except nsplan.ConfigError as e:
     raise WorkflowError(str(e))
 
 PLAN = nsplan.build(config)
-BLOCKS = dict(zip(PLAN.block_names(), PLAN.seed_blocks()))
 FIGURES = nsfigures.FIGURES
 SIM_TABLES = [f for f in FIGURES if f.source == "sim"]
 PROVENANCE = "results/tables/provenance.json"
@@ -65,8 +64,7 @@ def simulations_signature():
     seeds and the space-time record's spec (not how seeds are split into jobs)."""
     h = hashlib.sha256(CORE_HASH.encode())
     for cid in sorted(PLAN.curves):
-        h.update(f"{cid}|{PLAN.curves[cid].rhos}".encode())
-    h.update(f"seeds={PLAN.seeds}".encode())
+        h.update(f"{cid}|{PLAN.curves[cid].rhos}|seeds={PLAN.curves[cid].seeds}".encode())
     for f in FIGURES:
         if f.source == "spacetime":
             h.update(repr(sorted(config["figures"][f.key].items())).encode())
@@ -102,14 +100,14 @@ def curve_params(wildcards):
 
 
 def block_seeds(wildcards):
-    a, b = BLOCKS[wildcards.block]
+    a, b = nsplan.parse_block(wildcards.block)
     return list(range(a, b + 1))
 
 
 def sim_files(wildcards):
     """Every simulation output a figure's table needs."""
     ids = PLAN.figure_curves[nsfigures.figure(wildcards.fig).number]
-    return [f"results/sim/{i}/seeds{b}.csv" for i in ids for b in PLAN.block_names()]
+    return [f"results/sim/{i}/seeds{b}.csv" for i in ids for b in PLAN.block_names(i)]
 
 
 def table_params(wildcards):
@@ -122,8 +120,8 @@ def all_figures():
 
 
 def sim_runtime(wildcards):
-    return nsplan.job_runtime_min(PLAN, wildcards.curve, BLOCKS[wildcards.block])
+    return nsplan.job_runtime_min(PLAN, wildcards.curve, nsplan.parse_block(wildcards.block))
 
 
 def sim_priority(wildcards):
-    return nsplan.job_priority(PLAN, wildcards.curve, BLOCKS[wildcards.block])
+    return nsplan.job_priority(PLAN, wildcards.curve, nsplan.parse_block(wildcards.block))

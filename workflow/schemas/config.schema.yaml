@@ -8,6 +8,7 @@ definitions:
   prob: {type: number, minimum: 0, maximum: 1}
   probs: {type: array, items: {$ref: "#/definitions/prob"}, minItems: 1}
   gridname: {type: string, pattern: "^[A-Za-z0-9]+$"}
+  seeds: {type: integer, minimum: 2, description: "seeds of this figure's curves (overrides the global 'seeds'; a curve shared with another figure runs the larger count)"}
   grid:
     type: array
     minItems: 1
@@ -57,6 +58,7 @@ properties:
         additionalProperties: false
         required: [p, q, grid]
         properties:
+          seeds: {$ref: "#/definitions/seeds"}
           p: {$ref: "#/definitions/probs", default: [0.0, 0.25], description: "one panel per p"}
           q: {$ref: "#/definitions/probs", default: [0.0, 0.25, 0.5, 0.75, 1.0], description: "curves"}
           grid: {$ref: "#/definitions/gridname", default: fd, description: "density grid"}
@@ -67,6 +69,7 @@ properties:
         additionalProperties: false
         required: [vmax, pq, grid]
         properties:
+          seeds: {$ref: "#/definitions/seeds"}
           vmax: {type: array, items: {type: integer, minimum: 1, maximum: 1000}, minItems: 1, default: [1, 2, 3, 4, 5], description: "curves"}
           pq: {type: array, items: {type: array, items: {$ref: "#/definitions/prob"}, minItems: 2, maxItems: 2}, minItems: 1, default: [[0.0, 0.0], [0.25, 0.0], [0.0, 0.25], [0.25, 0.25]], description: "(p, q) of each panel"}
           grid: {$ref: "#/definitions/gridname", default: fd, description: "density grid"}
@@ -77,6 +80,7 @@ properties:
         additionalProperties: false
         required: [p, q, grid]
         properties:
+          seeds: {$ref: "#/definitions/seeds"}
           p: {$ref: "#/definitions/prob", default: 0.5, description: "braking probability"}
           q: {$ref: "#/definitions/probs", default: [0.25, 0.5, 0.75], description: "curves"}
           grid: {$ref: "#/definitions/gridname", default: fd, description: "density grid"}
@@ -87,6 +91,7 @@ properties:
         additionalProperties: false
         required: [p, q, grid]
         properties:
+          seeds: {$ref: "#/definitions/seeds"}
           q: {$ref: "#/definitions/prob", default: 0.5, description: "overtaking probability"}
           p: {$ref: "#/definitions/probs", default: [0.0, 0.1, 0.25, 0.5, 0.75], description: "curves"}
           grid: {$ref: "#/definitions/gridname", default: fd, description: "density grid"}
@@ -97,6 +102,7 @@ properties:
         additionalProperties: false
         required: [p, q, grid]
         properties:
+          seeds: {$ref: "#/definitions/seeds"}
           p: {$ref: "#/definitions/prob", default: 0.25, description: "braking probability"}
           q: {$ref: "#/definitions/probs", default: [0.0, 0.25, 0.5, 0.75, 1.0], description: "curves"}
           grid: {$ref: "#/definitions/gridname", default: fd, description: "density grid"}
@@ -107,23 +113,56 @@ properties:
         additionalProperties: false
         required: [p, q, grid]
         properties:
+          seeds: {$ref: "#/definitions/seeds"}
           p: {$ref: "#/definitions/prob", default: 0.25, description: "braking probability"}
           q: {$ref: "#/definitions/prob", default: 0.25, description: "overtaking probability"}
           grid: {$ref: "#/definitions/gridname", default: near, description: "density grid"}
-      fig09: &relax
+      fig09:
+        type: object
+        description: "deterministic relaxation time tau(rho) at rho_c: rings L divisible by vmax+1 on grids scaled with L, and the paper's apparent protocol for comparison"
+        default: {p: 0.0, q: [0.0], L: [1002, 1998, 4998, 9996, 19998], relax_factor: 10, T: 5000, scaled_grid: {c: 0.09, k: 10}, paper_grid: {L: [1000, 2000, 5000, 10000, 20000], grid: relax, seeds: 25}}
+        additionalProperties: false
+        required: [p, q, L, relax_factor, T, scaled_grid, paper_grid]
+        properties:
+          seeds: {$ref: "#/definitions/seeds"}
+          p: {$ref: "#/definitions/prob", default: 0.0, description: "braking probability"}
+          q: {$ref: "#/definitions/probs", default: [0.0], description: "overtaking probabilities (curves)"}
+          L: {type: array, items: {type: integer, minimum: 12, maximum: 2000000}, minItems: 2, default: [1002, 1998, 4998, 9996, 19998], description: "ring lengths, multiples of vmax+1"}
+          relax_factor: {type: integer, minimum: 1, default: 10, description: "transient length in units of L"}
+          T: {type: integer, minimum: 1, default: 5000, description: "stationary steps for v_inf"}
+          scaled_grid:
+            type: object
+            description: "densities rho_c + j c/sqrt(L), j = -k..k, rounded to whole vehicles (nsos.plan.critical_grid)"
+            default: {c: 0.09, k: 10}
+            additionalProperties: false
+            required: [c, k]
+            properties:
+              c: {type: number, exclusiveMinimum: 0, default: 0.09, description: "grid step times sqrt(L)"}
+              k: {type: integer, minimum: 2, default: 10, description: "grid points on either side of rho_c"}
+          paper_grid:
+            type: object
+            description: "the paper's apparent protocol: its ring lengths on one fixed grid (parabola vertex, FWHM)"
+            default: {L: [1000, 2000, 5000, 10000, 20000], grid: relax, seeds: 25}
+            additionalProperties: false
+            required: [L, grid, seeds]
+            properties:
+              L: {type: array, items: {type: integer, minimum: 10, maximum: 2000000}, minItems: 2, default: [1000, 2000, 5000, 10000, 20000], description: "ring lengths"}
+              grid: {$ref: "#/definitions/gridname", default: relax, description: "density grid"}
+              seeds: {type: integer, minimum: 2, default: 25, description: "seeds per point"}
+      fig10:
         type: object
         description: "relaxation time tau(rho): runs of relax_factor*L steps for v(t), then T steps for v_inf"
-        default: {p: 0.0, q: [0.0], L: [1000, 2000, 5000, 10000, 20000], relax_factor: 10, T: 5000, grid: relax}
+        default: {p: 0.05, q: [0.0, 0.1], L: [1000], relax_factor: 10, T: 5000, grid: relax10, seeds: 2000}
         additionalProperties: false
         required: [p, q, L, relax_factor, T, grid]
         properties:
-          p: {$ref: "#/definitions/prob", default: 0.0, description: "braking probability"}
-          q: {$ref: "#/definitions/probs", default: [0.0], description: "overtaking probabilities (curves)"}
+          seeds: {$ref: "#/definitions/seeds"}
+          p: {$ref: "#/definitions/prob", default: 0.05, description: "braking probability"}
+          q: {$ref: "#/definitions/probs", default: [0.0, 0.1], description: "overtaking probabilities (curves)"}
           L: {type: array, items: {type: integer, minimum: 10, maximum: 2000000}, minItems: 1, default: [1000], description: "ring lengths"}
           relax_factor: {type: integer, minimum: 1, default: 10, description: "transient length in units of L"}
           T: {type: integer, minimum: 1, default: 5000, description: "stationary steps for v_inf"}
-          grid: {$ref: "#/definitions/gridname", default: relax, description: "density grid"}
-      fig10: *relax
+          grid: {$ref: "#/definitions/gridname", default: relax10, description: "density grid"}
       fig11:
         type: object
         description: "g(r): (a) p = q = 0 on a ring with rho_c*L integer, (b)/(c) p and the listed q"
@@ -131,6 +170,7 @@ properties:
         additionalProperties: false
         required: [det_L, det_grid, p, q, grid, rho]
         properties:
+          seeds: {$ref: "#/definitions/seeds"}
           det_L: {type: integer, minimum: 10, default: 1002, description: "ring length of panel (a)"}
           det_grid: {$ref: "#/definitions/gridname", default: det, description: "densities of panel (a)"}
           p: {$ref: "#/definitions/prob", default: 0.008, description: "braking probability of (b), (c)"}
@@ -144,6 +184,7 @@ properties:
         additionalProperties: false
         required: [p, q, grid, rho]
         properties:
+          seeds: {$ref: "#/definitions/seeds"}
           p: {$ref: "#/definitions/prob", default: 0.008, description: "braking probability"}
           q: {$ref: "#/definitions/probs", default: [0.0, 0.1, 0.3, 0.5], description: "curves"}
           grid: {$ref: "#/definitions/gridname", default: corr, description: "density grid (must contain rho)"}
@@ -155,6 +196,7 @@ properties:
         additionalProperties: false
         required: [p, q, grid]
         properties:
+          seeds: {$ref: "#/definitions/seeds"}
           p: {$ref: "#/definitions/prob", default: 0.008, description: "braking probability"}
           q: {$ref: "#/definitions/probs", default: [0.0], description: "overtaking probabilities"}
           grid: {$ref: "#/definitions/gridname", default: corr, description: "density grid"}
@@ -170,6 +212,7 @@ properties:
       g_every: {type: integer, minimum: 1, default: 10, description: "accumulate g(r) every g_every-th sampled step"}
       noise_sigmas: {type: number, exclusiveMinimum: 0, default: 3, description: "fit windows whose maximum exceeds this many SEs"}
       min_points: {type: integer, minimum: 2, default: 3, description: "fewest windows of an exponential fit"}
+  onset_fraction: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.1, description: "the onset of S (claims 5-7) is where S first reaches this fraction of its maximum"}
   bootstrap: {type: integer, minimum: 10, default: 200, description: "bootstrap resamples over seeds"}
   onset_sigmas: {type: number, exclusiveMinimum: 0, default: 3, description: "S counts as non-zero above this many SEs"}
-required: [L, vmax, steps, discard, seeds, seeds_per_job, threads, grids, figures, correlation, bootstrap, onset_sigmas]
+required: [L, vmax, steps, discard, seeds, seeds_per_job, threads, grids, figures, correlation, bootstrap, onset_sigmas, onset_fraction]
