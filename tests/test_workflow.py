@@ -91,6 +91,11 @@ BAD_CONFIGS = [
     ({"figures": {"fig05": {"p": 1.5, "q": [0.25], "grid": "fd"}}}, "p"),
     ({"grids": {"fd": ["0.02:0.30"]}}, "fd"),
     ({"figures": {"fig08": {"p": 0.25, "q": 0.25, "grid": "nosuchgrid"}}}, "fig08"),
+    ({"figures": {"fig10": {"p": 0.05, "q": [0.0], "L": [120], "relax_factor": 10, "T": 300, "grid": "relax10",
+                            "seeds": 1}}}, "seeds"),  # a per-figure seed count below 2
+    ({"figures": {"fig09": {"p": 0.0, "q": [0.0], "L": [60, 100], "relax_factor": 10, "T": 300,
+                            "scaled_grid": {"c": 0.09, "k": 6}, "paper_grid": {"L": [50], "grid": "relax", "seeds": 4}}}},
+     "fig09.L"),  # 100 is not a multiple of vmax + 1
 ]
 
 
