@@ -34,8 +34,9 @@ def initial_positions(L, N, rng):
     return xs
 
 
-def step(L, vmax, pthr, qthr, x, v, rng):
-    """One step of the rules; returns (x', v', overtaker flags, success flags) (flags by old slot)."""
+def step(L, vmax, pthr, qthr, x, v, rng, rule="headway"):
+    """One step of the rules; returns (x', v', overtaker flags, success flags) (flags by old slot).
+    ``rule`` is the reading of the failure branch of rule 2(II) (docs/model.md)."""
     N = len(x)
     use_rng = pthr != 0 or qthr != 0
     brake, ov = [False] * N, [False] * N
@@ -67,7 +68,14 @@ def step(L, vmax, pthr, qthr, x, v, rng):
             succ[j] = True
         else:
             a = 2 if succ[lead] else 1
-            w = min(h + vl - a, v1)
+            if rule == "headway":  # to the cell behind the leader's new cell (behind the passed one)
+                w = min(h + vl - a, v1)
+            elif rule == "gap":  # the printed formula with d = h - 1 empty cells
+                w = max(0, min(h - 1 + vl - a, v1))
+            elif rule == "ns-failure":  # as an ordinary vehicle
+                w = min(h - 1, v1)
+            else:
+                raise ValueError(rule)
             if brake[j]:
                 w = max(w - 1, 0)
             new_v[j] = w
@@ -80,13 +88,13 @@ def step(L, vmax, pthr, qthr, x, v, rng):
     return nx, nv, ov, succ
 
 
-def run(L, N, vmax, pthr, qthr, steps, s0, s1):
+def run(L, N, vmax, pthr, qthr, steps, s0, s1, rule="headway"):
     """Trajectory [(x, v, ov, succ)] for t = 1..steps, after the initial (x, v) at t = 0."""
     rng = Xoroshiro128Plus(s0, s1)
     x = initial_positions(L, N, rng)
     v = [0] * N
     out = [(list(x), list(v), [False] * N, [False] * N)]
     for _ in range(steps):
-        x, v, ov, su = step(L, vmax, pthr, qthr, x, v, rng)
+        x, v, ov, su = step(L, vmax, pthr, qthr, x, v, rng, rule)
         out.append((list(x), list(v), ov, su))
     return out

@@ -39,6 +39,7 @@ BAD = [
     (["--q", "1.2"], "q"), (["--vmax", "0"], "vmax"), (["--steps", "100", "--discard", "100"], "discard"),
     (["--seeds", "5-2"], "seeds"), (["--seeds", "a-b"], "seeds"), (["--seeds", "1,1"], "seeds"),
     (["--L", "1"], "L"), (["--L", "x"], "--L"), (["--threads", "0"], "threads"),
+    (["--rule", "lane"], "--rule"),
 ]
 
 
@@ -71,6 +72,27 @@ def test_spacetime_prints_the_diagram():
 def test_spacetime_bad_input():
     r = nsos("spacetime", "--rho", "0.5,0.6")
     assert r.returncode == 2 and "rho" in r.stderr
+    r = nsos("spacetime", "--rule", "lane")
+    assert r.returncode == 2 and "--rule" in r.stderr and "headway, gap, ns-failure" in r.stderr.replace("'", "")
+
+
+@pytest.mark.parametrize("rule", ["headway", "gap", "ns-failure"])
+def test_simulate_rule_agrees_with_the_api(tmp_path, rule):
+    import nsos as api
+
+    out = tmp_path / "runs.csv"
+    r = nsos("simulate", "--L", "200", "--rho", "0.3", "--p", "0.25", "--q", "0.5", "--steps", "300",
+             "--discard", "100", "--seeds", "0-2", "--rule", rule, "--out", str(out))
+    assert r.returncode == 0, r.stderr
+    rows = list(csv.DictReader(out.open()))
+    want = [api.simulate(200, 0.3, 5, 0.25, 0.5, 300, 100, s, rule=rule) for s in range(3)]
+    assert [float(x["flow"]) for x in rows] == [w.flow for w in want]
+    assert [float(x["success_rate"]) for x in rows] == [w.success_rate for w in want]
+
+
+def test_spacetime_rule():
+    args = ["spacetime", "--L", "30", "--rho", "0.5", "--p", "0.0", "--q", "1.0", "--steps", "20", "--seed", "1"]
+    assert nsos(*args).stdout == nsos(*args, "--rule", "headway").stdout != nsos(*args, "--rule", "ns-failure").stdout
 
 
 def test_bench_and_estimate_run():

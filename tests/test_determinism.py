@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 
 from nsos import simulate, simulate_batch
+from nsos.params import RULES
 
 POINTS = [(0.1, 0.25, 0.0), (0.3, 0.25, 0.25), (0.6, 0.0, 0.5), (0.17, 0.008, 0.1)]
 
@@ -19,14 +20,15 @@ def _key(r):
     return (tuple((k, repr(v)) for k, v in r.row().items()), r.g.tobytes())
 
 
+@pytest.mark.parametrize("rule", RULES)
 @pytest.mark.parametrize("rho,p,q", POINTS)
-def test_alone_vs_batch_vs_threads(rho, p, q):
+def test_alone_vs_batch_vs_threads(rho, p, q, rule):
     L, steps, discard, rmax = 300, 400, 200, 25
-    alone = {s: _key(simulate(L, rho, 5, p, q, steps, discard, s, rmax=rmax)) for s in range(6)}
+    alone = {s: _key(simulate(L, rho, 5, p, q, steps, discard, s, rmax=rmax, rule=rule)) for s in range(6)}
     for threads in (1, 2):
         for lanes in (1, 4, 128):
             batch = simulate_batch(L, [0.05, rho], range(6), 5, p, q, steps, discard, rmax=rmax,
-                                   threads=threads, lanes=lanes)
+                                   threads=threads, lanes=lanes, rule=rule)
             got = {r.seed: _key(r) for r in batch if r.params.rho == rho}
             assert got == alone
 
@@ -46,6 +48,13 @@ def test_across_processes():
     assert row == json.loads(json.dumps(r.row())) and g == list(r.g)
 
 
+def test_the_rules_differ_and_are_checked():
+    a, b, c = (simulate(300, 0.3, 5, 0.25, 0.5, 300, 100, 1, rule=r).flow for r in RULES)
+    assert len({a, b, c}) == 3
+    with pytest.raises(ValueError, match=r"rule='lane' is invalid: rule must be one of headway, gap, ns-failure"):
+        simulate(300, 0.3, 5, 0.25, 0.5, 300, 100, 1, rule="lane")
+
+
 def test_different_seeds_and_points_differ():
     a = simulate(300, 0.3, 5, 0.25, 0.25, 300, 100, 1)
     b = simulate(300, 0.3, 5, 0.25, 0.25, 300, 100, 2)
@@ -54,14 +63,15 @@ def test_different_seeds_and_points_differ():
     assert np.isfinite(a.success_rate)
 
 
+@pytest.mark.parametrize("rule", RULES)
 @pytest.mark.parametrize("N", [1, 2, 3, 4, 5, 9])
 @pytest.mark.parametrize("p,q", [(0.0, 0.5), (0.5, 1.0), (0.25, 0.25)])
-def test_small_rings_soa_equals_scalar(N, p, q):
+def test_small_rings_soa_equals_scalar(N, p, q, rule):
     # the SoA step special-cases the wrap-around rows (slots 0, 1, N-1 and N = 3); a ring of L = 10
     # puts them next to each other and makes successful overtakes frequent
     L, rho = 10, N / 10
-    alone = {s: _key(simulate(L, rho, 5, p, q, 300, 100, s, rmax=4)) for s in range(5)}
-    batch = simulate_batch(L, [rho], range(5), 5, p, q, 300, 100, rmax=4, lanes=4)
+    alone = {s: _key(simulate(L, rho, 5, p, q, 300, 100, s, rmax=4, rule=rule)) for s in range(5)}
+    batch = simulate_batch(L, [rho], range(5), 5, p, q, 300, 100, rmax=4, lanes=4, rule=rule)
     assert {r.seed: _key(r) for r in batch} == alone
 
 

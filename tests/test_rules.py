@@ -1,21 +1,22 @@
 """The numba kernels against the independent pure-Python rules, and the invariants of the model."""
 
 import numpy as np
+import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import reference
 from nsos import kernels
-from nsos.params import n_vehicles, stream_state, threshold
+from nsos.params import RULES, n_vehicles, stream_state, threshold
 
 
-def numba_trajectory(L, N, vmax, p, q, steps, seed):
+def numba_trajectory(L, N, vmax, p, q, steps, seed, rule="headway"):
     s0, s1 = stream_state(L, N, vmax, p, q, seed)
     xs = np.zeros((steps + 1, N), np.int64)
     vs = np.zeros((steps + 1, N), np.int64)
     ovs = np.zeros((steps + 1, N), np.uint8)
     sus = np.zeros((steps + 1, N), np.uint8)
-    kernels.run_record(L, N, vmax, threshold(p), threshold(q), steps, s0, s1, xs, vs, ovs, sus)
+    kernels.run_record(L, N, vmax, threshold(p), threshold(q), RULES.index(rule), steps, s0, s1, xs, vs, ovs, sus)
     return xs, vs, ovs.astype(bool), sus.astype(bool), (s0, s1)
 
 
@@ -26,6 +27,7 @@ points = st.tuples(
     st.sampled_from([0.0, 0.1, 0.25, 0.5, 0.9, 1.0]),  # p
     st.sampled_from([0.0, 0.1, 0.25, 0.5, 0.9, 1.0]),  # q
     st.integers(0, 10**6),  # seed
+    st.sampled_from(RULES),  # the reading of rule 2(II)
 )
 
 
@@ -36,11 +38,11 @@ def _n(L, frac):
 @settings(max_examples=150, deadline=None)
 @given(points)
 def test_kernel_matches_reference(pt):
-    L, frac, vmax, p, q, seed = pt
+    L, frac, vmax, p, q, seed, rule = pt
     N = _n(L, frac)
     steps = 25
-    xs, vs, ovs, sus, (s0, s1) = numba_trajectory(L, N, vmax, p, q, steps, seed)
-    ref = reference.run(L, N, vmax, int(threshold(p)), int(threshold(q)), steps, int(s0), int(s1))
+    xs, vs, ovs, sus, (s0, s1) = numba_trajectory(L, N, vmax, p, q, steps, seed, rule)
+    ref = reference.run(L, N, vmax, int(threshold(p)), int(threshold(q)), steps, int(s0), int(s1), rule)
     for t, (x, v, ov, su) in enumerate(ref):
         assert list(xs[t]) == x, f"positions differ at t={t}"
         assert list(vs[t]) == v, f"velocities differ at t={t}"
@@ -51,10 +53,10 @@ def test_kernel_matches_reference(pt):
 @settings(max_examples=150, deadline=None)
 @given(points)
 def test_invariants(pt):
-    L, frac, vmax, p, q, seed = pt
+    L, frac, vmax, p, q, seed, rule = pt
     N = _n(L, frac)
     steps = 40
-    xs, vs, ovs, sus, _ = numba_trajectory(L, N, vmax, p, q, steps, seed)
+    xs, vs, ovs, sus, _ = numba_trajectory(L, N, vmax, p, q, steps, seed, rule)
     ident = np.arange(N)  # which vehicle sits in each slot
     for t in range(steps + 1):
         x, v = xs[t], vs[t]
@@ -88,10 +90,63 @@ def test_invariants(pt):
         assert (v[ordinary & moved] <= gaps[ordinary & moved]).all()
 
 
-def test_no_overtaking_at_vmax_1():
-    # with the headway reading of rule II an overtaker needs v1 > h + vl >= 1 (docs/model.md)
-    xs, vs, ovs, sus, _ = numba_trajectory(200, 100, 1, 0.2, 1.0, 500, 3)
+@pytest.mark.parametrize("rule", RULES)
+def test_no_overtaking_at_vmax_1(rule):
+    # every reading shares the success branch: an overtaker needs v1 > h + vl >= 1 (docs/model.md)
+    xs, vs, ovs, sus, _ = numba_trajectory(200, 100, 1, 0.2, 1.0, 500, 3, rule)
     assert ovs[1:, 1:-1].any() and not sus.any()
+
+
+@pytest.mark.parametrize("rule", RULES[1:])
+def test_q0_is_ns_for_every_rule(rule):
+    """The rule only reads the failure branch of overtakers: at q = 0 every reading is the NS model."""
+    a = numba_trajectory(80, 30, 5, 0.25, 0.0, 200, 4, "headway")
+    b = numba_trajectory(80, 30, 5, 0.25, 0.0, 200, 4, rule)
+    assert all(np.array_equal(u, w) for u, w in zip(a[:4], b[:4]))
+
+
+def test_the_stream_is_common_to_every_rule():
+    """A (point, seed) draws the same random numbers under every rule: same first-step flags."""
+    runs = [numba_trajectory(60, 25, 5, 0.3, 0.5, 1, 9, rule) for rule in RULES]
+    assert all(np.array_equal(runs[0][2][1], r[2][1]) for r in runs)  # the overtaker draws
+
+
+ALL_OVERTAKE = (0, 2**32)  # pthr, qthr: no braking, every vehicle but slots 0 and N-1 an overtaker
+
+
+def _step(x, v, rule, L=40, vmax=5):
+    return reference.step(L, vmax, *ALL_OVERTAKE, list(x), list(v), reference.Xoroshiro128Plus(1, 2), rule)
+
+
+@pytest.mark.parametrize("rule,want", [("headway", [38, 35]), ("gap", [37, 35]), ("ns-failure", [38, 33])])
+def test_a_chain_behind_a_stopped_leader(rule, want):
+    """Slot 3 is stopped (slot 0 right in front); overtakers 2 and 1 both fail.  headway: each to the
+    cell behind its leader's new cell; gap: one cell further back; ns-failure: within its gap at t."""
+    x, v, ov, su = _step([0, 30, 34, 39], [0, 4, 4, 0], rule)
+    assert ov == [False, True, True, False] and not any(su)
+    assert [x[2], x[1]] == want and x[3] == 39
+
+
+@pytest.mark.parametrize("rule,want", [("headway", 36), ("gap", 35), ("ns-failure", 33)])
+def test_a_failing_overtaker_behind_a_successful_one(rule, want):
+    """Slot 2 overtakes slot 3 (lands at 38, in front of 3's new cell 37); slot 1 fails: headway
+    stops behind the vehicle its leader passed, gap one cell further back, ns-failure within its gap."""
+    x, v, ov, su = _step([10, 32, 34, 36], [0, 4, 4, 0], rule)
+    assert su == [False, False, True, False]
+    assert x[3] == 38 and x[2] == 37  # the overtaker took slot 3, the passed vehicle slot 2
+    assert x[1] == want
+
+
+def test_q1_platoons_move_rigidly_only_under_headway():
+    """p = 0, q = 1: under the headway reading chains of failing overtakers follow their leaders'
+    new cells and the ring ends in a rigid rotation at vmax (f = vmax rho); the other readings
+    leave gaps behind and stay below it."""
+    from nsos import simulate
+
+    rho = 0.5
+    f = {rule: simulate(200, rho, 5, 0.0, 1.0, 3000, 2000, seed=5, rule=rule).flow for rule in RULES}
+    assert f["headway"] == pytest.approx(5 * rho, abs=1e-12)
+    assert f["gap"] < 5 * rho and f["ns-failure"] < 5 * rho
 
 
 def test_deterministic_free_flow_state_has_no_successes():

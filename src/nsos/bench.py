@@ -45,7 +45,7 @@ def time_group(rho, q, steps, lanes=LANES, repeats=3, p=P_BRAKE, L=L, vmax=VMAX)
     g = np.zeros((lanes, 1), np.int64)
 
     def fn():
-        kernels.run_group(L, N, vmax, threshold(p), threshold(q), steps, steps // 2, s0, s1, 0, 1, c, g)
+        kernels.run_group(L, N, vmax, threshold(p), threshold(q), 0, steps, steps // 2, s0, s1, 0, 1, c, g)
 
     return _median_time(fn, repeats) / (N * steps * lanes) * 1e9
 
@@ -58,7 +58,7 @@ def time_scalar(rho, q, steps, repeats=3):
     e = np.zeros(0, np.int64)
 
     def fn():
-        kernels.run_replica(L, N, VMAX, threshold(P_BRAKE), threshold(q), steps, steps // 2, s0, s1, 0, 1, c, g, e, 0)
+        kernels.run_replica(L, N, VMAX, threshold(P_BRAKE), threshold(q), 0, steps, steps // 2, s0, s1, 0, 1, c, g, e, 0)
 
     return _median_time(fn, repeats) / (N * steps) * 1e9
 

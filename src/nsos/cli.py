@@ -7,7 +7,7 @@ import os
 import re
 import sys
 
-from .params import ParameterError
+from .params import RULES, ParameterError
 
 
 class _Parser(argparse.ArgumentParser):
@@ -64,6 +64,8 @@ def _add_point_args(p, defaults):
     p.add_argument("--p", type=float, default=0.25, help="random braking probability in [0,1]")
     p.add_argument("--q", type=float, default=0.0, help="overtaking probability in [0,1] (0: NS model)")
     p.add_argument("--steps", type=int, default=defaults.get("steps", 20000), help="time steps per run")
+    p.add_argument("--rule", default="headway", choices=RULES,
+                   help="reading of rule 2(II)'s failure branch (docs/model.md; default headway)")
 
 
 def _cmd_simulate(a) -> int:
@@ -75,7 +77,7 @@ def _cmd_simulate(a) -> int:
     discard = a.steps // 2 if a.discard is None else a.discard
     with progress(None, "nsos simulate: densities", total=len(rhos)) as bar:
         df = curve_frame(a.L, rhos, seeds, a.vmax, a.p, a.q, a.steps, discard, threads=a.threads,
-                         progress=lambda *_: bar.update())
+                         progress=lambda *_: bar.update(), rule=a.rule)
     df = df[CSV_COLUMNS + (EXTRA_COLUMNS if a.extra else [])]
     if a.out == "-":
         df.to_csv(sys.stdout, index=False)
@@ -96,7 +98,7 @@ def _cmd_spacetime(a) -> int:
         raise ParameterError(f"discard={a.discard!r} is invalid: discard must be an integer >= 0")
     if a.seed < 0:
         raise ParameterError(f"seed={a.seed!r} is invalid: seeds must be integers >= 0")
-    rec = record(a.L, rhos[0], a.vmax, a.p, a.q, a.steps + a.discard, a.seed)
+    rec = record(a.L, rhos[0], a.vmax, a.p, a.q, a.steps + a.discard, a.seed, rule=a.rule)
     print(render(rec, first=a.discard + 1 if a.discard else 0))
     return 0
 

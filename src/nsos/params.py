@@ -30,7 +30,8 @@ def n_vehicles(L: int, rho: float) -> int:
 @dataclass(frozen=True)
 class Params:
     """One parameter point: ring length ``L``, density ``rho``, ``vmax``, braking ``p``, overtaking ``q``,
-    ``steps`` time steps of which the last ``steps - discard`` are sampled, ``rmax`` for g(r)."""
+    ``steps`` time steps of which the last ``steps - discard`` are sampled, ``rmax`` for g(r), and the
+    reading ``rule`` of rule 2(II) (one of RULES, docs/model.md)."""
 
     L: int
     rho: float
@@ -40,9 +41,16 @@ class Params:
     steps: int
     discard: int
     rmax: int = 0
+    rule: str = "headway"
 
     def __post_init__(self):
         check_params(self.L, self.rho, self.vmax, self.p, self.q, self.steps, self.discard, self.rmax)
+        check_rule(self.rule)
+
+    @property
+    def rule_code(self) -> int:
+        """The kernels' index of the rule."""
+        return RULES.index(self.rule)
 
     @property
     def N(self) -> int:
@@ -76,6 +84,15 @@ def check_params(L, rho, vmax, p, q, steps, discard, rmax=0):
         raise ParameterError(f"discard={discard!r} is invalid: discard must be an integer in [0, steps-1] = [0, {steps - 1}]")
     if not _is_int(rmax) or rmax < 0 or rmax >= L:
         raise ParameterError(f"rmax={rmax!r} is invalid: rmax must be an integer in [0, L-1] = [0, {L - 1}]")
+
+
+#: the readings of rule 2(II) (kernels.rules.RULES, in the kernels' order); the first is the default
+RULES = ("headway", "gap", "ns-failure")
+
+
+def check_rule(rule) -> None:
+    if rule not in RULES:
+        raise ParameterError(f"rule={rule!r} is invalid: rule must be one of {', '.join(RULES)}")
 
 
 def threshold(prob: float) -> np.uint64:

@@ -72,13 +72,16 @@ def _check_every(name, val):
 
 
 def simulate(L: int, rho: float, vmax: int, p: float, q: float, steps: int, discard: int, seed: int,
-             rmax: int = 0, series_every: int = 0, g_every: int = 1) -> Result:
+             rmax: int = 0, series_every: int = 0, g_every: int = 1, rule: str = "headway") -> Result:
     """Run one replica of the NSOS model (q = 0: the NS model) from a random start with v = 0.
+
+    ``rule`` is the reading of rule 2(II) (``params.RULES``: "headway", the default, "gap" or
+    "ns-failure"; docs/model.md).  The random stream of a (point, seed) is the same for every rule.
 
     ``rmax > 0`` accumulates g(r) for r = 0..rmax (eq. 3) every ``g_every``-th sampled step;
     ``series_every > 0`` also records the decimated mean-velocity series v̄(t) (``Result.vbar``).
     """
-    P = Params(L, rho, vmax, p, q, steps, discard, rmax)
+    P = Params(L, rho, vmax, p, q, steps, discard, rmax, rule)
     _check_every("series_every", series_every)
     _check_every("g_every", g_every)
     g_every = max(1, int(g_every))
@@ -87,14 +90,14 @@ def simulate(L: int, rho: float, vmax: int, p: float, q: float, steps: int, disc
     gcount = np.zeros(rmax + 1, np.int64)
     nser = steps // series_every + 1 if series_every > 0 else 0
     series = np.zeros(nser, np.int64)
-    kernels.run_replica(L, P.N, vmax, threshold(p), threshold(q), steps, discard, s0, s1, rmax, g_every,
+    kernels.run_replica(L, P.N, vmax, threshold(p), threshold(q), P.rule_code, steps, discard, s0, s1, rmax, g_every,
                         counters, gcount, series, series_every)
     return _result(P, seed, counters, gcount, series, series_every)
 
 
 def simulate_batch(L: int, rhos: Iterable[float], seeds: Iterable[int], vmax: int, p: float, q: float,
                    steps: int, discard: int, rmax: int = 0, g_every: int = 1, threads: int | None = None,
-                   lanes: int = LANES_MAX) -> list[Result]:
+                   lanes: int = LANES_MAX, rule: str = "headway") -> list[Result]:
     """Every (rho, seed) pair (rho-major order) in one numba call.
 
     The seeds of one density advance together in structure-of-arrays groups of at most ``lanes``
@@ -110,7 +113,7 @@ def simulate_batch(L: int, rhos: Iterable[float], seeds: Iterable[int], vmax: in
     g_every = max(1, int(g_every))
     if not isinstance(lanes, (int, np.integer)) or lanes < 1:
         raise ParameterError(f"lanes={lanes!r} is invalid: lanes must be an integer >= 1")
-    params = [Params(L, r, vmax, p, q, steps, discard, rmax) for r in rhos]
+    params = [Params(L, r, vmax, p, q, steps, discard, rmax, rule) for r in rhos]
     import numba
 
     if threads is not None:
@@ -132,12 +135,13 @@ def simulate_batch(L: int, rhos: Iterable[float], seeds: Iterable[int], vmax: in
     s0s = np.array([a for a, _ in states], np.uint64)
     s1s = np.array([b for _, b in states], np.uint64)
     counters, gcount = kernels.run_batch(L, np.array(Ns, np.int64), np.array(starts, np.int64), vmax,
-                                         threshold(p), threshold(q), steps, discard, s0s, s1s, rmax, g_every)
+                                         threshold(p), threshold(q), params[0].rule_code, steps, discard, s0s, s1s, rmax, g_every)
     return [_result(P, s, counters[i], gcount[i]) for i, (P, s) in enumerate(pairs)]
 
 
 def curve_frame(L: int, rhos: Sequence[float], seeds: Sequence[int], vmax: int, p: float, q: float, steps: int,
-                discard: int, rmax: int = 0, g_every: int = 1, threads: int | None = None, progress=None):
+                discard: int, rmax: int = 0, g_every: int = 1, threads: int | None = None, progress=None,
+                rule: str = "headway"):
     """One tidy table of a density sweep: a row per (rho, seed) with CSV_COLUMNS + EXTRA_COLUMNS, plus
     g0..g<rmax> when ``rmax > 0`` (the workflow's simulation output).  The densities run one after the
     other; ``progress(i, rho, seconds)`` is called after each."""
@@ -148,7 +152,8 @@ def curve_frame(L: int, rhos: Sequence[float], seeds: Sequence[int], vmax: int, 
     frames = []
     for i, rho in enumerate(rhos):
         t = time.perf_counter()
-        res = simulate_batch(L, [rho], seeds, vmax, p, q, steps, discard, rmax=rmax, g_every=g_every, threads=threads)
+        res = simulate_batch(L, [rho], seeds, vmax, p, q, steps, discard, rmax=rmax, g_every=g_every, threads=threads,
+                             rule=rule)
         df = pd.DataFrame([r.row() for r in res])[CSV_COLUMNS + EXTRA_COLUMNS]
         if rmax:
             g = pd.DataFrame([r.g for r in res], columns=[f"g{k}" for k in range(rmax + 1)])
@@ -173,16 +178,16 @@ class Record:
     success: np.ndarray
 
 
-def record(L: int, rho: float, vmax: int, p: float, q: float, steps: int, seed: int) -> Record:
+def record(L: int, rho: float, vmax: int, p: float, q: float, steps: int, seed: int, rule: str = "headway") -> Record:
     """Space-time record of one replica (Fig. 2).  Same dynamics and stream as :func:`simulate`."""
-    P = Params(L, rho, vmax, p, q, steps, 0, 0)
+    P = Params(L, rho, vmax, p, q, steps, 0, 0, rule)
     N = P.N
     s0, s1 = stream_state(L, N, vmax, p, q, seed)
     xs = np.zeros((steps + 1, N), np.int64)
     vs = np.zeros((steps + 1, N), np.int64)
     ovs = np.zeros((steps + 1, N), np.uint8)
     sus = np.zeros((steps + 1, N), np.uint8)
-    kernels.run_record(L, N, vmax, threshold(p), threshold(q), steps, s0, s1, xs, vs, ovs, sus)
+    kernels.run_record(L, N, vmax, threshold(p), threshold(q), P.rule_code, steps, s0, s1, xs, vs, ovs, sus)
     # the kernel reports flags by the slot a vehicle had *before* its step; a successful
     # overtaker and the vehicle it passed swap slots, so move their flags along
     ov_after = ovs.astype(bool)

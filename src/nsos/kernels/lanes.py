@@ -31,7 +31,8 @@ overtaking pass.  docs/performance.md has the numbers.
 import numpy as np
 from numba import njit, prange, uint64
 
-from .rules import C_DRAWS, C_PAIRS, C_SUCCESS, C_VSUM, C_VSUM_TRANSIENT, N_COUNTERS, accumulate_g
+from .rules import (C_DRAWS, C_PAIRS, C_SUCCESS, C_VSUM, C_VSUM_TRANSIENT, N_COUNTERS, RULE_GAP, RULE_NS_FAILURE,
+                    accumulate_g)
 from .stream import LOW32, init_positions, rotl
 
 
@@ -145,9 +146,12 @@ def _row_rule_2i(L, vmax, X, row, lead, V, VN, FLAGS, zeros, draws, R):
 
 
 @njit(cache=True, **_ROW)
-def _row_overtake(L, vmax, X, row, lead, ahead, ahead2, V_r, VN_w, VN_r, SU_w, SU_r, X_new, V_w, vs, nsucc, R):
+def _row_overtake(L, vmax, back, nsfail, X, row, lead, ahead, ahead2, V_r, VN_w, VN_r, SU_w, SU_r, X_new, V_w, vs,
+                  nsucc, R):
     """Rule 2(II) of one row, branch-free, fused with rule 4 for the new slot ``lead``, whose
-    inputs are all final once this row is: the values are in registers already."""
+    inputs are all final once this row is: the values are in registers already.  The failure
+    branch's reading (rules.RULES): ``nsfail`` (ns-failure: min(v1, gap)) or else ``back`` cells
+    behind the leader's new cell beyond the headway reading's (1 for "gap", 0 for "headway")."""
     for r in range(R):
         c = VN_w[row + r]
         xo = X[row + r]
@@ -167,7 +171,8 @@ def _row_overtake(L, vmax, X, row, lead, ahead, ahead2, V_r, VN_w, VN_r, SU_w, S
         target = _wrap_down(_I(xl + vl + 1), L)  # the cell in front of the leader's new cell
         ov = c < 0
         good = ov & (v1 > reach) & lead_ok & (xa != target)
-        v2 = min(_I(_I(reach - 1) - lead_passed), v1)
+        follow = _I(_I(_I(reach - 1) - lead_passed) - back)
+        v2 = max(min(_I(h - 1) if nsfail else follow, v1), _I(0))
         v2 = _I(v2 - ((c < -1) & (v2 > 0)))
         vo = _I(reach + 1) if good else v2
         vo = vo if ov else c
@@ -204,11 +209,13 @@ def _row_move(L, X, behind, row, ahead, VN, SU, X_new, V, vs, nsucc, R):
 
 
 @njit(inline="always")
-def _step_nsos(L, N, vmax, pthr, qthr, X, X_new, V, VN, SU, FLAGS, S0, S1, vs, zeros, draws, nsucc):
+def _step_nsos(L, N, vmax, pthr, qthr, rule, X, X_new, V, VN, SU, FLAGS, S0, S1, vs, zeros, draws, nsucc):
     """One NSOS step of all replicas; the new positions go to X_new (the caller swaps buffers)."""
     R = uint64(S0.shape[0])
     L32 = _I(L)
     vmax32 = _I(vmax)
+    back = _I(rule == RULE_GAP)
+    nsfail = rule == RULE_NS_FAILURE
     # pass 1: draws, flags and rule 2(I) for everybody (slots 0 and N-1 never overtake)
     for j in range(N):
         jl = j + 1 if j + 1 < N else 0
@@ -222,7 +229,7 @@ def _step_nsos(L, N, vmax, pthr, qthr, X, X_new, V, VN, SU, FLAGS, S0, S1, vs, z
         k2 = k + 1 if k + 1 < N else 0
         if k2 == j:  # only for N = 3, where slot k = 0 never jumped, so row k2 is never used
             k2 = k
-        _row_overtake(L32, vmax32, X, uint64(j) * R, uint64(j + 1) * R, uint64(k) * R, uint64(k2) * R,
+        _row_overtake(L32, vmax32, back, nsfail, X, uint64(j) * R, uint64(j + 1) * R, uint64(k) * R, uint64(k2) * R,
                       V, VN, VN, SU, SU, X_new, V, vs, nsucc, R)
     # rule 4 for slots 1 and 0 (SU of slots 0 and N-1 is always 0, so the wrapped rows are inert)
     for j in range(min(N - 1, 1), -1, -1):
@@ -242,7 +249,7 @@ def _count_pairs(L, N, X, out, R):
 
 
 @njit(cache=True)
-def run_group(L, N, vmax, pthr, qthr, steps, discard, S0in, S1in, rmax, g_every, counters, gcount):
+def run_group(L, N, vmax, pthr, qthr, rule, steps, discard, S0in, S1in, rmax, g_every, counters, gcount):
     """Run R = len(S0in) replicas of one point together; fills counters[R, :], gcount[R, :].
 
     g(r) is accumulated every ``g_every``-th sampled step (1: every step, as in eq. 3).
@@ -285,7 +292,7 @@ def run_group(L, N, vmax, pthr, qthr, steps, discard, S0in, S1in, rmax, g_every,
         if qthr == 0:
             _step_ns(L, N, vmax, pthr, X, V, FLAGS, S0, S1, x0, vs, zeros)
         else:
-            _step_nsos(L, N, vmax, pthr, qthr, X, X_new, V, VN, SU, FLAGS, S0, S1, vs, zeros, draws, nsucc)
+            _step_nsos(L, N, vmax, pthr, qthr, rule, X, X_new, V, VN, SU, FLAGS, S0, S1, vs, zeros, draws, nsucc)
             X, X_new = X_new, X
         # the step counted the adjacent pairs of the configuration it started from (time t-1)
         for r in range(R):
@@ -309,7 +316,7 @@ def run_group(L, N, vmax, pthr, qthr, steps, discard, S0in, S1in, rmax, g_every,
 
 
 @njit(cache=True, parallel=True)
-def run_batch(L, Ns, starts, vmax, pthr, qthr, steps, discard, s0s, s1s, rmax, g_every):
+def run_batch(L, Ns, starts, vmax, pthr, qthr, rule, steps, discard, s0s, s1s, rmax, g_every):
     """Many groups of replicas in one call: group i is replicas starts[i]:starts[i+1], all with
     Ns[i] vehicles, advanced together by ``run_group``; one prange task per group.
 
@@ -323,6 +330,6 @@ def run_batch(L, Ns, starts, vmax, pthr, qthr, steps, discard, s0s, s1s, rmax, g
     for i in prange(G):
         a = starts[i]
         b = starts[i + 1]
-        run_group(L, Ns[i], vmax, pthr, qthr, steps, discard, s0s[a:b], s1s[a:b], rmax, g_every,
+        run_group(L, Ns[i], vmax, pthr, qthr, rule, steps, discard, s0s[a:b], s1s[a:b], rmax, g_every,
                   counters[a:b], gcount[a:b])
     return counters, gcount

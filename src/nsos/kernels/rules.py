@@ -24,6 +24,12 @@ C_DRAWS = 3  # overtaker draws in the sampled steps                        -> S,
 C_SUCCESS = 4  # successful overtakes in the sampled steps                 -> S, eq. (4)
 N_COUNTERS = 5
 
+#: readings of the failure branch of rule 2(II) (docs/model.md, "Readings of rule II"); the kernels
+#: take the index.  headway: follow to the cell behind the leader's new cell; gap: the printed
+#: formula with d = empty cells, one cell further back; ns-failure: decelerate as in NS (min(v1, gap))
+RULES = ("headway", "gap", "ns-failure")  # = nsos.params.RULES (tested)
+RULE_HEADWAY, RULE_GAP, RULE_NS_FAILURE = 0, 1, 2
+
 
 @njit(inline="always")
 def _gap(x, j, N, L):
@@ -68,8 +74,9 @@ def step_ns(L, N, vmax, pthr, x, v, s0, s1):
 
 
 @njit(cache=True)
-def step_nsos(L, N, vmax, pthr, qthr, x, v, ov, succ, vnew, brk, idx, s0, s1):
-    """One parallel NSOS step in place (rules 1-4 of docs/model.md).
+def step_nsos(L, N, vmax, pthr, qthr, rule, x, v, ov, succ, vnew, brk, idx, s0, s1):
+    """One parallel NSOS step in place (rules 1-4 of docs/model.md; ``rule`` indexes RULES, the
+    reading of the failure branch).
 
     ``ov``/``succ`` (uint8, length N) come back with the overtaker and success flags of this step,
     indexed by the ring slots *before* the swaps; ``vnew``, ``brk``, ``idx`` are scratch arrays.
@@ -133,7 +140,12 @@ def step_nsos(L, N, vmax, pthr, qthr, x, v, ov, succ, vnew, brk, idx, s0, s1):
                 succ[j] = 1
                 nsucc += 1
                 continue
-        v2 = min(reach - (1 if lead_ok else 2), v1)
+        if rule == RULE_NS_FAILURE:
+            v2 = min(h - 1, v1)  # as an ordinary vehicle: the gap at time t
+        else:
+            # behind the leader's new cell (behind the vehicle it passed, if it succeeded); the
+            # printed formula with d = empty cells ("gap") stays one more cell back
+            v2 = max(0, min(reach - (1 if lead_ok else 2) - (rule == RULE_GAP), v1))
         if brk[j] and v2 > 0:
             v2 -= 1
         vnew[j] = v2
@@ -199,18 +211,18 @@ def _initial_state(L, N, s0, s1):
 
 
 @njit(inline="always")
-def _step(L, N, vmax, pthr, qthr, x, v, scratch, s0, s1):
+def _step(L, N, vmax, pthr, qthr, rule, x, v, scratch, s0, s1):
     """One step of the NS (q = 0) or NSOS model: (s0, s1, sum of new v, zero gaps before the step,
     overtaker draws, successes); the flags of the step are in scratch[0], scratch[1]."""
     ov, succ, vnew, brk, idx = scratch
     if qthr == 0:
         s0, s1, vs, zeros = step_ns(L, N, vmax, pthr, x, v, s0, s1)
         return s0, s1, vs, zeros, 0, 0
-    return step_nsos(L, N, vmax, pthr, qthr, x, v, ov, succ, vnew, brk, idx, s0, s1)
+    return step_nsos(L, N, vmax, pthr, qthr, rule, x, v, ov, succ, vnew, brk, idx, s0, s1)
 
 
 @njit(cache=True)
-def run_replica(L, N, vmax, pthr, qthr, steps, discard, s0, s1, rmax, g_every, counters, gcount, series, series_every):
+def run_replica(L, N, vmax, pthr, qthr, rule, steps, discard, s0, s1, rmax, g_every, counters, gcount, series, series_every):
     """Run one replica from the random initial state (v = 0) for ``steps`` steps.
 
     Fills ``counters`` (N_COUNTERS int64), ``gcount`` (rmax+1 int64, only when rmax > 0, every
@@ -224,7 +236,7 @@ def run_replica(L, N, vmax, pthr, qthr, steps, discard, s0, s1, rmax, g_every, c
         series[0] = 0
     for t in range(1, steps + 1):
         # the step reports the adjacent pairs of the configuration it starts from (time t-1)
-        s0, s1, vs, zeros, dr, ns = _step(L, N, vmax, pthr, qthr, x, v, scratch, s0, s1)
+        s0, s1, vs, zeros, dr, ns = _step(L, N, vmax, pthr, qthr, rule, x, v, scratch, s0, s1)
         if t - 1 > discard:
             counters[C_PAIRS] += zeros
         if t > discard:
@@ -244,7 +256,7 @@ def run_replica(L, N, vmax, pthr, qthr, steps, discard, s0, s1, rmax, g_every, c
 
 
 @njit(cache=True)
-def run_record(L, N, vmax, pthr, qthr, steps, s0, s1, xs, vs, ovs, succs):
+def run_record(L, N, vmax, pthr, qthr, rule, steps, s0, s1, xs, vs, ovs, succs):
     """Like ``run_replica`` but stores the state of every step (space-time diagrams, tests).
 
     Row t of ``xs``/``vs`` is the configuration at time t in ring-slot order (t = 0 is the initial
@@ -255,7 +267,7 @@ def run_record(L, N, vmax, pthr, qthr, steps, s0, s1, xs, vs, ovs, succs):
     xs[0, :] = x
     vs[0, :] = v
     for t in range(1, steps + 1):
-        s0, s1, _, _, _, _ = _step(L, N, vmax, pthr, qthr, x, v, scratch, s0, s1)
+        s0, s1, _, _, _, _ = _step(L, N, vmax, pthr, qthr, rule, x, v, scratch, s0, s1)
         xs[t, :] = x
         vs[t, :] = v
         ovs[t, :] = scratch[0]
