@@ -51,13 +51,19 @@ class Curve:
     rmax: int = 0
     g_every: int = 1
     seeds: int = 0  # seeds simulated per density (0: the figure's ``seeds``); not part of the id
+    rule: str = "headway"  # the reading of rule 2(II) (params.RULES); irrelevant, so "headway", at q = 0
+
+    def __post_init__(self):
+        if self.q == 0 and self.rule != "headway":  # q = 0 is the NS model under every reading: one curve
+            object.__setattr__(self, "rule", "headway")
 
     @property
     def id(self) -> str:
         s = f"L{self.L}_v{self.vmax}_p{_num(self.p)}_q{_num(self.q)}_t{self.steps}_d{self.discard}"
         if self.rmax:
             s += f"_r{self.rmax}g{self.g_every}"
-        return s + f"_{self.grid}"
+        s += f"_{self.grid}"
+        return s if self.rule == "headway" else s + "_" + self.rule.replace("-", "")
 
     def updates_per_seed(self) -> int:
         """Vehicle-updates of one seed over the whole rho sweep."""

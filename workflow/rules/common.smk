@@ -96,6 +96,7 @@ def curve_params(wildcards):
         "rhos": list(c.rhos),
         "rmax": c.rmax,
         "g_every": c.g_every,
+        "rule": c.rule,
     }
 
 

@@ -27,6 +27,6 @@ with open(sm.log[0], "w") as log:
         print(f"[{i + 1}/{len(pt['rhos'])}] rho={rho:g}: {len(seeds)} seeds in {seconds:.1f} s", file=log, flush=True)
 
     df = curve_frame(pt["L"], pt["rhos"], seeds, pt["vmax"], pt["p"], pt["q"], pt["steps"], pt["discard"],
-                     rmax=pt["rmax"], g_every=pt["g_every"], threads=sm.threads, progress=progress)
+                     rmax=pt["rmax"], g_every=pt["g_every"], threads=sm.threads, progress=progress, rule=pt["rule"])
     write_csv(df, sm.output[0])
     print(f"done in {time.perf_counter() - t0:.1f} s", file=log)
