@@ -6,7 +6,7 @@ SNAKEMAKE := $(VENV)/bin/snakemake
 export NUMBA_CACHE_DIR ?= $(CURDIR)/.numba_cache
 JOBS ?= 2
 
-.PHONY: venv test test-unit figures figures-ci figures-from-tables docs-figures report lint format bench estimate clean
+.PHONY: venv test test-unit figures variants docs-variants figures-ci figures-from-tables docs-figures report lint format bench estimate clean
 
 venv: $(VENV)/.installed
 
@@ -27,6 +27,16 @@ test-unit: venv
 ## make figures: every figure of the paper at paper fidelity (config.yaml)
 figures: venv
 	$(SNAKEMAKE) -j$(JOBS) all
+
+## make variants: the claims under the other readings of rule 2(II) (results/variants.md, paper_figures/variants/)
+variants: venv
+	$(SNAKEMAKE) -j$(JOBS) variants
+
+## make docs-variants: the variants run, its table and figures copied under docs/variants (committed)
+docs-variants: variants
+	mkdir -p docs/variants
+	cp results/variants.md docs/variants/variants.md
+	cp paper_figures/variants/*.png docs/variants/
 
 figures-ci: venv
 	$(SNAKEMAKE) -j$(JOBS) --configfile=config/ci.yaml all

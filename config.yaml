@@ -13,6 +13,10 @@ seeds: 100         # random initial configurations per point
 seeds_per_job: 100  # seeds of one curve simulated by one job = SoA lanes (speed depends on it, docs/performance.md); results do not
 threads: 1         # numba threads per simulation job (-j2 then runs two jobs at once)
 
+# --- the reading of rule 2(II) (docs/model.md) ---
+rule: headway      # for `all`; `snakemake -j2 variants` runs the others
+variants: {rules: [gap, ns-failure], figures: [3, 5, 12, 14]}
+
 # --- density grids (chosen): numbers and "start:stop:step" segments (stop included) ---
 grids:
   fd: ["0.01:0.30:0.01", "0.32:0.96:0.04", 0.98]     # fundamental diagrams, S(rho), m(rho)

@@ -7,6 +7,8 @@ discard: 600
 seeds: 8
 seeds_per_job: 4
 threads: 1
+rule: headway
+variants: {rules: [gap, ns-failure], figures: [3, 5, 12, 14]}
 grids:
   fd: ["0.02:0.30:0.04", "0.40:0.90:0.25"]
   near: ["0.10:0.22:0.02"]

@@ -45,17 +45,15 @@ def test_correlation_length_from_noisy_seeds():
 def test_power_law_with_noise():
     rng = np.random.default_rng(2)
     L = np.array([1000, 2000, 5000, 10000, 20000], float)
-    z = 0.53
-    rel = 0.02
-    y = 3.0 * L**z * (1 + rng.normal(0, rel, len(L)))
-    e, se, A = analysis.power_law(L, y, rel * y)
-    assert abs(e - z) < 4 * se and se < 0.05
-
-
-def test_exact_power_law():
-    L = np.array([10.0, 20, 40, 80])
-    e, se, A = analysis.power_law(L, 2 * L**-0.15, 0.01 * 2 * L**-0.15)
-    assert e == pytest.approx(-0.15, abs=1e-12) and A == pytest.approx(2, rel=1e-9)
+    z, rel = 0.53, 0.02
+    fits = [analysis.power_law_chi2(L, 3.0 * L**z * (1 + rng.normal(0, rel, len(L))), rel * 3.0 * L**z)
+            for _ in range(200)]
+    e = np.array([f[0] for f in fits])
+    # the spread of the exponent is that of a weighted line fit with these errors in log y
+    X = np.log(L)
+    se = rel / np.sqrt(((X - X.mean()) ** 2).sum())
+    assert abs(e.mean() - z) < 4 * se / np.sqrt(len(e)) and abs(e.std() / se - 1) < 0.2
+    assert abs(np.mean([f[2] for f in fits]) - 1) < 0.2  # reduced chi^2 of correct errors
 
 
 def test_known_peak():

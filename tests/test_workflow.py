@@ -124,7 +124,8 @@ def test_every_figure_and_report(full_run):
     rows = [line for line in text.splitlines() if re.match(r"\| \d+ \|", line)]
     assert len(rows) == 12
     for line in rows:
-        assert re.search(r"\*\*(reproduced|partly|not reproduced)\*\*", line), line
+        assert re.search(r"\*\*(reproduced|partly|not reproduced|unresolved at \d+ seeds)\*\*", line), line
+    assert "## Sensitivity tables" in text and "could not be built" not in text
 
 
 def test_tables_have_columns_and_sane_values(full_run):
@@ -145,6 +146,24 @@ def test_tables_have_columns_and_sane_values(full_run):
     assert (g0["g_mean"] - (g0["N"] / g0["L"]) * (1 - g0["N"] / g0["L"])).abs().max() < 1e-12  # g(0) = rho - rho^2
     fit = pd.read_csv(full_run / figures.figure(9).fit_path)
     assert {"rho_peak", "tau_m", "sigma", "z", "z_se", "mu"} <= set(fit.columns)
+
+
+def test_variants_on_the_reduced_config(full_run):
+    """`variants` simulates only the q > 0 curves of the other readings, writes the claims table
+    and the figures per reading, and leaves `all` up to date."""
+    dry = smk(full_run, "-n", *CI, "variants").stdout
+    sims = re.findall(r"wildcards: curve=(\S+), block", dry)
+    assert sims and all(c.endswith(("_gap", "_nsfailure")) for c in sims)
+    smk(full_run, "-j2", *CI, "variants")
+    text = (full_run / "results/variants.md").read_text()
+    rows = [line for line in text.splitlines() if re.match(r"\| \d+ \|", line)]
+    assert len(rows) == 12 and all(line.count("**") == 6 for line in rows)  # a verdict per reading
+    assert "| headway | gap | ns-failure |" in text and "## The flow at the largest q" in text
+    cfg = yaml.safe_load((full_run / "config/ci.yaml").read_text())
+    for n in cfg["variants"]["figures"]:
+        for rule in cfg["variants"]["rules"]:
+            assert (full_run / f"paper_figures/variants/{figures.figure(n).name}_{rule}.png").stat().st_size > 1000
+    assert "Nothing to be done" in (lambda r: r.stdout + r.stderr)(smk(full_run, "-n", *CI, "all"))
 
 
 def test_a_plot_key_reruns_only_its_figure(full_run):

@@ -89,37 +89,6 @@ def peak(rho, y):
     return float(x0), float(h), float(right - left)
 
 
-def power_law(L, y, yerr=None):
-    """Fit y = A L^e by weighted least squares on log y vs log L.  Returns (e, se_e, A).
-
-    The standard error comes from the weighted fit's covariance, scaled by the reduced chi^2 when
-    that exceeds 1 (so scatter beyond the error bars widens the uncertainty)."""
-    L = np.asarray(L, float)
-    y = np.asarray(y, float)
-    ok = (y > 0) & np.isfinite(y)
-    if ok.sum() < 2:
-        return np.nan, np.nan, np.nan
-    X = np.log(L[ok])
-    Y = np.log(y[ok])
-    if yerr is None:
-        w = np.ones_like(X)
-    else:
-        s = np.asarray(yerr, float)[ok] / y[ok]
-        s = np.where(s > 0, s, np.nanmedian(s[s > 0]) if np.any(s > 0) else 1.0)
-        w = 1 / s**2
-    A = np.vstack([X, np.ones_like(X)]).T
-    W = np.diag(w)
-    cov = np.linalg.inv(A.T @ W @ A)
-    beta = cov @ A.T @ W @ Y
-    dof = len(X) - 2
-    if dof > 0:
-        chi2 = float(((Y - A @ beta) ** 2 * w).sum()) / dof
-        cov = cov * max(chi2, 1.0)
-    elif yerr is None:
-        cov = cov * np.nan
-    return float(beta[0]), float(np.sqrt(cov[0, 0])), float(np.exp(beta[1]))
-
-
 # --- spatial correlation ----------------------------------------------------------------------
 
 def window_maxima(g, window: int):
@@ -258,7 +227,8 @@ def flow_max_density_se(rho, f, f_se, B: int, seed: int = BOOTSTRAP_SEED):
 
 # --- measures on tables (one row per curve and density: rho, {obs}_mean, {obs}_se) ---------------
 
-def onsets_by(d, by: str, sigmas: float | None = None, obs: str = "success_rate", fraction: float | None = None) -> dict:
+def onsets_by(d, by: str, sigmas: float | None = None, obs: str = "success_rate",
+              fraction: float | None = None) -> dict:
     """The onset density of ``obs`` for each value of the column ``by``: where it first reaches
     ``fraction`` of its maximum (:func:`onset_fraction`) or, without a fraction, the first density
     where it exceeds ``sigmas`` standard errors (:func:`onset_density`)."""
@@ -417,8 +387,9 @@ def leading_decay(r, amp, amp_se, noise_sigmas: float, min_points: int) -> dict:
     ``noise_sigmas`` SEs above zero (as :func:`exp_fit`): a single exponential A e^{-r/xi}, and —
     with 5 windows or more — the two-scale decay A e^{-r/xi} + B e^{-r/xi_tail} (xi_tail >= SCALE_SEPARATION * xi,
     A, B > 0).  The two-scale model is taken when its fast part carries the first window and it lowers
-    chi^2 by more than ``TWO_SCALE_DCHI2`` (after scaling by its reduced chi^2 where > 1); xi is then the short, leading scale and xi_tail the
-    slow tail's.  Returns dict(xi, A, xi_tail, B, n_fit, chi2_red, model = 'one' | 'two' | 'none').
+    chi^2 by more than ``TWO_SCALE_DCHI2`` (after scaling by its reduced chi^2 where > 1); xi is then
+    the short, leading scale and xi_tail the slow tail's.  Returns dict(xi, A, xi_tail, B, n_fit,
+    chi2_red, model = 'one' | 'two' | 'none').
     """
     r, amp, se = (np.asarray(a, float) for a in (r, amp, amp_se))
     n = _leading_run(amp, se, noise_sigmas)

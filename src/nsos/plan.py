@@ -183,7 +183,7 @@ def check_config(config: dict, figures=None) -> None:
 
 def build(config: dict, figures=None) -> Plan:
     """All simulated curves of the registry's figures (``nsos.figures.FIGURES`` unless given) for a
-    validated config (workflow/schemas/config.schema.yaml)."""
+    validated config (workflow/schemas/config.schema.yaml), under its reading ``rule`` of rule 2(II)."""
     from .figures import FIGURES
 
     plan = Plan(config)
@@ -194,7 +194,7 @@ def build(config: dict, figures=None) -> Plan:
             spec = config["figures"][fig.key]
             seeds = int(spec.get("seeds", config["seeds"]))
             for curve in fig.curves(spec, make):
-                plan.add(fig.number, curve if curve.seeds else replace(curve, seeds=seeds))
+                plan.add(fig.number, replace(curve, seeds=curve.seeds or seeds, rule=config.get("rule", "headway")))
     return plan
 
 

@@ -33,6 +33,9 @@ REPORT_KEYS = ("L", "vmax", "steps", "discard", "seeds", "figures.fig09.L", "fig
 #: the onset rules of the sensitivity table (fractions of the maximum of S; None = the first rho
 #: with S above onset_sigmas standard errors, the rule before)
 ONSET_RULES = (0.05, 0.1, 0.2, 0.5, None)
+#: "S = 0 below the onset" as a reader of the figure sees it: below the onset S stays under this
+#: share of its maximum (invisible on the figure's linear scale)
+ZERO_SHARE = 0.05
 
 
 def decide(diff: float, se: float, agree: float = 2.0, contradict: float = 3.0):
@@ -100,7 +103,8 @@ class Context:
 
     def words(self) -> dict:
         """Values the claim and criterion texts may name as {placeholders}."""
-        return {"sig": self.sigmas, "rho_corr": format(self.rho_corr, "g"), "frac": f"{self.fraction:.0%}"}
+        return {"sig": self.sigmas, "rho_corr": format(self.rho_corr, "g"), "frac": f"{self.fraction:.0%}",
+                "zero": f"{ZERO_SHARE:.0%}"}
 
 
 @dataclass
@@ -222,7 +226,8 @@ def fmax_density(ctx: Context) -> Outcome:
     value = "; ".join(f"(p={p:g},q={q:g}) vmax={vm5}: {_pm(*est[(p, q, vm5)][:2])}" for p, q in pqs)
     moved = [(q, vm) for vm in vms for q in qs[1:] if (ps[0], q, vm) in est
              and abs(est[(ps[0], q, vm)][0] - est[(ps[0], qs[0], vm)][0]) > est[(ps[0], q, vm)][2] + 1e-12]
-    reason = (f"estimator: rho(f_max) is a parabola vertex on a grid of step {analysis.grid_step_at(d['rho'].unique(), 0.2):g}; "
+    step = analysis.grid_step_at(d["rho"].unique(), 0.2)
+    reason = (f"estimator: rho(f_max) is a parabola vertex on a grid of step {step:g}; "
               "its shifts with p are below 2σ or a step" if not moved else
               f"rule reading: at p = {ps[0]:g} overtaking moves rho(f_max) by more than a grid step at "
               f"{len(moved)} (q, vmax) (docs/model.md: the headway reading's platoons)")
@@ -294,12 +299,12 @@ def success_vs_q(ctx: Context) -> Outcome:
         k = int(np.nanargmax(S))
         below = e[e["rho"] < on[q][0]]["success_rate_mean"].fillna(0)
         tail = float(below.max() / S[k]) if len(below) else 0.0
-        parts.append(0 < k < len(e) - 1)
+        parts += [tail <= ZERO_SHARE, 0 < k < len(e) - 1]
         notes.append(f"q={q:g}: onset {_pm(*on[q])} (S below it ≤ {tail:.1%} of max), max S = {S[k]:.3g} at "
                      f"rho = {e['rho'].iloc[k]:.3g}")
     order = analysis.monotone_in(_S_above(d, {q: v[0] for q, v in on.items()}), "q", "success_rate")
     parts.append(bool(order) and np.mean(order) >= 0.9)
-    reason = "" if all(parts) else "contradiction: the maximum or the order in q is not as the paper states"
+    reason = "" if all(parts) else "contradiction: the low-density S, the maximum or the order in q is not as stated"
     return Outcome("; ".join(notes) + f"; S increasing in q at {sum(order)}/{len(order)} rho above the onsets",
                    parts, reason=reason)
 
@@ -578,9 +583,9 @@ CLAIMS: tuple[Claim, ...] = (
           "f(q_max) > f(0) at every rho ≥ 0.5; plateau: the density interval with f ≥ 0.95 f_max is wider at the "
           "largest q than at q = 0", flow_vs_q),
     Claim(5, "S = 0 below the critical density, then rises to a maximum and falls; larger q gives larger S", "5",
-          "qualitative", "onset = where S first reaches {frac} of its maximum (interpolated; the tiny S of random braking "
-          "at low density stays below it, its share is shown); maximum inside the grid; S increasing in q at ≥ 90% of "
-          "the densities above the onsets", success_vs_q),
+          "qualitative", "onset = where S first reaches {frac} of its maximum (interpolated); zero below it: S stays "
+          "under 5% of its maximum there (the tiny S of random braking at low density); maximum inside the grid; S "
+          "increasing in q at ≥ 90% of the densities above the onsets", success_vs_q),
     Claim(6, "The onset density of S falls as p grows; above it S grows as p falls", "6", "qualitative",
           "onset = where S first reaches {frac} of its maximum (SE: S redrawn within its SEs); falls: lower at the "
           "largest p than at the smallest by >3σ, no step up by >3σ; order: S decreasing in p at ≥ 90% of the "
@@ -703,3 +708,64 @@ def update_readme(readme_path, report_path) -> bool:
     new = readme[:a] + "\n" + verdict_table(Path(report_path).read_text()) + "\n" + readme[b:]
     Path(readme_path).write_text(new)
     return new != readme
+
+
+# --- the claims under each reading of rule 2(II) (the `variants` target) ---------------------------
+
+def claim_rows(report_md: str) -> dict:
+    """{claim number: (claim, value, verdict)} from a report's table."""
+    out = {}
+    for line in report_md.splitlines():
+        cells = [c.strip() for c in line.strip().strip("|").split(" | ")]
+        if len(cells) == 7 and cells[0].isdigit():
+            out[int(cells[0])] = (cells[1], cells[4], cells[5].strip("*"))
+    return out
+
+
+def _key_number(value: str, width: int = 70) -> str:
+    first = value.split("; ")[0]
+    return first if len(first) <= width else first[: width - 1] + "…"
+
+
+def q1_flows(fig3: pd.DataFrame) -> dict:
+    """Per p of Fig. 3: (f_max at q = 0, f_max at the largest q, rho there, f at rho = 0.5 for the largest q)."""
+    out = {}
+    for p, d in fig3.groupby("p"):
+        q0, q1 = d[d["q"] == d["q"].min()], d[d["q"] == d["q"].max()]
+        i = q1["flow_mean"].idxmax()
+        half = q1.iloc[(q1["rho"] - 0.5).abs().argsort()[:1]]
+        out[float(p)] = (float(q0["flow_mean"].max()), float(q1.at[i, "flow_mean"]), float(q1.at[i, "rho"]),
+                         float(half["flow_mean"].iloc[0]), float(d["q"].max()))
+    return out
+
+
+def variants_markdown(reports: dict, flows: dict) -> str:
+    """results/variants.md: the 12 claims x the readings of rule 2(II) (``reports``: reading -> path
+    of its report), each cell the computed verdict and the key number, then the q = 1 flows of Fig. 3
+    (``flows``: reading -> Fig. 3 table)."""
+    rows = {r: claim_rows(Path(p).read_text()) for r, p in reports.items()}
+    rules = list(reports)
+    first = rows[rules[0]]
+    out = ["# The paper's claims under each reading of rule 2(II)", "",
+           "Generated by `snakemake -j2 variants` from the reports of each reading (`results/reproduction.md` for "
+           f"the default, `results/variants/<rule>/reproduction.md` for the others); readings: {', '.join(rules)} "
+           "(docs/model.md, \"Readings of rule II\").  Each cell: the computed verdict, then the first number of "
+           "the reproduced value.", "",
+           "| # | claim | " + " | ".join(rules) + " |", "|" + " --- |" * (len(rules) + 2)]
+    for n in sorted(first):
+        cells = []
+        for r in rules:
+            _, value, v = rows[r].get(n, ("", "n/a", "n/a"))
+            cells.append(f"**{v}** — {_key_number(value)}")
+        out.append(f"| {n} | {first[n][0]} | " + " | ".join(cells) + " |")
+    counts = []
+    for r in rules:
+        kinds = [kind_of(rows[r][n][2]) for n in rows[r]]
+        counts.append(f"{r}: " + ", ".join(f"{sum(k == v for k in kinds)} {v}" for v in KINDS))
+    out += ["", "Summary: " + "; ".join(counts) + ".", "", "## The flow at the largest q (Fig. 3)", "",
+            "| reading | p | f_max at q = 0 | f_max at the largest q | at rho | f(rho = 0.5) at the largest q |",
+            "| --- | --- | --- | --- | --- | --- |"]
+    for r in rules:
+        for p, (f0, f1, rho1, fh, qmax) in sorted(q1_flows(flows[r]).items()):
+            out.append(f"| {r} | {p:g} | {f0:.4f} | {f1:.4f} (q = {qmax:g}) | {rho1:.3g} | {fh:.4f} |")
+    return "\n".join(out + [""])

@@ -54,6 +54,13 @@ except nsplan.ConfigError as e:
     raise WorkflowError(str(e))
 
 PLAN = nsplan.build(config)
+# the other readings of rule 2(II) for the `variants` target (docs/model.md); their q = 0 curves are
+# the main plan's, so they are simulated once
+VARIANT_RULES = list(config["variants"]["rules"])
+VPLANS = {r: nsplan.build({**config, "rule": r}) for r in VARIANT_RULES}
+SIMPLAN = nsplan.Plan(config)  # every curve a simulation job may be asked for
+for _pl in [PLAN, *VPLANS.values()]:
+    SIMPLAN.curves.update(_pl.curves)
 FIGURES = nsfigures.FIGURES
 SIM_TABLES = [f for f in FIGURES if f.source == "sim"]
 PROVENANCE = "results/tables/provenance.json"
@@ -64,7 +71,9 @@ def simulations_signature():
     seeds and the space-time record's spec (not how seeds are split into jobs)."""
     h = hashlib.sha256(CORE_HASH.encode())
     for cid in sorted(PLAN.curves):
-        h.update(f"{cid}|{PLAN.curves[cid].rhos}|seeds={PLAN.curves[cid].seeds}".encode())
+        h.update(
+            f"{cid}|{PLAN.curves[cid].rhos}|seeds={PLAN.curves[cid].seeds}".encode()
+        )
     for f in FIGURES:
         if f.source == "spacetime":
             h.update(repr(sorted(config["figures"][f.key].items())).encode())
@@ -85,7 +94,7 @@ wildcard_constraints:
 
 
 def curve_params(wildcards):
-    c = PLAN.curves[wildcards.curve]
+    c = SIMPLAN.curves[wildcards.curve]
     return {
         "L": c.L,
         "vmax": c.vmax,
@@ -106,9 +115,10 @@ def block_seeds(wildcards):
 
 
 def sim_files(wildcards):
-    """Every simulation output a figure's table needs."""
-    ids = PLAN.figure_curves[nsfigures.figure(wildcards.fig).number]
-    return [f"results/sim/{i}/seeds{b}.csv" for i in ids for b in PLAN.block_names(i)]
+    """Every simulation output a figure's table needs (under the reading wildcards.rule, if any)."""
+    pl = VPLANS[wildcards.rule] if "rule" in wildcards.keys() else PLAN
+    ids = pl.figure_curves[nsfigures.figure(wildcards.fig).number]
+    return [f"results/sim/{i}/seeds{b}.csv" for i in ids for b in pl.block_names(i)]
 
 
 def table_params(wildcards):
@@ -121,8 +131,12 @@ def all_figures():
 
 
 def sim_runtime(wildcards):
-    return nsplan.job_runtime_min(PLAN, wildcards.curve, nsplan.parse_block(wildcards.block))
+    return nsplan.job_runtime_min(
+        SIMPLAN, wildcards.curve, nsplan.parse_block(wildcards.block)
+    )
 
 
 def sim_priority(wildcards):
-    return nsplan.job_priority(PLAN, wildcards.curve, nsplan.parse_block(wildcards.block))
+    return nsplan.job_priority(
+        SIMPLAN, wildcards.curve, nsplan.parse_block(wildcards.block)
+    )

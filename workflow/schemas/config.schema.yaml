@@ -23,6 +23,16 @@ properties:
   discard: {type: integer, minimum: 0, default: 10000, description: "unsampled first steps (< steps)"}
   seeds: {type: integer, minimum: 2, default: 100, description: "random initial configurations per point"}
   seeds_per_job: {type: integer, minimum: 1, default: 100, description: "seeds of one curve run by one simulation job, advanced together as SoA lanes (the kernel speed depends on it, docs/performance.md); the results do not depend on it"}
+  rule: {type: string, enum: [headway, gap, ns-failure], default: headway, description: "reading of rule 2(II)'s failure branch for `all` (docs/model.md)"}
+  variants:
+    type: object
+    description: "the `variants` target: the claims under the other readings of rule 2(II)"
+    default: {rules: [gap, ns-failure], figures: [3, 5, 12, 14]}
+    additionalProperties: false
+    required: [rules, figures]
+    properties:
+      rules: {type: array, items: {type: string, enum: [gap, ns-failure]}, minItems: 1, uniqueItems: true, default: [gap, ns-failure], description: "the non-default readings simulated"}
+      figures: {type: array, items: {type: integer, minimum: 3, maximum: 14}, minItems: 1, uniqueItems: true, default: [3, 5, 12, 14], description: "figures drawn per reading (paper_figures/variants/)"}
   threads: {type: integer, minimum: 1, default: 1, description: "numba threads of a simulation job (snakemake threads:)"}
   grids:
     type: object
@@ -215,4 +225,4 @@ properties:
   onset_fraction: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.1, description: "the onset of S (claims 5-7) is where S first reaches this fraction of its maximum"}
   bootstrap: {type: integer, minimum: 10, default: 200, description: "bootstrap resamples over seeds"}
   onset_sigmas: {type: number, exclusiveMinimum: 0, default: 3, description: "S counts as non-zero above this many SEs"}
-required: [L, vmax, steps, discard, seeds, seeds_per_job, threads, grids, figures, correlation, bootstrap, onset_sigmas, onset_fraction]
+required: [L, vmax, steps, discard, seeds, seeds_per_job, threads, rule, variants, grids, figures, correlation, bootstrap, onset_sigmas, onset_fraction]
