@@ -29,6 +29,16 @@ def test_two_scale_decay_recovers_both_lengths():
     assert xi_all > 3 * 4.5
 
 
+def test_a_one_window_leading_regime_falls_back_to_the_first_two_windows():
+    """A fast part that carries only the first window: its length is not resolved by the fit, and xi
+    is the decay over the first two windows (K = 2), as a reader would measure it."""
+    r, amp = _windows(2.0, 20.0, A=1.0, B=0.01)
+    res = analysis.leading_decay(r, amp, amp * 1e-3, 3, 3)
+    assert res["model"] == "first2"
+    assert res["xi"] == pytest.approx((r[1] - r[0]) / np.log(amp[0] / amp[1]), rel=1e-9)
+    assert res["xi_tail"] == pytest.approx(20.0, rel=REFINED)
+
+
 def test_a_single_exponential_stays_single():
     r = np.arange(1, 25) * 6.0
     amp = 0.12 * np.exp(-r / 25.5)

@@ -139,7 +139,13 @@ def test_tables_have_columns_and_sane_values(full_run):
         S = d["success_rate_mean"].dropna()
         assert ((S >= 0) & (S <= 1)).all() and (d["flow_se"] >= 0).all()
     d9 = pd.read_csv(full_run / figures.figure(9).table_path)
-    assert {"L", "rho", "tau", "tau_se", "vinf_mean", "n_seeds"} <= set(d9.columns) and d9["L"].nunique() == 3
+    assert {"L", "rho", "tau", "tau_se", "vinf_mean", "n_seeds", "protocol"} <= set(d9.columns)
+    cfg9 = yaml.safe_load((REPO / "config/ci.yaml").read_text())["figures"]["fig09"]
+    for proto, rings in (("rho_c", cfg9["L"]), ("paper_grid", cfg9["paper_grid"]["L"])):
+        e = d9[d9["protocol"] == proto]
+        assert sorted(e["L"].unique()) == sorted(rings)
+    at_rc = d9[(d9["protocol"] == "rho_c") & (d9["N"] * 6 == d9["L"])]
+    assert len(at_rc) == len(cfg9["L"])  # every L-scaled grid holds rho_c = 1/6 itself
     d11 = pd.read_csv(full_run / figures.figure(11).table_path)
     assert {"r", "g_mean", "g_se"} <= set(d11.columns)
     g0 = d11[d11["r"] == 0]

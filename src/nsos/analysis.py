@@ -388,8 +388,11 @@ def leading_decay(r, amp, amp_se, noise_sigmas: float, min_points: int) -> dict:
     with 5 windows or more — the two-scale decay A e^{-r/xi} + B e^{-r/xi_tail} (xi_tail >= SCALE_SEPARATION * xi,
     A, B > 0).  The two-scale model is taken when its fast part carries the first window and it lowers
     chi^2 by more than ``TWO_SCALE_DCHI2`` (after scaling by its reduced chi^2 where > 1); xi is then
-    the short, leading scale and xi_tail the slow tail's.  Returns dict(xi, A, xi_tail, B, n_fit,
-    chi2_red, model = 'one' | 'two' | 'none').
+    the short, leading scale and xi_tail the slow tail's (model 'two').  When the fast part carries
+    only the first window, the leading regime is one window long and the fit cannot resolve its
+    length: xi is then the decay over the first two windows (:func:`first_windows_fit`, K = 2;
+    model 'first2'), xi_tail still the fit's.  Returns dict(xi, A, xi_tail, B, n_fit, chi2_red,
+    model = 'one' | 'two' | 'first2' | 'none').
     """
     r, amp, se = (np.asarray(a, float) for a in (r, amp, amp_se))
     n = _leading_run(amp, se, noise_sigmas)
@@ -405,10 +408,14 @@ def leading_decay(r, amp, amp_se, noise_sigmas: float, min_points: int) -> dict:
         c2, a2, A2, b2, B2 = _best_exponentials(x, y, w, two=True)
         if np.isfinite(c2):
             scale = max(1.0, c2 / (n - 4)) if n > 4 else 1.0
-            leads = A2 * np.exp(-a2 * x[0]) > B2 * np.exp(-b2 * x[0])  # the fast part carries window 1
-            if leads and (c1 - c2) / scale > TWO_SCALE_DCHI2:
-                out.update(xi=1 / a2, A=A2, xi_tail=1 / b2, B=B2, model="two",
-                           chi2_red=c2 / (n - 4) if n > 4 else np.nan)
+            fast, slow = A2 * np.exp(-a2 * x[:2]), B2 * np.exp(-b2 * x[:2])
+            if fast[0] > slow[0] and (c1 - c2) / scale > TWO_SCALE_DCHI2:
+                if fast[1] > slow[1]:  # the fast part carries the first two windows: a leading regime
+                    out.update(xi=1 / a2, A=A2, xi_tail=1 / b2, B=B2, model="two",
+                               chi2_red=c2 / (n - 4) if n > 4 else np.nan)
+                else:  # a leading regime of one window: the two-scale fit cannot resolve its length
+                    xi2, A_2, _ = first_windows_fit(r, amp, se, 2)
+                    out.update(xi=xi2, A=A_2, xi_tail=1 / b2, B=B2, model="first2", chi2_red=np.nan)
     return out
 
 

@@ -33,9 +33,10 @@ REPORT_KEYS = ("L", "vmax", "steps", "discard", "seeds", "figures.fig09.L", "fig
 #: the onset rules of the sensitivity table (fractions of the maximum of S; None = the first rho
 #: with S above onset_sigmas standard errors, the rule before)
 ONSET_RULES = (0.05, 0.1, 0.2, 0.5, None)
-#: "S = 0 below the onset" as a reader of the figure sees it: below the onset S stays under this
-#: share of its maximum (invisible on the figure's linear scale)
-ZERO_SHARE = 0.05
+#: "S = 0 below the onset" as a reader of the figure sees it: more than ZERO_STEPS grid steps below
+#: the onset (below the rise itself) S stays under ZERO_SHARE of its maximum (invisible on the
+#: figure's linear scale)
+ZERO_SHARE, ZERO_STEPS = 0.01, 2
 
 
 def decide(diff: float, se: float, agree: float = 2.0, contradict: float = 3.0):
@@ -297,10 +298,11 @@ def success_vs_q(ctx: Context) -> Outcome:
         e = e.sort_values("rho")
         S = e["success_rate_mean"].fillna(0).to_numpy()
         k = int(np.nanargmax(S))
-        below = e[e["rho"] < on[q][0]]["success_rate_mean"].fillna(0)
+        step = analysis.grid_step_at(e["rho"], on[q][0])
+        below = e[e["rho"] < on[q][0] - ZERO_STEPS * step]["success_rate_mean"].fillna(0)
         tail = float(below.max() / S[k]) if len(below) else 0.0
         parts += [tail <= ZERO_SHARE, 0 < k < len(e) - 1]
-        notes.append(f"q={q:g}: onset {_pm(*on[q])} (S below it ≤ {tail:.1%} of max), max S = {S[k]:.3g} at "
+        notes.append(f"q={q:g}: onset {_pm(*on[q])} (below it: S ≤ {tail:.2%} of max), max S = {S[k]:.3g} at "
                      f"rho = {e['rho'].iloc[k]:.3g}")
     order = analysis.monotone_in(_S_above(d, {q: v[0] for q, v in on.items()}), "q", "success_rate")
     parts.append(bool(order) and np.mean(order) >= 0.9)
@@ -364,12 +366,17 @@ def critical_density_q(ctx: Context) -> Outcome:
     m_ok = bool(np.ptp(mvals) <= analysis.grid_step_at(d7["rho"].unique(), float(np.median(mvals))))
     fmax = {q: _fmax(e, ctx.B)[0] for q, e in d7.groupby("q")}
     others = [r for r in ONSET_RULES if r != ctx.fraction]
-    holds = [_rule_name(r).format(sig=ctx.sigmas) for r in others if _agree_within_step(ctx, d, _onsets(ctx, d, "q", r))]
-    reason = ""
-    if not (s_ok and m_ok):
-        reason = ("estimator: " if holds else "contradiction: ") + (
-            "the S onsets agree under " + ", ".join(holds) if holds else
-            "no onset rule of the sensitivity table makes the S onsets agree") +             ("" if m_ok else "; the m markers differ by more than a grid step")
+    holds = [_rule_name(r).format(sig=ctx.sigmas) for r in others
+             if _agree_within_step(ctx, d, _onsets(ctx, d, "q", r))]
+    why = []
+    if not s_ok:
+        why.append(("estimator: the S onsets agree under " + ", ".join(holds)) if holds else
+                   "contradiction: no onset rule of the sensitivity table makes the S onsets agree")
+    if not m_ok:
+        lo, hi = min(m_on, key=m_on.get), max(m_on, key=m_on.get)
+        why.append(f"contradiction for the m marker: from {m_on[lo]:.3g} (q = {lo:g}) to {m_on[hi]:.3g} (q = {hi:g}), "
+                   "beyond one grid step, while the S onsets " + ("agree" if s_ok else "differ"))
+    reason = "; ".join(why)
     return Outcome("S onset (" + f"{ctx.fraction:.0%}" + " of max): " + ", ".join(f"q={q:g}: {_pm(*v)}" for q, v in on.items())
                    + "; m > 10% of max from: " + ", ".join(f"q={q:g}: {v:.3g}" for q, v in m_on.items())
                    + "; rho(f_max), Fig. 7: " + ", ".join(f"q={q:g}: {v:.3g}" for q, v in fmax.items()),
@@ -390,9 +397,16 @@ def order_parameter(ctx: Context) -> Outcome:
     diff = (near["order_parameter_mean"] - near["success_rate_mean"]).abs()
     comb = np.hypot(near["order_parameter_se"], near["success_rate_se"])
     coincide = bool(len(near)) and bool((diff <= 3 * comb + 0.01).all())
+    why = []
+    if not coincide and len(near):
+        i = diff.idxmax()
+        why.append(f"contradiction: near the onset S and m differ by up to {diff[i]:.3g} (rho = {near.at[i, 'rho']:.3g}: "
+                   f"S = {near.at[i, 'success_rate_mean']:.3g}, m = {near.at[i, 'order_parameter_mean']:.3g})")
+    if not (bool(grows) and all(grows)):
+        why.append("contradiction: m does not grow with q at every rho ≥ 0.5")
     return Outcome(f"m(q_max) − m(q=0) > 2σ at {sum(grows)}/{len(grows)} rho ≥ 0.5; near the S onset ({on:.3g}) "
                    f"max |m − S| = {diff.max() if len(diff) else float('nan'):.3g}",
-                   [bool(grows) and all(grows), coincide])
+                   [bool(grows) and all(grows), coincide], reason="; ".join(why))
 
 
 def relaxation_deterministic(ctx: Context) -> Outcome:
@@ -412,14 +426,23 @@ def relaxation_deterministic(ctx: Context) -> Outcome:
         o = old.iloc[0]
         value += f"; paper's grid: z = {_pm(o['z'], o['z_se'])}, mu = {_pm(o['mu'], o['mu_se'])}"
     parts = [all(at_rc), z_ok, mu_ok]
-    reason = ""
-    if not all(p is True for p in parts):
-        bad = [n for n, p in (("z", z_ok), ("mu", mu_ok)) if p is not True]
-        if not old.empty and all(decide(o[n] - float(getattr(paper, n.upper())), o[f"{n}_se"]) is True for n in bad):
-            reason = "estimator: the paper's apparent protocol gives its " + ", ".join(bad) + " (sensitivity: Fig. 9 protocols)"
+    why = []
+    if not all(at_rc):
+        why.append("contradiction: the grid maximum of tau is not at rho_c for every L")
+    for n, ok in (("z", z_ok), ("mu", mu_ok)):
+        if ok is True:
+            continue
+        want = float(getattr(paper, n.upper()))
+        dev = (r[n] - want) / r[f"{n}_se"]
+        if not old.empty and decide(old.iloc[0][n] - want, old.iloc[0][f"{n}_se"]) is True:
+            why.append(f"estimator: {n} = {r[n]:.3g} is {dev:+.1f}σ from the paper's {want:g}; the paper's apparent "
+                       "protocol gives it (Fig. 9 protocols)")
+        elif ok is None:
+            why.append(f"statistics: {n} = {r[n]:.3g} is {dev:+.1f}σ from the paper's {want:g}, undecided")
         else:
-            reason = ("contradiction: neither protocol gives the paper's " + ", ".join(bad)
-                      + " (sensitivity: Fig. 9 protocols)")
+            why.append(f"contradiction: {n} = {r[n]:.3g} is {dev:+.1f}σ from the paper's {want:g}, and the paper's "
+                       "apparent protocol does not give it either (Fig. 9 protocols)")
+    reason = "; ".join(why)
     return Outcome(value, parts, reason=reason, seeds=int(new["n_seeds"].min()))
 
 
@@ -468,15 +491,15 @@ def correlation_lengths(ctx: Context) -> Outcome:
         tail = f", tail {lead['xi_tail']:.0f}" if lead["model"] == "two" else ""
         vals.append(f"q={q:g}: {_pm(x, s)}{tail} (χ²/dof {lead['chi2_red']:.2g})")
         if ok is not True:
-            alt = e[e["rule"] != "leading"]
-            spans = ((alt["xi"] - 2 * alt["xi_se"] <= float(want)) & (alt["xi"] + 2 * alt["xi_se"] >= float(want))).any()
-            (est_qs if spans else contra_qs).append(format(q, "g"))
+            # the fit ranges of the sensitivity table span the paper's value: the estimator decides
+            lo, hi = (e["xi"] - 2 * e["xi_se"]).min(), (e["xi"] + 2 * e["xi_se"]).max()
+            (est_qs if lo <= float(want) <= hi else contra_qs).append(f"{q:g} ({lo:.3g}–{hi:.3g})")
     reason = []
     if est_qs:
-        reason.append("estimator: another fit range of the sensitivity table gives the paper's xi for q = "
+        reason.append("estimator: the fit ranges of the sensitivity table span the paper's xi for q = "
                       + ", ".join(est_qs))
     if contra_qs:
-        reason.append("contradiction: no fit range of the sensitivity table gives the paper's xi for q = "
+        reason.append("contradiction: every fit range of the sensitivity table misses the paper's xi for q = "
                       + ", ".join(contra_qs))
     return Outcome("; ".join(vals), parts, {"met": sum(p is True for p in parts), "n": len(parts)},
                    reason="; ".join(reason))
@@ -583,8 +606,8 @@ CLAIMS: tuple[Claim, ...] = (
           "f(q_max) > f(0) at every rho ≥ 0.5; plateau: the density interval with f ≥ 0.95 f_max is wider at the "
           "largest q than at q = 0", flow_vs_q),
     Claim(5, "S = 0 below the critical density, then rises to a maximum and falls; larger q gives larger S", "5",
-          "qualitative", "onset = where S first reaches {frac} of its maximum (interpolated); zero below it: S stays "
-          "under 5% of its maximum there (the tiny S of random braking at low density); maximum inside the grid; S "
+          "qualitative", "onset = where S first reaches {frac} of its maximum (interpolated); zero below it: more than two grid "
+          "steps below the onset S stays under {zero} of its maximum (the tiny S of random braking at low density); maximum inside the grid; S "
           "increasing in q at ≥ 90% of the densities above the onsets", success_vs_q),
     Claim(6, "The onset density of S falls as p grows; above it S grows as p falls", "6", "qualitative",
           "onset = where S first reaches {frac} of its maximum (SE: S redrawn within its SEs); falls: lower at the "

@@ -3,10 +3,6 @@
 # report, and the figures variants.figures; then results/variants.md, the claims x the readings.
 
 
-def variant_reports():
-    return [f"results/variants/{r}/reproduction.md" for r in VARIANT_RULES]
-
-
 use rule table as variant_table with:
     output:
         table="results/variants/{rule}/tables/{fig}.csv",
@@ -77,7 +73,7 @@ for fig in [nsfigures.figure(n) for n in config["variants"]["figures"]]:
 rule variants_table:
     input:
         main="results/reproduction.md",
-        reports=variant_reports(),
+        reports=[f"results/variants/{r}/reproduction.md" for r in VARIANT_RULES],
         flows=[nsfigures.BY_NUMBER[3].table_path]
         + [
             f"results/variants/{r}/tables/{nsfigures.BY_NUMBER[3].name}.csv"

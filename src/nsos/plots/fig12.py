@@ -25,14 +25,21 @@ def plot(data, spec):
                     color=c, mfc="none", alpha=0.5)
         ref = f" (paper {paper.XI[q]})" if q in paper.XI else ""
         if np.isfinite(f["xi"]):
-            rr = np.linspace(e["r"][used].min(), e["r"][used].max(), 100)
-            y = f["A"] * np.exp(-rr / f["xi"])
-            tail = ""
+            ru = e["r"][used].to_numpy()
+            rr = np.linspace(ru.min(), ru.max(), 100)
+            tail, chi = "", f"; χ²/dof {f['chi2_red']:.2g}"
             if f["model"] == "two":
-                y = y + f["B"] * np.exp(-rr / f["xi_tail"])
+                y = f["A"] * np.exp(-rr / f["xi"]) + f["B"] * np.exp(-rr / f["xi_tail"])
                 tail = f", tail {f['xi_tail']:.0f}"
-            ax.plot(rr, y, color=c, lw=0.9,
-                    label=f"q={fmt(q)}: ξ = {f['xi']:.1f} ± {f['xi_se']:.1f}{tail}; χ²/dof {f['chi2_red']:.2g}{ref}")
+            elif f["model"] == "first2":  # xi from the first two windows; the tail of the two-scale fit
+                r2 = np.linspace(ru[0], ru[1], 20)
+                ax.plot(r2, f["A"] * np.exp(-r2 / f["xi"]), color=c, lw=1.4)
+                y = f["B"] * np.exp(-rr / f["xi_tail"])
+                tail, chi = f" (first 2 windows), tail {f['xi_tail']:.0f} (dashed)", ""
+            else:
+                y = f["A"] * np.exp(-rr / f["xi"])
+            ax.plot(rr, y, color=c, lw=0.9, ls="--" if f["model"] == "first2" else "-",
+                    label=f"q={fmt(q)}: ξ = {f['xi']:.1f} ± {f['xi_se']:.1f}{tail}{chi}{ref}")
         else:
             ax.plot([], [], color=c, label=f"q={fmt(q)}: no fit{ref}")
     ax.set_yscale("log")
