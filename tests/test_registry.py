@@ -101,7 +101,8 @@ def _tracked_files():
 
 def test_a_slug_stands_only_in_the_registry_its_plot_and_docs():
     """Everything else derives file names from the registry."""
-    allowed = ("src/nsos/figures.py", "src/nsos/plots/", "docs/", "README.md", "benchmarks/full_run.log")
+    allowed = ("src/nsos/figures.py", "src/nsos/plots/", "docs/", "README.md", "benchmarks/full_run.log",
+               "benchmarks/variants_run.log")
     for path in _tracked_files():
         rel = str(path.relative_to(REPO))
         if rel.startswith(allowed) or path.suffix in (".png", ".pdf"):

@@ -94,7 +94,8 @@ BAD_CONFIGS = [
     ({"figures": {"fig10": {"p": 0.05, "q": [0.0], "L": [120], "relax_factor": 10, "T": 300, "grid": "relax10",
                             "seeds": 1}}}, "seeds"),  # a per-figure seed count below 2
     ({"figures": {"fig09": {"p": 0.0, "q": [0.0], "L": [60, 100], "relax_factor": 10, "T": 300,
-                            "scaled_grid": {"c": 0.09, "k": 6}, "paper_grid": {"L": [50], "grid": "relax", "seeds": 4}}}},
+                            "scaled_grid": {"c": 0.09, "k": 6},
+                            "paper_grid": {"L": [50, 200], "grid": "relax", "seeds": 4}}}},
      "fig09.L"),  # 100 is not a multiple of vmax + 1
 ]
 
