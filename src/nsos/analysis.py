@@ -62,9 +62,8 @@ def tau_with_se(transient_sums, vinfs, p: float, t_relax: int, B: int):
 
 def peak(rho, y):
     """Peak of a sampled curve: position and height from a parabola through the maximum and its two
-    neighbours (the grid point itself at the edge of the grid), and the full width at half maximum
-    (baseline 0) by linear interpolation between grid points; NaN where the curve does not fall
-    below half its maximum on a side within the grid."""
+    neighbours (the grid point itself at the edge of the grid), and the full width at half of that
+    height (:func:`fwhm_at`)."""
     rho = np.asarray(rho, float)
     y = np.asarray(y, float)
     k = int(np.nanargmax(y))
@@ -76,17 +75,7 @@ def peak(rho, y):
             xv = -b / (2 * a)
             if xs[0] <= xv <= xs[-1]:
                 x0, h = xv, c - b * b / (4 * a)
-    half = h / 2
-    left = right = np.nan
-    for i in range(k, 0, -1):
-        if y[i - 1] < half <= y[i]:
-            left = rho[i - 1] + (half - y[i - 1]) * (rho[i] - rho[i - 1]) / (y[i] - y[i - 1])
-            break
-    for i in range(k, len(y) - 1):
-        if y[i + 1] < half <= y[i]:
-            right = rho[i] + (y[i] - half) * (rho[i + 1] - rho[i]) / (y[i] - y[i + 1])
-            break
-    return float(x0), float(h), float(right - left)
+    return float(x0), float(h), fwhm_at(rho, y, h)
 
 
 # --- spatial correlation ----------------------------------------------------------------------
