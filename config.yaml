@@ -11,6 +11,7 @@ seeds: 100         # random initial configurations per point
 
 # --- execution (chosen) ---
 seeds_per_job: 100  # seeds of one curve simulated by one job = SoA lanes (speed depends on it, docs/performance.md); results do not
+plan_cores: 2      # cores the job layout is planned for (longer jobs are split; profiles/slurm: 64); results do not
 threads: 1         # numba threads per simulation job (-j2 then runs two jobs at once)
 
 # --- the reading of rule 2(II) (docs/model.md) ---
@@ -36,7 +37,7 @@ figures:
   fig07: {p: 0.25, q: [0.0, 0.25, 0.5, 0.75, 1.0], grid: fd}                            # q values chosen
   fig08: {p: 0.25, q: 0.25, grid: near}
   fig09: {p: 0.0, q: [0.0], L: [1002, 1998, 4998, 9996, 19998], relax_factor: 10, T: 5000,  # L list chosen
-          scaled_grid: {c: 0.09, k: 10},                                # rho_c ± j·0.09/sqrt(L), chosen
+          scaled_grid: {c: 0.05, k: 14},                                # rho_c ± j·round(0.05·sqrt(L))/L, chosen
           paper_grid: {L: [1000, 2000, 5000, 10000, 20000], grid: relax, seeds: 25}}  # the old protocol
   fig10: {p: 0.05, q: [0.0, 0.1], L: [1000], relax_factor: 10, T: 5000, grid: relax10, seeds: 2000}  # seeds chosen: claim 10 at 3σ
   fig11: {det_L: 1002, det_grid: det, p: 0.008, q: [0.0, 0.1], grid: corr, rho: 0.1666}  # det_L chosen

@@ -104,7 +104,9 @@ def test_critical_grid_scales_with_the_ring():
         rho = np.array(plan.critical_grid(L, 5, 0.09, 10))
         N = rho * L
         assert np.allclose(N, np.round(N)) and L // 6 in np.round(N).astype(int)
-        assert (rho.max() - rho.min()) * np.sqrt(L) == pytest.approx(2 * 10 * 0.09, rel=0.03)
+        steps = np.diff(np.round(N).astype(int))
+        assert len(rho) == 21 and (steps == max(1, round(0.09 * np.sqrt(L)))).all()  # uniform, whole vehicles
+        assert steps[0] / np.sqrt(L) == pytest.approx(0.09, rel=0.5 / (0.09 * np.sqrt(L)))  # c/sqrt(L), rounded
 
 
 def test_power_law_chi2_is_exact_on_a_power_law():
@@ -174,7 +176,7 @@ def test_a_figures_seeds_override_its_curves_and_blocks():
     blocks = pl.seed_blocks(cid)
     assert blocks[0][0] == 0 and blocks[-1][1] == cfg["figures"]["fig10"]["seeds"] - 1
     assert all(b[1] - b[0] + 1 <= cfg["seeds_per_job"] for b in blocks)
-    assert plan.parse_block(plan.block_name(blocks[-1])) == blocks[-1]
+    assert plan.parse_block(plan.block_name(blocks[-1])).seeds == blocks[-1]
     other = pl.figure_curves[3][0]
     assert pl.curves[other].seeds == cfg["seeds"]
 

@@ -197,16 +197,19 @@ def test_an_analysis_key_reruns_only_the_figures_that_read_it(full_run):
     assert planned_jobs(full_run, cfg) == sorted(["analyse"] * 3 + [f.key for f in readers] + ["reproduction"])
 
 
-def _run_subset(wd, jobs, seeds_per_job):
+def _run_subset(wd, jobs, seeds_per_job, plan_cores=2):
     targets = [figures.figure(n).table_path for n in (8, 10, 12)]
-    smk(wd, f"-j{jobs}", *targets, *CI, f"--config=seeds_per_job={seeds_per_job}")
+    smk(wd, f"-j{jobs}", *targets, *CI, "--config", f"seeds_per_job={seeds_per_job}", f"plan_cores={plan_cores}")
     return {p: (wd / p).read_bytes() for p in targets}
 
 
 def test_tables_bit_identical_for_any_job_layout(tmp_path):
     a = _run_subset(make_copy(tmp_path / "a"), 1, 8)
     b = _run_subset(make_copy(tmp_path / "b"), 2, 3)
-    assert a == b
+    c = _run_subset(make_copy(tmp_path / "c"), 2, 100, plan_cores=64)  # curves split into density runs
+    assert list((tmp_path / "c/results/sim").glob("*/seeds*_r*.csv")), "plan_cores=64 split no curve"
+    assert not list((tmp_path / "a/results/sim").glob("*/seeds*_r*.csv"))
+    assert a == b == c
 
 
 def test_kill_9_then_rerun_loses_nothing(tmp_path):

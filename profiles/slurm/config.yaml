@@ -19,6 +19,9 @@ set-resources:
     mem_mb: 1000
 # the fan-out goes out as SLURM array jobs (one sbatch for all simulate jobs of a DAG level)
 slurm-array-jobs: "simulate"
-# cluster jobs should run minutes, not seconds: all 100 seeds of a curve in one job
+# cluster jobs should run minutes, not seconds: all 100 seeds of a curve in one job, and the job
+# layout planned for 64 cores: curves longer than 1/64 of the work split into density runs
+# (`nsos estimate --cores 64`); neither changes a result
 config:
   - seeds_per_job=100
+  - plan_cores=64

@@ -320,12 +320,28 @@ SCALE_SEPARATION = 3.0
 _RATES = np.geomspace(1 / 1000, 2.0, 161)  # candidate 1/xi: xi from 0.5 to 1000 windows of r
 
 
+_DECAYS: dict = {}
+
+
+def _decays(rates, r):
+    """exp(-rates x r); the coarse grid's matrix is cached per r (the bootstrap refits the same
+    windows hundreds of times)."""
+    if rates is not _RATES:
+        return np.exp(-np.outer(rates, r))
+    key = np.asarray(r, float).tobytes()
+    if key not in _DECAYS:
+        if len(_DECAYS) > 256:
+            _DECAYS.clear()
+        _DECAYS[key] = np.exp(-np.outer(rates, r))
+    return _DECAYS[key]
+
+
 def _best_exponentials(r, y, w, two: bool):
     """Weighted least squares of y by A e^{-a r} (+ B e^{-b r}, a > b, A, B >= 0) over a log grid of
     the rates, refined twice around the best cell (variable projection: A, B are linear).
     Returns (chi2, a, A, b, B)."""
     def solve(a_grid, b_grid):
-        E1 = np.exp(-np.outer(a_grid, r))  # (na, n)
+        E1 = _decays(a_grid, r)  # (na, n)
         S11 = (E1 * E1 * w).sum(1)
         y1 = (E1 * y * w).sum(1)
         yy = float((w * y * y).sum())
@@ -334,7 +350,7 @@ def _best_exponentials(r, y, w, two: bool):
             chi = np.where(A >= 0, yy - A * y1, np.inf)
             i = int(np.argmin(chi))
             return chi[i], a_grid[i], A[i], np.nan, 0.0, i, 0
-        E2 = np.exp(-np.outer(b_grid, r))
+        E2 = _decays(b_grid, r)
         S22 = (E2 * E2 * w).sum(1)
         y2 = (E2 * y * w).sum(1)
         S12 = (E1 * w) @ E2.T  # (na, nb)

@@ -1,6 +1,7 @@
 """``nsos bench``: ns per vehicle-update of the kernels, median of repeated runs, on one core.
 
-Kernels timed (all with f, S and m accumulated, L = 1000, vmax = 5, p = 0.25):
+Kernels timed (all with f, S and m accumulated, L = 1000, vmax = 5, p = 0.25; then the SoA NSOS
+kernel with and without g(r)):
   reference   nsos.kernels.reference, plain numba with np.random per vehicle
   scalar      the production scalar kernel (kernels.run_replica), one replica
   NS / NSOS   the production structure-of-arrays kernel (kernels.run_group), LANES replicas
@@ -23,6 +24,7 @@ L, VMAX, P_BRAKE = 1000, 5, 0.25
 RHOS = (0.1, 0.17, 0.5)
 QS = (0.0, 0.25)
 LANES = 100  # the paper's 100 initial configurations per point
+G_RMAX, G_EVERY, G_TARGET = 150, 10, 1.5  # config.yaml's correlation settings; the performance issue's target
 
 
 def _median_time(fn, repeats):
@@ -35,17 +37,18 @@ def _median_time(fn, repeats):
     return statistics.median(ts)
 
 
-def time_group(rho, q, steps, lanes=LANES, repeats=3, p=P_BRAKE, L=L, vmax=VMAX):
-    """Median ns per vehicle-update of run_group for one point (lanes replicas)."""
+def time_group(rho, q, steps, lanes=LANES, repeats=3, p=P_BRAKE, L=L, vmax=VMAX, rmax=0, g_every=1):
+    """Median ns per vehicle-update of run_group for one point (lanes replicas); with rmax > 0 it
+    accumulates g(r), r <= rmax, every g_every-th of the steps // 2 sampled steps."""
     N = n_vehicles(L, rho)
     st = [stream_state(L, N, vmax, p, q, s) for s in range(lanes)]
     s0 = np.array([a for a, _ in st], np.uint64)
     s1 = np.array([b for _, b in st], np.uint64)
     c = np.zeros((lanes, kernels.N_COUNTERS), np.int64)
-    g = np.zeros((lanes, 1), np.int64)
+    g = np.zeros((lanes, rmax + 1), np.int64)
 
     def fn():
-        kernels.run_group(L, N, vmax, threshold(p), threshold(q), 0, steps, steps // 2, s0, s1, 0, 1, c, g)
+        kernels.run_group(L, N, vmax, threshold(p), threshold(q), 0, steps, steps // 2, s0, s1, rmax, g_every, c, g)
 
     return _median_time(fn, repeats) / (N * steps * lanes) * 1e9
 
@@ -100,7 +103,7 @@ def main(quick: bool = False, reference: bool = True, cpu: int | None = None) ->
             t_sc = time_scalar(rho, q, steps, repeats)
             t_soa = time_group(rho, q, steps, lanes, repeats)
             name = "NS" if q == 0 else "NSOS"
-            target = 1.5 if q == 0 else 2.0
+            target = 0.6 if q == 0 else 1.2
             rows.append((name, rho, t_ref, t_sc, t_soa))
             print(f"{name:<5} {rho:>5.2f} {t_ref:>10.2f} {t_sc:>8.2f} {t_soa:>8.2f} {t_soa / t_ref:>8.3f} {target:>7.1f}",
                   flush=True)
@@ -109,6 +112,17 @@ def main(quick: bool = False, reference: bool = True, cpu: int | None = None) ->
         print(f"median {name} SoA: {med:.2f} ns per vehicle-update")
     det = statistics.median(time_group(rho, 0.0, steps, lanes, repeats, p=0.0) for rho in RHOS)
     print(f"deterministic p = q = 0 (no random numbers) SoA: {det:.2f} ns per vehicle-update")
+    print(f"g(r), r <= {G_RMAX} (Figs. 11-14; the workflow samples every {G_EVERY}th step), NSOS q = 0.25, SoA, "
+          f"target with/without <= {G_TARGET} at the same g_every:")
+    print(f"{'rho':>5} {'without':>8} {'g/' + str(G_EVERY):>8} {'ratio':>6} {'g/1':>8} {'ratio':>6}")
+    ratios = []
+    for rho in RHOS:
+        t0 = time_group(rho, 0.25, steps, lanes, repeats)
+        tg = time_group(rho, 0.25, steps, lanes, repeats, rmax=G_RMAX, g_every=G_EVERY)
+        t1 = time_group(rho, 0.25, steps, lanes, repeats, rmax=G_RMAX, g_every=1)
+        ratios.append(tg / t0)
+        print(f"{rho:>5.2f} {t0:>8.2f} {tg:>8.2f} {tg / t0:>6.2f} {t1:>8.2f} {t1 / t0:>6.2f}", flush=True)
+    print(f"median g(r) cost ratio at g_every = {G_EVERY}: {statistics.median(ratios):.2f}")
     print("(ns per vehicle-update; 'SoA/ref' = production / reference; targets: docs/performance.md)")
     return 0
 

@@ -112,7 +112,7 @@ def _cmd_bench(a) -> int:
 def _cmd_estimate(a) -> int:
     from . import estimate
 
-    return estimate.main(a.configfile, a.ns_per_update, a.cores, progress=progress)
+    return estimate.main(a.configfile, a.ns_per_update, a.cores, progress=progress, plan_cores=a.plan_cores)
 
 
 def _cmd_render(a) -> int:
@@ -159,7 +159,9 @@ def build_parser() -> argparse.ArgumentParser:
     e.add_argument("--configfile", default="config.yaml")
     e.add_argument("--ns-per-update", type=float, default=None,
                    help="kernel cost to predict with (default: measure it now)")
-    e.add_argument("--cores", type=int, default=2)
+    e.add_argument("--cores", type=int, default=2, help="cores to predict the wall time on (default 2)")
+    e.add_argument("--plan-cores", type=int, default=None,
+                   help="the job layout's plan_cores (default: --cores, as --config plan_cores=K gives the workflow)")
     e.set_defaults(func=_cmd_estimate)
 
     r = sub.add_parser("render", help="every figure and the report from published tables, without simulating")

@@ -32,17 +32,33 @@ def measure(lanes: int = 100, progress=None) -> dict:
     return {k: time_group(0.17, _TIMED[k][0], 4000, lanes=lanes, repeats=3, p=_TIMED[k][1]) for k in kinds}
 
 
-def main(configfile: str, ns_per_update: float | None = None, cores: int = 2, progress=None) -> int:
+def prediction(costs, cores: int) -> dict:
+    """Wall time of the simulation jobs ``costs`` (s, start-up included) on ``cores`` cores, longest
+    first (``plan.schedule``), then the post-processing: its longest chain, or its work spread over
+    the cores where that is longer.  The critical path bounds it from below on any number of cores."""
+    sim = nsplan.schedule(costs, cores)
+    post = max(nsplan.POST_CHAIN_S, nsplan.POST_WORK_S / cores)
+    return {"work_s": sum(costs) + nsplan.POST_WORK_S, "critical_s": max(costs, default=0) + nsplan.POST_CHAIN_S,
+            "sim_wall_s": sim, "post_s": post, "wall_s": sim + post}
+
+
+def main(configfile: str, ns_per_update: float | None = None, cores: int = 2, progress=None,
+         plan_cores: int | None = None) -> int:
+    """Print the plan's cost on ``cores`` cores, with the job layout planned for ``plan_cores``
+    (default: the same cores, as `--config plan_cores=K` gives the workflow)."""
+    if cores < 1:
+        raise ParameterError(f"cores={cores!r} is invalid: cores must be >= 1")
+    if plan_cores is not None and plan_cores < 1:
+        raise ParameterError(f"plan_cores={plan_cores!r} is invalid: plan_cores must be >= 1")
     try:
         with open(configfile) as fh:
             cfg = yaml.safe_load(fh)
+        cfg["plan_cores"] = int(plan_cores or cores)
         plan = nsplan.build(cfg)
     except OSError as e:
         raise ParameterError(f"configfile={configfile!r} is invalid: {e.strerror}") from None
     except (KeyError, TypeError, ValueError) as e:
         raise ParameterError(f"configfile={configfile!r} is invalid: missing or malformed key {e}") from None
-    if cores < 1:
-        raise ParameterError(f"cores={cores!r} is invalid: cores must be >= 1")
     lanes = max(1, min(int(cfg["seeds_per_job"]), int(cfg["seeds"]), LANES_MAX))
     speed = {k: ns_per_update for k in KINDS} if ns_per_update else measure(lanes, progress)
     print(f"config {configfile}: L={cfg['L']} steps={cfg['steps']} seeds={cfg['seeds']} "
@@ -53,15 +69,24 @@ def main(configfile: str, ns_per_update: float | None = None, cores: int = 2, pr
     rows = nsplan.summary(plan, speed)
     for r in rows:
         print(f"{r['figure']:<24} {r['curves']:>6} {r['jobs']:>5} {r['updates']:>12.3e} {r['core_s']:>8.0f}")
-    jobs = sum(r["jobs"] for r in rows)
+    jobs = [(plan.curves[i], b) for i, b in plan.job_list()]
+    costs = [nsplan.job_cost_s(c, b, speed) + nsplan.JOB_OVERHEAD_S for c, b in jobs]
     work = sum(r["core_s"] for r in rows)
-    over = jobs * nsplan.JOB_OVERHEAD_S
-    wall = (work + over) / cores
-    print(f"{'total':<24} {len(plan.curves):>6} {jobs:>5} {sum(r['updates'] for r in rows):>12.3e} {work:>8.0f}")
-    print(f"job start-up: {jobs} jobs x {nsplan.JOB_OVERHEAD_S} s = {over:.0f} core-s "
+    over = len(jobs) * nsplan.JOB_OVERHEAD_S
+    print(f"{'total':<24} {len(plan.curves):>6} {len(jobs):>5} {sum(r['updates'] for r in rows):>12.3e} {work:>8.0f}")
+    print(f"job start-up: {len(jobs)} jobs x {nsplan.JOB_OVERHEAD_S} s = {over:.0f} core-s "
           f"({100 * over / (work + over):.1f}% of the work)")
-    print(f"predicted wall time on {cores} cores: {wall / 60:.1f} min (simulations only, perfect packing; "
-          "tables, fits and plots add about a minute)")
+    cap = plan.job_cap_s()
+    split = sum(len(plan.blocks(i)) > len(plan.seed_blocks(i)) for i in plan.curves)
+    print(f"layout for plan_cores={plan.config.get('plan_cores', 2)}: longest job allowed "
+          + (f"{cap:.0f} s at the loaded speeds" if cap != float("inf") else "unbounded")
+          + f", {split} curves split into density/seed blocks")
+    p = prediction(costs, cores)
+    print(f"total work {p['work_s']:.0f} core-s (simulations {work + over:.0f} + tables, fits, figures and report "
+          f"{nsplan.POST_WORK_S:.0f}); critical path {p['critical_s']:.0f} s (longest job {max(costs):.0f} s + "
+          f"the longest chain after it, {nsplan.POST_CHAIN_S:.0f} s)")
+    print(f"predicted wall time on {cores} cores: {p['wall_s'] / 60:.1f} min (longest job first onto the first free "
+          f"core: {p['sim_wall_s']:.0f} s of simulations, then {p['post_s']:.0f} s)")
     return 0
 
 

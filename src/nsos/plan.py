@@ -76,6 +76,7 @@ class Plan:
     curves: dict = field(default_factory=dict)  # id -> Curve
     figure_curves: dict = field(default_factory=dict)  # fig number -> [curve ids]
     figure_names: dict = field(default_factory=dict)  # fig number -> file stem (Figure.name)
+    cap_s: float | None = None  # longest job of the layout (None: total work / plan_cores)
 
     def add(self, fig: int, c: Curve):
         """Add a figure's curve; a curve shared by figures asking for different seed counts is
@@ -93,27 +94,122 @@ class Plan:
         return int(self.config["seeds"])
 
     def seed_blocks(self, curve_id: str) -> list[tuple[int, int]]:
-        """Inclusive (first, last) seed of each job of a curve; the blocks tile 0 .. seeds-1 in
-        steps of seeds_per_job (larger than seeds: one job per curve)."""
+        """Inclusive (first, last) seed of each block of ``seeds_per_job`` seeds of a curve (larger
+        than seeds: one block); :meth:`blocks` may split them further."""
         n = self.curves[curve_id].seeds
         k = min(int(self.config["seeds_per_job"]), n)
         return [(a, min(a + k, n) - 1) for a in range(0, n, k)]
 
+    def blocks(self, curve_id: str) -> list["Block"]:
+        """The simulation jobs of a curve: its seed blocks, each split when it would run longer
+        than :meth:`job_cap_s` (the total work over ``plan_cores``) -- first into runs of
+        consecutive densities, which keeps every seed of the block in one SoA group (the kernels
+        are 2-4 times slower per update below 16 lanes), then, where one density is still too
+        long, into smaller seed blocks.  The layout never changes a result (tables are sorted)."""
+        if curve_id not in self._blocks:
+            c = self.curves[curve_id]
+            cap = self.job_cap_s()
+            out = []
+            for seeds in self.seed_blocks(curve_id):
+                out += _split(c, seeds, cap)
+            self._blocks[curve_id] = out
+        return self._blocks[curve_id]
+
+    def job_cap_s(self) -> float:
+        """Longest predicted job the layout allows: total predicted work / plan_cores (a job longer
+        than that is the critical path on plan_cores cores); infinite for one core."""
+        if self.cap_s is None:
+            cores = int(self.config.get("plan_cores", 2))
+            work = sum(curve_cost_s(c) for c in self.curves.values())
+            self.cap_s = work / cores if cores > 1 else math.inf
+        return self.cap_s
+
     def block_names(self, curve_id: str) -> list[str]:
-        return [block_name(b) for b in self.seed_blocks(curve_id)]
+        return [b.name for b in self.blocks(curve_id)]
 
     def jobs(self) -> int:
-        return sum(len(self.seed_blocks(i)) for i in self.curves)
+        return sum(len(self.blocks(i)) for i in self.curves)
+
+    def job_list(self) -> list[tuple[str, "Block"]]:
+        """Every simulation job (curve id, block)."""
+        return [(i, b) for i in self.curves for b in self.blocks(i)]
+
+    def __post_init__(self):
+        self._blocks: dict = {}
 
 
-def block_name(block: tuple[int, int]) -> str:
-    """'0000-0099' for the inclusive seed block (0, 99); :func:`parse_block` inverts it."""
-    return f"{block[0]:04d}-{block[1]:04d}"
+@dataclass(frozen=True)
+class Block:
+    """One simulation job's share of a curve: seeds a..b and the densities rhos[i..j] (inclusive;
+    None: all of them)."""
+
+    seeds: tuple[int, int]
+    rhos: tuple[int, int] | None = None
+
+    @property
+    def name(self) -> str:
+        """'0000-0099' (all densities) or '0000-0099_r003-005'; :func:`parse_block` inverts it."""
+        s = f"{self.seeds[0]:04d}-{self.seeds[1]:04d}"
+        return s if self.rhos is None else s + f"_r{self.rhos[0]:03d}-{self.rhos[1]:03d}"
+
+    def n_seeds(self) -> int:
+        return self.seeds[1] - self.seeds[0] + 1
+
+    def densities(self, c: Curve) -> tuple:
+        return c.rhos if self.rhos is None else c.rhos[self.rhos[0]:self.rhos[1] + 1]
 
 
-def parse_block(name: str) -> tuple[int, int]:
-    a, b = name.split("-")
-    return int(a), int(b)
+def block_name(block) -> str:
+    """The file-name label of a Block or of an inclusive seed block (a, b)."""
+    return (block if isinstance(block, Block) else Block(tuple(block))).name
+
+
+def parse_block(name: str) -> Block:
+    seeds, _, rhos = name.partition("_r")
+    a, b = seeds.split("-")
+    r = tuple(int(t) for t in rhos.split("-")) if rhos else None
+    return Block((int(a), int(b)), r)
+
+
+def _density_runs(weights: list, n: int) -> list[tuple[int, int]]:
+    """``n`` runs of consecutive indices of about equal total weight (inclusive (first, last))."""
+    target = sum(weights) / n
+    runs, start, acc = [], 0, 0.0
+    for i, w in enumerate(weights):
+        acc += w
+        if acc >= target * (len(runs) + 1) - 1e-9 and len(runs) < n - 1 and i < len(weights) - 1:
+            runs.append((start, i))
+            start = i + 1
+    runs.append((start, len(weights) - 1))
+    return runs
+
+
+def _split(c: Curve, seeds: tuple[int, int], cap: float) -> list[Block]:
+    """A seed block as jobs of at most ``cap`` predicted seconds where the curve allows it: the
+    fewest runs of consecutive densities that fit (a density's cost is proportional to its N), and
+    only where a single density is longer than cap, smaller seed blocks (multiples of 16 lanes)."""
+    whole = Block(seeds)
+    if job_cost_s(c, whole) <= cap:
+        return [whole]
+    weights = [n_vehicles(c.L, r) for r in c.rhos]
+    per_weight = job_cost_s(c, whole) / sum(weights)
+    n = min(len(weights), math.ceil(job_cost_s(c, whole) / cap))
+    while True:
+        runs = _density_runs(weights, n)
+        if n == len(weights) or max(sum(weights[a:b + 1]) for a, b in runs) * per_weight <= cap:
+            break
+        n += 1
+    out = []
+    for a, b in runs:
+        blk = Block(seeds, None if (a, b) == (0, len(weights) - 1) else (a, b))
+        n_seeds = blk.n_seeds()
+        k = min(n_seeds, math.ceil(job_cost_s(c, blk) / cap))
+        size = math.ceil(n_seeds / k)
+        if 16 < size < n_seeds:
+            size = math.ceil(size / 16) * 16  # whole vectors of lanes (docs/performance.md, "Lanes matter")
+        for s0 in range(seeds[0], seeds[1] + 1, size):
+            out.append(Block((s0, min(s0 + size - 1, seeds[1])), blk.rhos))
+    return out
 
 
 class ConfigError(ValueError):
@@ -144,13 +240,13 @@ class CurveMaker:
 
 
 def critical_grid(L: int, vmax: int, c: float, k: int) -> tuple:
-    """Densities N/L around rho_c = 1/(vmax+1) scaled with the ring (Fig. 9): N = L/(vmax+1) +
-    round(j c sqrt(L)) for j = -k .. k, i.e. rho_c + j c / sqrt(L) rounded to whole vehicles, so the
-    grid contains rho_c itself and resolves a peak whose width shrinks like 1/sqrt(L) equally well
-    at every L.  L must be a multiple of vmax + 1."""
+    """Densities N/L around rho_c = 1/(vmax+1) scaled with the ring (Fig. 9): N = L/(vmax+1) + j s
+    for j = -k .. k, in uniform steps of s = max(1, round(c sqrt(L))) vehicles, i.e. rho_c + j c/sqrt(L)
+    to whole vehicles, so the grid contains rho_c itself and resolves a peak whose width shrinks like
+    1/sqrt(L) equally well at every L.  L must be a multiple of vmax + 1."""
     n_c = L // (vmax + 1)
-    ns = sorted({n_c + int(math.floor(j * c * math.sqrt(L) + 0.5)) for j in range(-k, k + 1)})
-    return tuple(n / L for n in ns if 0 < n <= L)
+    s = max(1, int(math.floor(c * math.sqrt(L) + 0.5)))
+    return tuple((n_c + j * s) / L for j in range(-k, k + 1) if 0 < n_c + j * s <= L)
 
 
 def check_config(config: dict, figures=None) -> None:
@@ -181,12 +277,13 @@ def check_config(config: dict, figures=None) -> None:
         raise ConfigError(f"config key 'correlation.rmax' ({c['correlation']['rmax']}) must be smaller than L")
 
 
-def build(config: dict, figures=None) -> Plan:
+def build(config: dict, figures=None, cap_s: float | None = None) -> Plan:
     """All simulated curves of the registry's figures (``nsos.figures.FIGURES`` unless given) for a
-    validated config (workflow/schemas/config.schema.yaml), under its reading ``rule`` of rule 2(II)."""
+    validated config (workflow/schemas/config.schema.yaml), under its reading ``rule`` of rule 2(II).
+    ``cap_s`` fixes the layout's longest job (another plan's, so that shared curves split alike)."""
     from .figures import FIGURES
 
-    plan = Plan(config)
+    plan = Plan(config, cap_s=cap_s)
     make = CurveMaker(config)
     for fig in FIGURES if figures is None else figures:
         if fig.curves is not None:
@@ -204,7 +301,12 @@ def build(config: dict, figures=None) -> Plan:
 #: docs/performance.md); the workflow orders its simulation jobs by the time these predict
 LOADED_NS_PER_UPDATE = {"det": 0.38, "ns": 0.76, "nsos": 1.8}
 #: curves that accumulate g(r) cost about this many times more per update (docs/performance.md)
-G_COST_FACTOR = 3
+G_COST_FACTOR = 1.3
+#: the work after the simulations (tables, fits with their bootstraps, figures, report: the sum of
+#: those jobs) and its longest chain (Fig. 14's fit and figure, then the report), seconds on the
+#: 2-core reference machine (docs/performance.md)
+POST_WORK_S = 240.0
+POST_CHAIN_S = 60.0
 #: seconds of interpreter start, imports and numba cache load per simulation job (1.0-1.4 s measured
 #: on the 2-core reference machine, docs/performance.md)
 JOB_OVERHEAD_S = 1.2
@@ -215,10 +317,30 @@ def kind(c: Curve) -> str:
     return "nsos" if c.q > 0 else ("det" if c.p == 0 else "ns")
 
 
-def job_updates(plan: Plan, curve_id: str, block: tuple[int, int]) -> int:
-    """Vehicle-updates of one simulation job (curve, inclusive seed block)."""
-    a, b = block
-    return plan.curves[curve_id].updates_per_seed() * (b - a + 1)
+def job_updates(plan: Plan, curve_id: str, block) -> int:
+    """Vehicle-updates of one simulation job (curve, Block or inclusive seed block)."""
+    c = plan.curves[curve_id]
+    b = block if isinstance(block, Block) else Block(tuple(block))
+    return block_updates(c, b)
+
+
+def block_updates(c: Curve, b: Block) -> int:
+    return sum(n_vehicles(c.L, r) for r in b.densities(c)) * c.steps * b.n_seeds()
+
+
+def ns_per_update(c: Curve, speed: dict | None = None) -> float:
+    """Predicted ns per vehicle-update of a curve's jobs: the kernel kind's speed (``speed``, else
+    the loaded speeds of a full run), times G_COST_FACTOR when it accumulates g(r)."""
+    return (speed or LOADED_NS_PER_UPDATE)[kind(c)] * (G_COST_FACTOR if c.rmax else 1)
+
+
+def job_cost_s(c: Curve, b: Block, speed: dict | None = None) -> float:
+    """Predicted kernel seconds of one job."""
+    return block_updates(c, b) * ns_per_update(c, speed) * 1e-9
+
+
+def curve_cost_s(c: Curve, speed: dict | None = None) -> float:
+    return c.updates_per_seed() * c.seeds * ns_per_update(c, speed) * 1e-9
 
 
 def job_runtime_min(plan: Plan, curve_id: str, block) -> int:
@@ -230,9 +352,19 @@ def job_runtime_min(plan: Plan, curve_id: str, block) -> int:
 def job_priority(plan: Plan, curve_id: str, block) -> int:
     """Longest simulation jobs first, so that a run does not end with one long job on one core
     while the other idles: priority = 1 + expected kernel seconds."""
-    c = plan.curves[curve_id]
-    ns = LOADED_NS_PER_UPDATE[kind(c)] * (G_COST_FACTOR if c.rmax else 1)
-    return 1 + int(job_updates(plan, curve_id, block) * ns * 1e-9)
+    b = block if isinstance(block, Block) else Block(tuple(block))
+    return 1 + int(job_cost_s(plan.curves[curve_id], b))
+
+
+def schedule(costs, cores: int) -> float:
+    """Makespan of the jobs ``costs`` (seconds) on ``cores`` cores, longest first onto the core
+    free first: what Snakemake's longest-first priorities do with independent jobs."""
+    import heapq
+
+    free = [0.0] * max(1, int(cores))
+    for t in sorted(costs, reverse=True):
+        heapq.heapreplace(free, free[0] + t)
+    return max(free)
 
 
 def summary(plan: Plan, ns_per_update: dict | None = None) -> list[dict]:
@@ -247,7 +379,7 @@ def summary(plan: Plan, ns_per_update: dict | None = None) -> list[dict]:
         seen.update(ids)
         upd = {i: plan.curves[i].updates_per_seed() * plan.curves[i].seeds for i in new}
         row = {"figure": plan.figure_names[fig], "curves": len(ids), "new_curves": len(new),
-               "jobs": sum(len(plan.seed_blocks(i)) for i in new),
+               "jobs": sum(len(plan.blocks(i)) for i in new),
                "updates": sum(upd.values()),
                "nsos_updates": sum(u for i, u in upd.items() if plan.curves[i].q > 0)}
         if ns_per_update is not None:

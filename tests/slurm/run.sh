@@ -204,6 +204,12 @@ t0=$(date +%s)
   >"$RUN/cluster.log" 2>&1) || { tail -n 60 "$RUN/cluster.log"; die "cluster run failed"; }
 say "cluster run finished in $(( $(date +%s) - t0 )) s; $(sacct -n -X -o JobID | wc -l) SLURM jobs in slurmdbd so far (earlier runs included)"
 grep -q "slurm" "$RUN/cluster.log" || die "the cluster log shows no SLURM submission"
+# the profile plans the layout for 64 cores (plan_cores=64): curves run as several density-run jobs
+# there, as one job per curve in the local run, and the tables below must not notice
+split=$(cd "$WORK/cluster" && find results/sim -name 'seeds*_r*.csv' | wc -l)
+unsplit=$(cd "$WORK/local" && find results/sim -name 'seeds*_r*.csv' | wc -l)
+[ "$split" -gt 0 ] && [ "$unsplit" = 0 ] || die "expected split curves on the cluster only ($split cluster, $unsplit local split jobs)"
+say "the cluster run split curves into $split density-run jobs; the local run split none"
 
 # the provenance record differs (the profile sets seeds_per_job, part of the effective config), so
 # it is left out and the report and figures are compared without their provenance stamps

@@ -57,8 +57,12 @@ PLAN = nsplan.build(config)
 # the other readings of rule 2(II) for the `variants` target (docs/model.md); their q = 0 curves are
 # the main plan's, so they are simulated once
 VARIANT_RULES = list(config["variants"]["rules"])
-VPLANS = {r: nsplan.build({**config, "rule": r}) for r in VARIANT_RULES}
-SIMPLAN = nsplan.Plan(config)  # every curve a simulation job may be asked for
+VPLANS = {
+    r: nsplan.build({**config, "rule": r}, cap_s=PLAN.job_cap_s())
+    for r in VARIANT_RULES
+}
+# every curve a simulation job may be asked for, in the main plan's job layout
+SIMPLAN = nsplan.Plan(config, cap_s=PLAN.job_cap_s())
 for _pl in [PLAN, *VPLANS.values()]:
     SIMPLAN.curves.update(_pl.curves)
 FIGURES = nsfigures.FIGURES
@@ -90,10 +94,11 @@ def names(figs):
 
 wildcard_constraints:
     curve="L[0-9]+_[A-Za-z0-9_.]+",
-    block="[0-9]{4}-[0-9]{4}",
+    block="[0-9]{4}-[0-9]{4}(_r[0-9]{3}-[0-9]{3})?",
 
 
 def curve_params(wildcards):
+    """The job's point: its curve's parameters and the densities of its block."""
     c = SIMPLAN.curves[wildcards.curve]
     return {
         "L": c.L,
@@ -102,7 +107,7 @@ def curve_params(wildcards):
         "q": c.q,
         "steps": c.steps,
         "discard": c.discard,
-        "rhos": list(c.rhos),
+        "rhos": list(nsplan.parse_block(wildcards.block).densities(c)),
         "rmax": c.rmax,
         "g_every": c.g_every,
         "rule": c.rule,
@@ -110,7 +115,7 @@ def curve_params(wildcards):
 
 
 def block_seeds(wildcards):
-    a, b = nsplan.parse_block(wildcards.block)
+    a, b = nsplan.parse_block(wildcards.block).seeds
     return list(range(a, b + 1))
 
 

@@ -33,6 +33,7 @@ properties:
     properties:
       rules: {type: array, items: {type: string, enum: [gap, ns-failure]}, minItems: 1, uniqueItems: true, default: [gap, ns-failure], description: "the non-default readings simulated"}
       figures: {type: array, items: {type: integer, minimum: 3, maximum: 14}, minItems: 1, uniqueItems: true, default: [3, 5, 12, 14], description: "figures drawn per reading (paper_figures/variants/)"}
+  plan_cores: {type: integer, minimum: 1, default: 2, description: "cores the job layout is planned for: a curve whose one job would run longer than the predicted total work / plan_cores is split into runs of densities (then seeds), so that the critical path shrinks with the cores (nsos estimate --cores K); the results do not depend on it"}
   threads: {type: integer, minimum: 1, default: 1, description: "numba threads of a simulation job (snakemake threads:)"}
   grids:
     type: object
@@ -130,7 +131,7 @@ properties:
       fig09:
         type: object
         description: "deterministic relaxation time tau(rho) at rho_c: rings L divisible by vmax+1 on grids scaled with L, and the paper's apparent protocol for comparison"
-        default: {p: 0.0, q: [0.0], L: [1002, 1998, 4998, 9996, 19998], relax_factor: 10, T: 5000, scaled_grid: {c: 0.09, k: 10}, paper_grid: {L: [1000, 2000, 5000, 10000, 20000], grid: relax, seeds: 25}}
+        default: {p: 0.0, q: [0.0], L: [1002, 1998, 4998, 9996, 19998], relax_factor: 10, T: 5000, scaled_grid: {c: 0.05, k: 14}, paper_grid: {L: [1000, 2000, 5000, 10000, 20000], grid: relax, seeds: 25}}
         additionalProperties: false
         required: [p, q, L, relax_factor, T, scaled_grid, paper_grid]
         properties:
@@ -142,13 +143,13 @@ properties:
           T: {type: integer, minimum: 1, default: 5000, description: "stationary steps for v_inf"}
           scaled_grid:
             type: object
-            description: "densities rho_c + j c/sqrt(L), j = -k..k, rounded to whole vehicles (nsos.plan.critical_grid)"
-            default: {c: 0.09, k: 10}
+            description: "densities N/L, N = L/(vmax+1) + j round(c sqrt(L)), j = -k..k: uniform steps of whole vehicles (nsos.plan.critical_grid)"
+            default: {c: 0.05, k: 14}
             additionalProperties: false
             required: [c, k]
             properties:
-              c: {type: number, exclusiveMinimum: 0, default: 0.09, description: "grid step times sqrt(L)"}
-              k: {type: integer, minimum: 2, default: 10, description: "grid points on either side of rho_c"}
+              c: {type: number, exclusiveMinimum: 0, default: 0.05, description: "grid step times sqrt(L), rounded to whole vehicles"}
+              k: {type: integer, minimum: 2, default: 14, description: "grid points on either side of rho_c"}
           paper_grid:
             type: object
             description: "the paper's apparent protocol: its ring lengths on one fixed grid (parabola vertex, FWHM)"

@@ -31,8 +31,7 @@ overtaking pass.  docs/performance.md has the numbers.
 import numpy as np
 from numba import njit, prange, uint64
 
-from .rules import (C_DRAWS, C_PAIRS, C_SUCCESS, C_VSUM, C_VSUM_TRANSIENT, N_COUNTERS, RULE_GAP, RULE_NS_FAILURE,
-                    accumulate_g)
+from .rules import C_DRAWS, C_PAIRS, C_SUCCESS, C_VSUM, C_VSUM_TRANSIENT, N_COUNTERS, RULE_GAP, RULE_NS_FAILURE
 from .stream import LOW32, init_positions, rotl
 
 
@@ -248,6 +247,41 @@ def _count_pairs(L, N, X, out, R):
             out[r] += g == 0
 
 
+@njit(cache=True, **_ROW)
+def _add_window(occ, base, acc, W):
+    """acc[s] += n_(base+s) for s < W: the occupied cells at distance s ahead of one vehicle."""
+    for s in range(W):
+        acc[s] += occ[base + s]
+
+
+@njit(cache=True)
+def _accumulate_g(L, N, X, R, rmax, occ, acc, xr, gcount):
+    """gcount[r, s] += sum_i n_i n_(i+s) (eq. 3's numerator) for s = 0..rmax, replica by replica:
+    mark the occupied cells, then add the W cells ahead of every vehicle, a dense vector loop
+    with no data-dependent branch (the walk of rules.accumulate_g stops at a different neighbour
+    for each vehicle, a mispredicted branch per vehicle).  W = len(acc) >= rmax + 1 is a multiple
+    of the vector width; occ has L + W cells, the last W repeating the first (the ring)."""
+    W = acc.shape[0]
+    for r in range(R):
+        for j in range(N):
+            xj = X[j * R + r]
+            xr[j] = xj
+            occ[xj] = 1
+        if W <= L:
+            occ[L:] = occ[:W]
+        else:  # tiny rings (tests): the window wraps more than once
+            for i in range(W):
+                occ[L + i] = occ[i % L]
+        for j in range(N):
+            _add_window(occ, uint64(xr[j]), acc, uint64(W))
+        for s in range(rmax + 1):
+            gcount[r, s] += acc[s]
+        acc[:] = 0
+        for j in range(N):
+            occ[xr[j]] = 0
+        occ[L:] = 0
+
+
 @njit(cache=True)
 def run_group(L, N, vmax, pthr, qthr, rule, steps, discard, S0in, S1in, rmax, g_every, counters, gcount):
     """Run R = len(S0in) replicas of one point together; fills counters[R, :], gcount[R, :].
@@ -277,6 +311,10 @@ def run_group(L, N, vmax, pthr, qthr, rule, steps, discard, S0in, S1in, rmax, g_
         for j in range(N):
             X[j * R + r] = xr[j]
     x0 = np.zeros(R, np.int32)
+    # g(r): the occupancy of one replica's ring, extended by W cells, and its window sums
+    W = (rmax + 16) // 16 * 16 if rmax > 0 else 0
+    occ = np.zeros(L + W, np.int32)
+    acc = np.zeros(W, np.int32)
     # per-step sums (int32 keeps the row loops in int32 lanes; at most L * vmax < 2**31)
     vs = np.zeros(R, np.int32)
     zeros = np.zeros(R, np.int32)
@@ -305,10 +343,7 @@ def run_group(L, N, vmax, pthr, qthr, rule, steps, discard, S0in, S1in, rmax, g_
             elif t < discard:
                 counters[r, C_VSUM_TRANSIENT] += vs[r]
         if rmax > 0 and t > discard and (t - discard - 1) % g_every == 0:
-            for r in range(R):
-                for j in range(N):
-                    xr[j] = X[j * R + r]
-                accumulate_g(xr, N, L, rmax, gcount[r])
+            _accumulate_g(L, N, X, R, rmax, occ, acc, xr, gcount)
     zeros[:] = 0
     _count_pairs(L, N, X, zeros, R)
     for r in range(R):
