@@ -87,3 +87,13 @@ def test_vector_width_does_not_change_results():
         outs.append(subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True,
                                    env=env).stdout)
     assert outs[0] == outs[1] and len(json.loads(outs[0])) == 16
+
+
+@pytest.mark.parametrize("L,rmax", [(40, 39), (64, 17), (300, 150)])
+def test_g_of_r_of_the_lanes_equals_the_scalar_walk(L, rmax):
+    """kernels.lanes counts g(r) by dense windows over an occupancy ring (W >= rmax + 1 cells, a
+    multiple of 16, which exceeds L for the smallest ring); rules.accumulate_g walks the vehicles."""
+    for rho, q in ((0.2, 0.0), (0.8, 0.3)):
+        alone = {s: _key(simulate(L, rho, 5, 0.25, q, 200, 100, s, rmax=rmax, g_every=3)) for s in range(5)}
+        batch = simulate_batch(L, [rho], range(5), 5, 0.25, q, 200, 100, rmax=rmax, g_every=3, lanes=5)
+        assert {r.seed: _key(r) for r in batch} == alone

@@ -53,6 +53,8 @@ _ROW = _enable_noalias_option()
 # each result back with _I lets LLVM narrow it again, which doubles the lanes per vector.  The
 # bounds in params.check_params keep every intermediate (at most L + 2*vmax + 1) inside int32.
 _I = np.int32
+#: lanes per 512-bit vector of int32 (a multiple of the 8 of 256-bit vectors): groups are padded to it
+PAD_LANES = 16
 
 
 @njit(inline="always")
@@ -255,14 +257,14 @@ def _add_window(occ, base, acc, W):
 
 
 @njit(cache=True)
-def _accumulate_g(L, N, X, R, rmax, occ, acc, xr, gcount):
+def _accumulate_g(L, N, X, R, R_real, rmax, occ, acc, xr, gcount):
     """gcount[r, s] += sum_i n_i n_(i+s) (eq. 3's numerator) for s = 0..rmax, replica by replica:
     mark the occupied cells, then add the W cells ahead of every vehicle, a dense vector loop
     with no data-dependent branch (the walk of rules.accumulate_g stops at a different neighbour
     for each vehicle, a mispredicted branch per vehicle).  W = len(acc) >= rmax + 1 is a multiple
     of the vector width; occ has L + W cells, the last W repeating the first (the ring)."""
     W = acc.shape[0]
-    for r in range(R):
+    for r in range(R_real):
         for j in range(N):
             xj = X[j * R + r]
             xr[j] = xj
@@ -288,7 +290,11 @@ def run_group(L, N, vmax, pthr, qthr, rule, steps, discard, S0in, S1in, rmax, g_
 
     g(r) is accumulated every ``g_every``-th sampled step (1: every step, as in eq. 3).
     """
-    R = S0in.shape[0]
+    # NSOS rows run over R lanes padded to whole vectors: the overtaking row's scalar remainder
+    # costs per lane about what a whole vector costs for 16 (NS rows are cheap enough that the
+    # padding does not pay, docs/performance.md); the padding lanes replay lane 0, results dropped
+    R_real = S0in.shape[0]
+    R = (R_real + PAD_LANES - 1) // PAD_LANES * PAD_LANES if qthr != 0 else R_real
     # one buffer, the four arrays starting 1 KiB apart modulo 4 KiB, so that malloc can never give
     # two of them the same offset modulo 4 KiB (a store to one and a later load from the other
     # would then falsely depend on each other, "4K aliasing")
@@ -305,7 +311,7 @@ def run_group(L, N, vmax, pthr, qthr, rule, steps, discard, S0in, S1in, rmax, g_
     S1 = np.empty(R, np.uint64)
     xr = np.empty(N, np.int64)
     for r in range(R):
-        a, b = init_positions(L, N, S0in[r], S1in[r], xr)
+        a, b = init_positions(L, N, S0in[r % R_real], S1in[r % R_real], xr)
         S0[r] = a
         S1[r] = b
         for j in range(N):
@@ -333,7 +339,7 @@ def run_group(L, N, vmax, pthr, qthr, rule, steps, discard, S0in, S1in, rmax, g_
             _step_nsos(L, N, vmax, pthr, qthr, rule, X, X_new, V, VN, SU, FLAGS, S0, S1, vs, zeros, draws, nsucc)
             X, X_new = X_new, X
         # the step counted the adjacent pairs of the configuration it started from (time t-1)
-        for r in range(R):
+        for r in range(R_real):
             if t - 1 > discard:
                 counters[r, C_PAIRS] += zeros[r]
             if t > discard:
@@ -343,10 +349,10 @@ def run_group(L, N, vmax, pthr, qthr, rule, steps, discard, S0in, S1in, rmax, g_
             elif t < discard:
                 counters[r, C_VSUM_TRANSIENT] += vs[r]
         if rmax > 0 and t > discard and (t - discard - 1) % g_every == 0:
-            _accumulate_g(L, N, X, R, rmax, occ, acc, xr, gcount)
+            _accumulate_g(L, N, X, R, R_real, rmax, occ, acc, xr, gcount)
     zeros[:] = 0
     _count_pairs(L, N, X, zeros, R)
-    for r in range(R):
+    for r in range(R_real):
         counters[r, C_PAIRS] += zeros[r]
 
 
