@@ -4,12 +4,12 @@ markdown tables for docs/performance.md.
 
     python benchmarks/cost_scaling.py [--cpu 1]
 
-Three sweeps, each from the point (rho = 1/6, vmax = 5, 2000 steps, 100 seeds, one density):
+Three sweeps, each from the point (rho = 1/6, vmax = 5, 4000 steps, 100 seeds, one density):
   L      1000 ... 20000 (deterministic p = q = 0 and NSOS p = q = 0.25): ns per vehicle-update,
          flat in L, so a job costs L * rho * steps * seeds * ns (a relaxation curve of Fig. 9 runs
          10 L + T steps: its cost grows like L^2)
   seeds  8 ... 128 seeds advanced together (SoA lanes): the per-update cost falls with the lanes
-  grid   1 ... 16 densities in one job: linear
+  grid   1 ... 16 densities (the same one) in one job: linear
 """
 
 import argparse
@@ -22,7 +22,7 @@ import numba
 from nsos import simulate_batch
 from nsos.bench import pin_to_cpu
 
-STEPS = 2000
+STEPS = 4000
 
 
 def job_seconds(L, rhos, seeds, p, q, repeats=3):
@@ -63,12 +63,12 @@ def main(argv=None):
         d = job_seconds(1000, [rho], s, 0.0, 0.0)
         n = job_seconds(1000, [rho], s, 0.25, 0.25)
         print(f"| {s} | {d / u * 1e9:.2f} | {n / u * 1e9:.2f} |", flush=True)
-    print("\n| densities per job | NSOS: s | s per density |")
-    print("| --- | --- | --- |")
+    print("\n| densities per job (all at rho = 1/6) | NSOS: s | s per density | NSOS: ns/update |")
+    print("| --- | --- | --- | --- |")
     for k in (1, 4, 16):
-        rhos = [0.1 + 0.005 * i for i in range(k)]
+        rhos = [rho] * k
         n = job_seconds(1000, rhos, 100, 0.25, 0.25)
-        print(f"| {k} | {n:.2f} | {n / k:.3f} |", flush=True)
+        print(f"| {k} | {n:.2f} | {n / k:.3f} | {n / updates(1000, rhos, 100) * 1e9:.2f} |", flush=True)
     return 0
 
 

@@ -422,6 +422,8 @@ def relaxation_deterministic(ctx: Context) -> Outcome:
     value = (f"grid maximum at rho_c for {sum(at_rc)}/{len(at_rc)} L; at rho_c: z = {_pm(r['z'], r['z_se'])} "
              f"(χ²/dof {r['z_chi2_red']:.2g}), mu = {_pm(r['mu'], r['mu_se'])} (χ²/dof {r['sigma_chi2_red']:.2g}); "
              f"z − 1/2 = {half[0]:+.1f}σ, 1/mu − 1/2 = {half[1]:+.1f}σ")
+    if "width_steps" in new:
+        value += f"; the FWHM spans ≥ {new['width_steps'].min():.1f} grid steps at every L"
     if not old.empty:
         o = old.iloc[0]
         value += f"; paper's grid: z = {_pm(o['z'], o['z_se'])}, mu = {_pm(o['mu'], o['mu_se'])}"

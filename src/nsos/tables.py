@@ -94,6 +94,7 @@ def relaxation_critical(runs: pd.DataFrame, cfg: dict):
         peaks.append({"protocol": proto, **k, "rho_peak": x0, "rho_peak_se": se[0], "tau_m": h, "tau_m_se": se[1],
                       "sigma": w, "sigma_se": se[2], "n_seeds": S.shape[0], "n_rho": len(rho),
                       "grid_step": analysis.grid_step_at(rho, rho_c)})
+        peaks[-1]["width_steps"] = w / peaks[-1]["grid_step"]  # how finely the grid resolves the FWHM
     fit = pd.DataFrame(peaks)
     laws = []
     for (proto, p, q, vmax), d in fit.groupby(["protocol", "p", "q", "vmax"], sort=True):
