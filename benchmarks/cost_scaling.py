@@ -13,27 +13,18 @@ Three sweeps, each from the point (rho = 1/6, vmax = 5, 4000 steps, 100 seeds, o
 """
 
 import argparse
-import statistics
 import sys
-import time
 
 import numba
 
 from nsos import simulate_batch
-from nsos.bench import pin_to_cpu
+from nsos.bench import median_time, pin_to_cpu
 
 STEPS = 4000
 
 
 def job_seconds(L, rhos, seeds, p, q, repeats=3):
-    run = lambda: simulate_batch(L, rhos, range(seeds), 5, p, q, STEPS, STEPS // 2, threads=1)  # noqa: E731
-    run()  # compile
-    ts = []
-    for _ in range(repeats):
-        t = time.perf_counter()
-        run()
-        ts.append(time.perf_counter() - t)
-    return statistics.median(ts)
+    return median_time(lambda: simulate_batch(L, rhos, range(seeds), 5, p, q, STEPS, STEPS // 2, threads=1), repeats)
 
 
 def updates(L, rhos, seeds):

@@ -103,8 +103,13 @@ def test_bench_and_estimate_run():
     e = nsos("estimate", "--configfile", ci, "--ns-per-update", "2")
     assert e.returncode == 0, e.stderr
     assert "predicted wall time" in e.stdout and figures.fig_name(14) in e.stdout
+    assert "critical path" in e.stdout and "g(r)" in r.stdout
+    wide = nsos("estimate", "--configfile", ci, "--ns-per-update", "2", "--cores", "64")
+    assert wide.returncode == 0 and "layout for plan_cores=64" in wide.stdout and "on 64 cores" in wide.stdout
     bad = nsos("estimate", "--configfile", "no/such.yaml", "--ns-per-update", "2")
     assert bad.returncode == 2 and "configfile" in bad.stderr
+    zero = nsos("estimate", "--configfile", ci, "--ns-per-update", "2", "--cores", "0")
+    assert zero.returncode == 2 and "cores=0" in zero.stderr and zero.stdout == ""
     nocpu = nsos("bench", "--quick", "--cpu", "4096")
     assert nocpu.returncode == 2 and "cpu=4096" in nocpu.stderr and nocpu.stdout == ""
 

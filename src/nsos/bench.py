@@ -27,7 +27,7 @@ LANES = 100  # the paper's 100 initial configurations per point
 G_RMAX, G_EVERY, G_TARGET = 150, 10, 1.5  # config.yaml's correlation settings; the performance issue's target
 
 
-def _median_time(fn, repeats):
+def median_time(fn, repeats):
     fn()  # compile / warm
     ts = []
     for _ in range(repeats):
@@ -50,7 +50,7 @@ def time_group(rho, q, steps, lanes=LANES, repeats=3, p=P_BRAKE, L=L, vmax=VMAX,
     def fn():
         kernels.run_group(L, N, vmax, threshold(p), threshold(q), 0, steps, steps // 2, s0, s1, rmax, g_every, c, g)
 
-    return _median_time(fn, repeats) / (N * steps * lanes) * 1e9
+    return median_time(fn, repeats) / (N * steps * lanes) * 1e9
 
 
 def time_scalar(rho, q, steps, repeats=3):
@@ -63,12 +63,12 @@ def time_scalar(rho, q, steps, repeats=3):
     def fn():
         kernels.run_replica(L, N, VMAX, threshold(P_BRAKE), threshold(q), 0, steps, steps // 2, s0, s1, 0, 1, c, g, e, 0)
 
-    return _median_time(fn, repeats) / (N * steps) * 1e9
+    return median_time(fn, repeats) / (N * steps) * 1e9
 
 
 def time_reference(ref, rho, q, steps, repeats=3):
     N = n_vehicles(L, rho)
-    return _median_time(lambda: ref.run(L, N, VMAX, P_BRAKE, q, steps, steps // 2, 1), repeats) / (N * steps) * 1e9
+    return median_time(lambda: ref.run(L, N, VMAX, P_BRAKE, q, steps, steps // 2, 1), repeats) / (N * steps) * 1e9
 
 
 def pin_to_cpu(cpu: int) -> None:

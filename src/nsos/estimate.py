@@ -86,7 +86,8 @@ def main(configfile: str, ns_per_update: float | None = None, cores: int = 2, pr
           f"{nsplan.POST_WORK_S:.0f}); critical path {p['critical_s']:.0f} s (longest job {max(costs):.0f} s + "
           f"the longest chain after it, {nsplan.POST_CHAIN_S:.0f} s)")
     print(f"predicted wall time on {cores} cores: {p['wall_s'] / 60:.1f} min (longest job first onto the first free "
-          f"core: {p['sim_wall_s']:.0f} s of simulations, then {p['post_s']:.0f} s)")
+          f"core: {p['sim_wall_s']:.0f} s of simulations, then {p['post_s']:.0f} s); from an empty numba cache "
+          f"add {nsplan.COMPILE_S:.0f} s of compilation: {(p['wall_s'] + nsplan.COMPILE_S) / 60:.1f} min")
     return 0
 
 
