@@ -101,11 +101,11 @@ def _tracked_files():
 
 def test_a_slug_stands_only_in_the_registry_its_plot_and_docs():
     """Everything else derives file names from the registry."""
-    allowed = ("src/nsos/figures.py", "src/nsos/plots/", "docs/", "README.md", "benchmarks/full_run.log",
-               "benchmarks/variants_run.log")
+    allowed = ("src/nsos/figures.py", "src/nsos/plots/", "docs/", "README.md")
     for path in _tracked_files():
         rel = str(path.relative_to(REPO))
-        if rel.startswith(allowed) or path.suffix in (".png", ".pdf"):
+        measured = rel.startswith("benchmarks/") and path.suffix == ".log"  # recorded program output
+        if rel.startswith(allowed) or measured or path.suffix in (".png", ".pdf"):
             continue
         text = path.read_text(errors="ignore")
         for f in figures.FIGURES:
