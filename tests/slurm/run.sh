@@ -14,7 +14,7 @@ REPO=$(cd "$(dirname "$0")/../.." && pwd)
 VENV=${VENV:-$REPO/.venv}
 WORK=${NSOS_SLURM_WORK:-/tmp/nsos-slurm}
 RUN=${NSOS_SLURM_RUN:-/run/nsos-slurm}   # pid files, sockets, spool, logs (munged refuses world-writable dirs)
-SNAKEMAKE_TIMEOUT=${SNAKEMAKE_TIMEOUT:-900}
+SNAKEMAKE_TIMEOUT=${SNAKEMAKE_TIMEOUT:-1200}
 CLUSTER=nsos
 DBPASS=nsos-test-only
 HOST=$(hostname -s)
@@ -191,6 +191,11 @@ copy_repo() {
   (cd "$REPO" && cp -r Snakefile config.yaml config workflow profiles "$1"/)
 }
 CI=(--configfile=config/ci.yaml)
+# the reduced config's whole work is seconds: the profile's plan_cores=64 would cut it into 133 jobs
+# of well under a second, each paying ~6 s of SLURM start-up here; plan_cores=24 splits 13 curves
+# (46 jobs), which is what the split-versus-unsplit comparison needs (the config list replaces the
+# profile's, so it repeats seeds_per_job)
+LAYOUT=(--config seeds_per_job=100 plan_cores=24)
 SLURM=(--workflow-profile profiles/slurm --slurm-init-seconds-before-status-checks 2)
 
 copy_repo "$WORK/local"
@@ -200,12 +205,12 @@ say "local reference run"
 copy_repo "$WORK/cluster"
 say "cluster run (profiles/slurm)"
 t0=$(date +%s)
-(cd "$WORK/cluster" && timeout -s INT "$SNAKEMAKE_TIMEOUT" snakemake "${SLURM[@]}" "${CI[@]}" all \
+(cd "$WORK/cluster" && timeout -s INT "$SNAKEMAKE_TIMEOUT" snakemake "${SLURM[@]}" "${CI[@]}" "${LAYOUT[@]}" -- all \
   >"$RUN/cluster.log" 2>&1) || { tail -n 60 "$RUN/cluster.log"; die "cluster run failed"; }
 say "cluster run finished in $(( $(date +%s) - t0 )) s; $(sacct -n -X -o JobID | wc -l) SLURM jobs in slurmdbd so far (earlier runs included)"
 grep -q "slurm" "$RUN/cluster.log" || die "the cluster log shows no SLURM submission"
-# the profile plans the layout for 64 cores (plan_cores=64): curves run as several density-run jobs
-# there, as one job per curve in the local run, and the tables below must not notice
+# the cluster run plans the layout for 24 cores: curves run as several density-run jobs there, as
+# one job per curve in the local run, and the tables below must not notice
 split=$(cd "$WORK/cluster" && find results/sim -name 'seeds*_r*.csv' | wc -l)
 unsplit=$(cd "$WORK/local" && find results/sim -name 'seeds*_r*.csv' | wc -l)
 [ "$split" -gt 0 ] && [ "$unsplit" = 0 ] || die "expected split curves on the cluster only ($split cluster, $unsplit local split jobs)"
@@ -233,7 +238,7 @@ say "failing on purpose: every simulate job of curve $FAIL (NSOS_FAIL_CURVE, inh
 t0=$(date +%s)
 set +e
 (cd "$WORK/fail" && NSOS_FAIL_CURVE="$FAIL" timeout -s INT "$SNAKEMAKE_TIMEOUT" snakemake "${SLURM[@]}" "${CI[@]}" \
-  --keep-going -- "$T1" "$T2" >"$RUN/fail.log" 2>&1)
+  "${LAYOUT[@]}" --keep-going -- "$T1" "$T2" >"$RUN/fail.log" 2>&1)
 rc=$?
 set -e
 dt=$(( $(date +%s) - t0 ))
@@ -244,7 +249,7 @@ say "the failing job was reported, snakemake exited $rc after $dt s"
 ls "$WORK/fail/results/sim/$FAIL/"*.csv >/dev/null 2>&1 && die "the failed curve left outputs"
 before=$(cd "$WORK/fail" && find results/sim -name '*.csv' -printf '%p %T@\n' | sort)
 [ -n "$before" ] || die "the jobs that should succeed left no outputs"
-(cd "$WORK/fail" && timeout -s INT "$SNAKEMAKE_TIMEOUT" snakemake "${SLURM[@]}" "${CI[@]}" -- "$T1" "$T2" \
+(cd "$WORK/fail" && timeout -s INT "$SNAKEMAKE_TIMEOUT" snakemake "${SLURM[@]}" "${CI[@]}" "${LAYOUT[@]}" -- "$T1" "$T2" \
   >"$RUN/fix.log" 2>&1) || { tail -n 40 "$RUN/fix.log"; die "rerun after the fix failed"; }
 after=$(cd "$WORK/fail" && find results/sim -name '*.csv' -printf '%p %T@\n' | sort)
 unchanged=$(comm -12 <(echo "$before") <(echo "$after") | wc -l)
