@@ -97,3 +97,61 @@ def test_g_of_r_of_the_lanes_equals_the_scalar_walk(L, rmax):
         alone = {s: _key(simulate(L, rho, 5, 0.25, q, 200, 100, s, rmax=rmax, g_every=3)) for s in range(5)}
         batch = simulate_batch(L, [rho], range(5), 5, 0.25, q, 200, 100, rmax=rmax, g_every=3, lanes=5)
         assert {r.seed: _key(r) for r in batch} == alone
+
+
+def _det_group(L, N, vmax, steps, discard, seeds, rmax=0):
+    """kernels.run_group for p = q = 0: (counters, steps simulated)."""
+    from nsos import kernels
+    from nsos.simulate import stream_state
+
+    st = [stream_state(L, N, vmax, 0.0, 0.0, s) for s in seeds]
+    s0 = np.array([a for a, _ in st], np.uint64)
+    s1 = np.array([b for _, b in st], np.uint64)
+    c = np.zeros((len(seeds), kernels.N_COUNTERS), np.int64)
+    g = np.zeros((len(seeds), rmax + 1), np.int64)
+    return c, kernels.run_group(L, N, vmax, 0, 0, 0, steps, discard, s0, s1, rmax, 1, c, g)
+
+
+def _scalar_counters(L, N, vmax, steps, discard, seed):
+    from nsos import kernels
+    from nsos.simulate import stream_state
+
+    s0, s1 = stream_state(L, N, vmax, 0.0, 0.0, seed)
+    c = np.zeros(kernels.N_COUNTERS, np.int64)
+    kernels.run_replica(L, N, vmax, 0, 0, 0, steps, discard, s0, s1, 0, 1, c, np.zeros(1, np.int64),
+                        np.zeros(0, np.int64), 0)
+    return c
+
+
+@pytest.mark.parametrize("vmax", [1, 2, 5])
+@pytest.mark.parametrize("steps,discard", [(300, 0), (300, 1), (300, 63), (300, 64), (300, 65), (300, 200),
+                                           (300, 299), (300, 300), (129, 64)])
+def test_deterministic_runs_that_stop_early_equal_the_full_run(vmax, steps, discard):
+    """p = q = 0: a group whose replicas have all entered an invariant set (free flow or the jammed
+    set, docs/model.md) stops and adds the remaining steps in closed form; its counters must be
+    those of the scalar kernel, which simulates every step.  L = 61, N = 1 … 60 covers both sets,
+    rho_c = 1/(vmax+1) and the stops before, at and after the discarded steps."""
+    L, seeds = 61, range(4)
+    stopped = 0
+    for N in range(1, L, 3):
+        c, simulated = _det_group(L, N, vmax, steps, discard, seeds)
+        stopped += simulated < steps
+        for i, s in enumerate(seeds):
+            assert c[i].tolist() == _scalar_counters(L, N, vmax, steps, discard, s).tolist(), (N, s)
+    assert stopped >= 15  # the shortcut is taken, not only harmless
+
+
+def test_fig9_relaxation_stops_early_and_equals_the_full_run():
+    """A Fig. 9 point (L = 1002, 10 L + 5000 steps) at and around rho_c = 1/6."""
+    L, steps, discard = 1002, 15020, 10020
+    for N in (153, 167, 181):
+        c, simulated = _det_group(L, N, 5, steps, discard, range(6))
+        assert simulated < steps // 10
+        for s in range(6):
+            assert c[s].tolist() == _scalar_counters(L, N, 5, steps, discard, s).tolist(), (N, s)
+
+
+def test_no_early_stop_with_g_of_r():
+    # g(r) samples configurations, which the jammed set does not keep fixed: simulate every step
+    _, simulated = _det_group(61, 20, 5, 300, 100, range(4), rmax=5)
+    assert simulated == 300

@@ -47,10 +47,13 @@ def time_group(rho, q, steps, lanes=LANES, repeats=3, p=P_BRAKE, L=L, vmax=VMAX,
     c = np.zeros((lanes, kernels.N_COUNTERS), np.int64)
     g = np.zeros((lanes, rmax + 1), np.int64)
 
-    def fn():
-        kernels.run_group(L, N, vmax, threshold(p), threshold(q), 0, steps, steps // 2, s0, s1, rmax, g_every, c, g)
+    simulated = []
 
-    return median_time(fn, repeats) / (N * steps * lanes) * 1e9
+    def fn():  # p = q = 0 may stop early (kernels.run_group): per simulated update
+        simulated.append(kernels.run_group(L, N, vmax, threshold(p), threshold(q), 0, steps, steps // 2, s0, s1, rmax,
+                                           g_every, c, g))
+
+    return median_time(fn, repeats) / (N * simulated[-1] * lanes) * 1e9
 
 
 def time_scalar(rho, q, steps, repeats=3):

@@ -65,9 +65,18 @@ class Curve:
         s += f"_{self.grid}"
         return s if self.rule == "headway" else s + "_" + self.rule.replace("-", "")
 
+    def simulated_steps(self) -> int:
+        """Steps one run is predicted to simulate: all, except that a p = q = 0 run without g(r)
+        stops once its replicas are in an invariant set of the deterministic rules
+        (kernels.run_group); the curves of config.yaml stop within 0.17 L + 64 steps at vmax = 5
+        and 0.45 L at vmax = 1, L = 1000 (docs/performance.md), so L/4 + 256 is charged."""
+        if self.p == 0 and self.q == 0 and not self.rmax:
+            return min(self.steps, self.L // 4 + 256)
+        return self.steps
+
     def updates_per_seed(self) -> int:
-        """Vehicle-updates of one seed over the whole rho sweep."""
-        return sum(n_vehicles(self.L, r) for r in self.rhos) * self.steps
+        """Vehicle-updates of one seed over the whole rho sweep (``simulated_steps`` each)."""
+        return sum(n_vehicles(self.L, r) for r in self.rhos) * self.simulated_steps()
 
 
 @dataclass
@@ -328,7 +337,7 @@ def job_updates(plan: Plan, curve_id: str, block) -> int:
 
 
 def block_updates(c: Curve, b: Block) -> int:
-    return sum(n_vehicles(c.L, r) for r in b.densities(c)) * c.steps * b.n_seeds()
+    return sum(n_vehicles(c.L, r) for r in b.densities(c)) * c.simulated_steps() * b.n_seeds()
 
 
 def ns_per_update(c: Curve, speed: dict | None = None) -> float:

@@ -22,6 +22,9 @@ replicas, addressed by its offset ``j*R`` (unsigned, so numba emits no negative-
   vs, zeros, draws, nsucc   per-replica sums of the step: velocities, zero gaps, overtaker draws,
                successful overtakes
 
+NSOS groups are padded to whole vectors of PAD_LANES lanes (copies of lane 0, results dropped);
+p = q = 0 groups stop early once every replica is stationary (``_settled``, exact; docs/model.md).
+
 What keeps LLVM's loop vectoriser working: one small function per row loop, unsigned offsets,
 ``noalias`` on the row functions' pointer arguments, int32 arithmetic, the 64-bit random stream in a
 loop of its own, loads instead of gathers, and the NSOS movement fused into the backward
@@ -284,9 +287,54 @@ def _accumulate_g(L, N, X, R, R_real, rmax, occ, acc, xr, gcount):
         occ[L:] = 0
 
 
+#: steps between two looks for the invariant sets of the deterministic rules (``_settled``)
+SETTLE_EVERY = 64
+
+
+@njit(cache=True)
+def _settled(L, N, vmax, X, V, R, r):
+    """Per-step (sum of v, zero gaps) that replica r of a p = q = 0 group will repeat forever, or
+    (-1, -1) while it is outside both invariant sets of the deterministic rules (docs/model.md):
+
+      free flow  every gap g_j >= vmax and v_j >= vmax - 1: every step moves all N by vmax;
+      jammed     every g_j <= vmax, v_j >= g_j - 1 and g_(j+1) <= g_j + 1 (slot N-1's leader is
+                 slot 0): every vehicle moves by its gap, the gaps pass one slot back, and the
+                 step moves sum_j g_j = L - N cells with the same number of zero gaps.
+    """
+    free = True
+    jam = True
+    zeros = 0
+    for j in range(N):
+        lead = (j + 1) % N * R
+        g = X[lead + r] - X[j * R + r] - 1
+        g += L * (g < 0)
+        v = V[j * R + r]
+        free = free and g >= vmax and v >= vmax - 1
+        if jam:
+            lead2 = (j + 2) % N * R
+            g2 = X[lead2 + r] - X[lead + r] - 1
+            g2 += L * (g2 < 0)
+            jam = g <= vmax and v >= g - 1 and g2 <= g + 1
+        if not (free or jam):
+            return -1, -1
+        zeros += g == 0
+    if free:
+        return N * vmax, 0
+    return L - N, zeros
+
+
+@njit(inline="always")
+def _count_in(a, b):
+    """How many whole t with a <= t <= b."""
+    return b - a + 1 if b >= a else 0
+
+
 @njit(cache=True)
 def run_group(L, N, vmax, pthr, qthr, rule, steps, discard, S0in, S1in, rmax, g_every, counters, gcount):
-    """Run R = len(S0in) replicas of one point together; fills counters[R, :], gcount[R, :].
+    """Run R = len(S0in) replicas of one point together; fills counters[R, :], gcount[R, :] and
+    returns the steps it simulated: ``steps``, or fewer when p = q = 0 (and no g(r)) and every
+    replica has entered an invariant set of the deterministic rules (``_settled``), whose step
+    sums it then repeats; the counters are those of all ``steps`` either way.
 
     g(r) is accumulated every ``g_every``-th sampled step (1: every step, as in eq. 3).
     """
@@ -310,12 +358,17 @@ def run_group(L, N, vmax, pthr, qthr, rule, steps, discard, S0in, S1in, rmax, g_
     S0 = np.empty(R, np.uint64)
     S1 = np.empty(R, np.uint64)
     xr = np.empty(N, np.int64)
-    for r in range(R):
-        a, b = init_positions(L, N, S0in[r % R_real], S1in[r % R_real], xr)
+    for r in range(R_real):
+        a, b = init_positions(L, N, S0in[r], S1in[r], xr)
         S0[r] = a
         S1[r] = b
         for j in range(N):
             X[j * R + r] = xr[j]
+    for r in range(R_real, R):  # padding: a copy of lane 0
+        S0[r] = S0[0]
+        S1[r] = S1[0]
+        for j in range(N):
+            X[j * R + r] = X[j * R]
     x0 = np.zeros(R, np.int32)
     # g(r): the occupancy of one replica's ring, extended by W cells, and its window sums
     W = (rmax + 16) // 16 * 16 if rmax > 0 else 0
@@ -328,6 +381,13 @@ def run_group(L, N, vmax, pthr, qthr, rule, steps, discard, S0in, S1in, rmax, g_
     nsucc = np.zeros(R, np.int32)
     counters[:, :] = 0
     gcount[:, :] = 0
+    # p = q = 0 without g(r): a replica that enters an invariant set repeats its step sums forever,
+    # so once all have, the remaining steps are added in closed form (exact: integer sums)
+    settle = pthr == 0 and qthr == 0 and rmax == 0
+    vs_inf = np.full(R, -1, np.int64)
+    zeros_inf = np.zeros(R, np.int64)
+    n_settled = 0
+    last = steps
     for t in range(1, steps + 1):
         vs[:] = 0
         zeros[:] = 0
@@ -350,10 +410,24 @@ def run_group(L, N, vmax, pthr, qthr, rule, steps, discard, S0in, S1in, rmax, g_
                 counters[r, C_VSUM_TRANSIENT] += vs[r]
         if rmax > 0 and t > discard and (t - discard - 1) % g_every == 0:
             _accumulate_g(L, N, X, R, R_real, rmax, occ, acc, xr, gcount)
+        if settle and t % SETTLE_EVERY == 0 and t < steps:
+            for r in range(R):
+                if vs_inf[r] < 0:
+                    vs_inf[r], zeros_inf[r] = _settled(L, N, vmax, X, V, R, r)
+                    n_settled += vs_inf[r] >= 0
+            if n_settled == R:
+                last = t
+                break
+    for r in range(R_real):
+        if last < steps:  # steps last+1 .. steps, counted as the loop above would
+            counters[r, C_PAIRS] += zeros_inf[r] * _count_in(max(last + 1, discard + 2), steps)
+            counters[r, C_VSUM] += vs_inf[r] * _count_in(max(last + 1, discard + 1), steps)
+            counters[r, C_VSUM_TRANSIENT] += vs_inf[r] * _count_in(last + 1, discard - 1)
     zeros[:] = 0
     _count_pairs(L, N, X, zeros, R)
     for r in range(R_real):
         counters[r, C_PAIRS] += zeros[r]
+    return last
 
 
 @njit(cache=True, parallel=True)
@@ -362,15 +436,17 @@ def run_batch(L, Ns, starts, vmax, pthr, qthr, rule, steps, discard, s0s, s1s, r
     Ns[i] vehicles, advanced together by ``run_group``; one prange task per group.
 
     Each replica has its own stream, so its result is the same in any batch, group and thread
-    count.  Returns (counters[R, N_COUNTERS], gcount[R, rmax+1]) for all R = starts[-1] replicas.
+    count.  Returns (counters[R, N_COUNTERS], gcount[R, rmax+1]) for all R = starts[-1] replicas
+    and the steps each group simulated (``run_group``).
     """
     G = Ns.shape[0]
     R = starts[G]
     counters = np.zeros((R, N_COUNTERS), np.int64)
     gcount = np.zeros((R, rmax + 1), np.int64)
+    simulated = np.zeros(G, np.int64)
     for i in prange(G):
         a = starts[i]
         b = starts[i + 1]
-        run_group(L, Ns[i], vmax, pthr, qthr, rule, steps, discard, s0s[a:b], s1s[a:b], rmax, g_every,
-                  counters[a:b], gcount[a:b])
-    return counters, gcount
+        simulated[i] = run_group(L, Ns[i], vmax, pthr, qthr, rule, steps, discard, s0s[a:b], s1s[a:b], rmax,
+                                 g_every, counters[a:b], gcount[a:b])
+    return counters, gcount, simulated
