@@ -10,10 +10,9 @@ replicas, addressed by its offset ``j*R`` (unsigned, so numba emits no negative-
 
   X, X_new     positions at t / after the step (double buffer; the caller swaps them)
   V            velocities (in: time t; out: t+1, in the new slot order)
-  VN           velocities of the step in the old slot order; while an overtaker's row is pending,
-               the code -1 (overtaker, no brake drawn) or -2 (overtaker, brake drawn)
+  VN           velocities of the step in the old slot order (final once the row is done)
   SU           1 where the vehicle of that slot overtook successfully in this step
-  FLAGS        the draws of the current row: brake + 2 * overtaker
+  FLAGS        the draws of the step, per slot and replica: brake + 2 * overtaker
   S0, S1       the xoroshiro128+ state of each replica (see stream.py)
   row          offset of the row being updated; lead: its leader's row (slot j+1);
   ahead, ahead2  the rows of slots j+2 and j+3 (the cell in front of the leader's new cell)
@@ -66,18 +65,25 @@ def _wrap_down(x, L):
 
 
 @njit(cache=True, **_ROW)
-def _row_draws(pthr, qthr, can_overtake, S0, S1, FLAGS, R):
-    """The draws of one row: FLAGS[r] = brake + 2 * overtaker (own loop: 64-bit lanes)."""
-    for r in range(R):
-        a = S0[r]
-        b = S1[r]
-        rnd = a + b
-        b ^= a
-        S0[r] = rotl(a, 24) ^ b ^ (b << uint64(16))
-        S1[r] = rotl(b, 37)
-        brake = (rnd >> uint64(32)) < pthr
-        ov = ((rnd & LOW32) < qthr) & can_overtake
-        FLAGS[r] = _I(brake + 2 * ov)
+def _draws(pthr, qthr, S0, S1, FLAGS, draws, N, R):
+    """The draws of a whole step, row after row (each replica's stream in slot order):
+    FLAGS[j*R + r] = brake + 2 * overtaker, draws[r] += overtakers; slots 0 and N-1 are never
+    overtakers.  One call for
+    all rows (a call costs about what 16 lanes of a row do) and a loop of its own (64-bit lanes)."""
+    for j in range(N):
+        can = (j >= 1) & (j <= N - 2)
+        row = uint64(j) * R
+        for r in range(R):
+            a = S0[r]
+            b = S1[r]
+            rnd = a + b
+            b ^= a
+            S0[r] = rotl(a, 24) ^ b ^ (b << uint64(16))
+            S1[r] = rotl(b, 37)
+            brake = (rnd >> uint64(32)) < pthr
+            ov = ((rnd & LOW32) < qthr) & can
+            FLAGS[row + r] = brake + 2 * ov
+            draws[r] += ov
 
 
 @njit(cache=True, **_ROW)
@@ -90,7 +96,7 @@ def _row_ns(L, vmax, X, row, X_lead, lead, V, FLAGS, vs, zeros, R):
         zeros[r] += g == 0
         vn = min(_I(V[row + r] + 1), vmax)
         vn = min(vn, g)
-        vn = _I(vn - (FLAGS[r] & (vn > 0)))
+        vn = _I(vn - (FLAGS[row + r] & (vn > 0)))
         V[row + r] = vn
         X[row + r] = _wrap_down(_I(xr + vn), L)
         vs[r] += vn
@@ -112,7 +118,7 @@ def _row_deterministic(L, vmax, X, row, X_lead, lead, V, vs, zeros, R):
 
 
 @njit(inline="always")
-def _step_ns(L, N, vmax, pthr, X, V, FLAGS, S0, S1, x0, vs, zeros):
+def _step_ns(L, N, vmax, pthr, X, V, FLAGS, S0, S1, x0, vs, zeros, draws):
     """One NS step of all replicas in place; slot N-1 reads slot 0's position of time t from x0."""
     R = uint64(S0.shape[0])
     L32 = _I(L)
@@ -120,10 +126,9 @@ def _step_ns(L, N, vmax, pthr, X, V, FLAGS, S0, S1, x0, vs, zeros):
     for r in range(R):
         x0[r] = X[r]  # slot 0 moves first; slot N-1 needs where it was
     if pthr != 0:
+        _draws(pthr, uint64(0), S0, S1, FLAGS, draws, N, R)
         for j in range(N - 1):
-            _row_draws(pthr, uint64(0), False, S0, S1, FLAGS, R)
             _row_ns(L32, vmax32, X, uint64(j) * R, X, uint64(j + 1) * R, V, FLAGS, vs, zeros, R)
-        _row_draws(pthr, uint64(0), False, S0, S1, FLAGS, R)
         _row_ns(L32, vmax32, X, uint64(N - 1) * R, x0, uint64(0), V, FLAGS, vs, zeros, R)
     else:
         for j in range(N - 1):
@@ -132,54 +137,60 @@ def _step_ns(L, N, vmax, pthr, X, V, FLAGS, S0, S1, x0, vs, zeros):
 
 
 @njit(cache=True, **_ROW)
-def _row_rule_2i(L, vmax, X, row, lead, V, VN, FLAGS, zeros, draws, R):
-    """Rule 1 and 2(I) of one row given its draws.  VN gets the rule-2(I) velocity, or for an
-    overtaker the code -1 (no brake) / -2 (brake), resolved by _row_overtake."""
+def _row_ordinary(L, vmax, X, row, lead, V, VN, FLAGS, zeros, R):
+    """Rules 1 and 2(I) of a row of ordinary vehicles (slots 0 and N-1): VN gets the velocity."""
     for r in range(R):
         g = _I(X[lead + r] - X[row + r] - 1)
         g = _I(g + L) if g < 0 else g
         zeros[r] += g == 0
-        f = FLAGS[r]
-        brake = f & 1
-        ov = f >= 2
         vn = min(_I(V[row + r] + 1), vmax)
         vn = min(vn, g)
-        vn = _I(vn - (brake & (vn > 0)))
-        VN[row + r] = _I(-1 - brake) if ov else vn
-        draws[r] += ov
+        VN[row + r] = _I(vn - (FLAGS[row + r] & (vn > 0)))
 
 
 @njit(cache=True, **_ROW)
-def _row_overtake(L, vmax, back, nsfail, X, row, lead, ahead, ahead2, V_r, VN_w, VN_r, SU_w, SU_r, X_new, V_w, vs,
-                  nsucc, R):
-    """Rule 2(II) of one row, branch-free, fused with rule 4 for the new slot ``lead``, whose
-    inputs are all final once this row is: the values are in registers already.  The failure
-    branch's reading (rules.RULES): ``nsfail`` (ns-failure: min(v1, gap)) or else ``back`` cells
-    behind the leader's new cell beyond the headway reading's (1 for "gap", 0 for "headway")."""
+def _row_overtake(L, vmax, back, nsfail, B, U, VN_w, X_new, V_w, SU_w, zeros, x, v, vn_, f, row, lead, ahead, ahead2, R):
+    """Rules 1, 2(I) and 2(II) of one row of slots 1 … N-2, branch-free, fused with rule 4 for
+    the new slot ``lead``, whose inputs are all final once this row is: the values are in
+    registers already.  The failure branch's reading (rules.RULES): ``nsfail`` (ns-failure:
+    min(v1, gap)) or else ``back`` cells behind the leader's new cell beyond the headway reading's
+    (1 for "gap", 0 for "headway").
+
+    Every cell read comes from one of two buffers (int32 ``B``: X at ``x``, V at ``v``, VN at
+    ``vn_``; uint8 ``U``: SU at 0, FLAGS at ``f``); each array written is passed on its own (a
+    store through the read buffer, or two stores through one pointer at unrelated offsets, would
+    stop the vectoriser).  Seven arrays instead of ten: numba passes an array as seven words, so
+    the call costs less."""
     for r in range(R):
-        c = VN_w[row + r]
-        xo = X[row + r]
-        vl = VN_r[lead + r]
-        xl = X[lead + r]
+        xo = B[x + row + r]
+        vl = B[vn_ + lead + r]
+        xl = B[x + lead + r]
         h = _I(xl - xo)
         h = _I(h + L) if h <= 0 else h
-        v1 = min(_I(V_r[row + r] + 1), vmax)
+        v1 = min(_I(B[v + row + r] + 1), vmax)
+        fl = U[f + row + r]
+        brake = _I(fl & 1)
+        ov = fl >= 2
+        # rules 1 and 2(I): the gap is h - 1
+        zeros[r] += h == 1
+        vn = min(v1, _I(h - 1))
+        vn = _I(vn - (brake & (vn > 0)))
+        # rule 2(II)
         reach = _I(h + vl)  # distance to the leader's new cell
-        lead_ok = SU_r[lead + r] == 0
-        lead_passed = SU_r[lead + r] != 0  # the leader overtook slot j+2 in this step
-        ahead_passed = SU_r[ahead + r] != 0  # slot j+2 jumped over j+3: j+3 is the next vehicle
-        v_ahead = VN_r[ahead + r]
-        xa_ahead = _I(X[ahead + r] + v_ahead)
-        xa_ahead2 = _I(X[ahead2 + r] + VN_r[ahead2 + r])  # loaded unconditionally: a select, not a gather
+        lead_ok = U[lead + r] == 0
+        lead_passed = U[lead + r] != 0  # the leader overtook slot j+2 in this step
+        ahead_passed = U[ahead + r] != 0  # slot j+2 jumped over j+3: j+3 is the next vehicle
+        v_ahead = B[vn_ + ahead + r]
+        xa_ahead = _I(B[x + ahead + r] + v_ahead)
+        xa_ahead2 = _I(B[x + ahead2 + r] + B[vn_ + ahead2 + r])  # loaded unconditionally: a select, not a gather
         xa = _wrap_down(xa_ahead2 if ahead_passed else xa_ahead, L)
         target = _wrap_down(_I(xl + vl + 1), L)  # the cell in front of the leader's new cell
-        ov = c < 0
         good = ov & (v1 > reach) & lead_ok & (xa != target)
         follow = _I(_I(_I(reach - 1) - lead_passed) - back)
         v2 = max(min(_I(h - 1) if nsfail else follow, v1), _I(0))
-        v2 = _I(v2 - ((c < -1) & (v2 > 0)))
+        v2 = _I(v2 - (brake & (v2 > 0)))
         vo = _I(reach + 1) if good else v2
-        vo = vo if ov else c
+        vo = vo if ov else vn
         VN_w[row + r] = vo
         SU_w[row + r] = good
         # rule 4 for slot `lead`: its vehicle, or the one of `row` if that overtook it, or the one
@@ -189,12 +200,10 @@ def _row_overtake(L, vmax, back, nsfail, X, row, lead, ahead, ahead2, V_r, VN_w,
         xn_ahead = _wrap_down(xa_ahead, L)
         X_new[lead + r] = xn_ahead if lead_passed else (xn_row if good else xn_lead)
         V_w[lead + r] = v_ahead if lead_passed else (vo if good else vl)
-        vs[r] += vl
-        nsucc[r] += lead_passed
 
 
 @njit(cache=True, **_ROW)
-def _row_move(L, X, behind, row, ahead, VN, SU, X_new, V, vs, nsucc, R):
+def _row_move(L, X, behind, row, ahead, VN, SU, X_new, V, R):
     """Rule 4 for new slot ``row``: movement fused with the swap of a successful overtaker and the
     slot it passed (it takes the slot ahead); writes X_new."""
     for r in range(R):
@@ -208,38 +217,56 @@ def _row_move(L, X, behind, row, ahead, VN, SU, X_new, V, vs, nsucc, R):
         xb = _wrap_down(_I(X[behind + r] + vb), L)
         X_new[row + r] = xa if from_ahead else (xb if from_behind else xo)
         V[row + r] = va if from_ahead else (vb if from_behind else vo)
-        vs[r] += vo
-        nsucc[r] += from_ahead
+
+
+@njit(cache=True, **_ROW)
+def _step_sums(VN, SU, vs, nsucc, N, R):
+    """Per replica, the sum of the step's velocities and its successful overtakes: one pass
+    after the rows (summing inside them would cost each row two more arrays)."""
+    for j in range(N):
+        row = uint64(j) * R
+        for r in range(R):
+            vs[r] += VN[row + r]
+            nsucc[r] += SU[row + r]
 
 
 @njit(inline="always")
-def _step_nsos(L, N, vmax, pthr, qthr, rule, X, X_new, V, VN, SU, FLAGS, S0, S1, vs, zeros, draws, nsucc):
-    """One NSOS step of all replicas; the new positions go to X_new (the caller swaps buffers)."""
+def _step_nsos(L, N, vmax, pthr, qthr, rule, buf, U, x, xn, v, vn_, f, z, S0, S1, vs, zeros, draws, nsucc):
+    """One NSOS step of all replicas; the new positions go to X_new (the caller swaps buffers).
+    ``buf``/``U`` and the region offsets: see ``_row_overtake``; the other arrays are views."""
+    n = N * S0.shape[0]
+    X = buf[x:x + n]
+    X_new = buf[xn:xn + n]
+    V = buf[v:v + n]
+    VN = buf[vn_:vn_ + n]
+    SU = U[:n]
+    FLAGS = U[f:f + n]
     R = uint64(S0.shape[0])
     L32 = _I(L)
     vmax32 = _I(vmax)
     back = _I(rule == RULE_GAP)
     nsfail = rule == RULE_NS_FAILURE
-    # pass 1: draws, flags and rule 2(I) for everybody (slots 0 and N-1 never overtake)
-    for j in range(N):
-        jl = j + 1 if j + 1 < N else 0
-        can = j >= 1 and j <= N - 2
-        _row_draws(pthr, qthr, can, S0, S1, FLAGS, R)
-        _row_rule_2i(L32, vmax32, X, uint64(j) * R, uint64(jl) * R, V, VN, FLAGS, zeros, draws, R)
-    # pass 2: rule 2(II), rows from the front backwards so that the leader's row is final, and
+    # the draws of the step; rules 1 and 2(I) for slots N-1 and 0, which never overtake and are the
+    # first ones the backward pass reads
+    _draws(pthr, qthr, S0, S1, FLAGS, draws, N, R)
+    _row_ordinary(L32, vmax32, X, uint64(N - 1) * R, uint64(0), V, VN, FLAGS, zeros, R)
+    if N > 1:
+        _row_ordinary(L32, vmax32, X, uint64(0), uint64(1) * R, V, VN, FLAGS, zeros, R)
+    # rules 1-3 of slots N-2 … 1, from the front backwards so that the leader's row is final, and
     # rule 4 for the leader's slot once nothing reads its time-t state any more
     for j in range(N - 2, 0, -1):
         k = j + 2 if j + 2 < N else j + 2 - N
         k2 = k + 1 if k + 1 < N else 0
         if k2 == j:  # only for N = 3, where slot k = 0 never jumped, so row k2 is never used
             k2 = k
-        _row_overtake(L32, vmax32, back, nsfail, X, uint64(j) * R, uint64(j + 1) * R, uint64(k) * R, uint64(k2) * R,
-                      V, VN, VN, SU, SU, X_new, V, vs, nsucc, R)
+        _row_overtake(L32, vmax32, back, nsfail, buf, U, VN, X_new, V, SU, zeros, x, v, vn_, f, uint64(j) * R,
+                      uint64(j + 1) * R, uint64(k) * R, uint64(k2) * R, R)
     # rule 4 for slots 1 and 0 (SU of slots 0 and N-1 is always 0, so the wrapped rows are inert)
     for j in range(min(N - 1, 1), -1, -1):
         jp = j - 1 if j > 0 else N - 1
         jn = j + 1 if j + 1 < N else 0
-        _row_move(L32, X, uint64(jp) * R, uint64(j) * R, uint64(jn) * R, VN, SU, X_new, V, vs, nsucc, R)
+        _row_move(L32, X, uint64(jp) * R, uint64(j) * R, uint64(jn) * R, VN, SU, X_new, V, R)
+    _step_sums(VN, SU, vs, nsucc, N, R)
 
 
 @njit(cache=True)
@@ -346,15 +373,19 @@ def run_group(L, N, vmax, pthr, qthr, rule, steps, discard, S0in, S1in, rmax, g_
     # one buffer, the four arrays starting 1 KiB apart modulo 4 KiB, so that malloc can never give
     # two of them the same offset modulo 4 KiB (a store to one and a later load from the other
     # would then falsely depend on each other, "4K aliasing")
+    # (X and X_new swap regions every NSOS step); after them the step's per-replica sums
     n = N * R
-    stride = (n + 1023) // 1024 * 1024 + 256
-    buf = np.zeros(4 * stride, np.int32)
-    X = buf[0:n]
-    X_new = buf[stride:stride + n]
-    V = buf[2 * stride:2 * stride + n]
-    VN = buf[3 * stride:3 * stride + n]
-    SU = np.zeros(N * R, np.uint8)  # rows 0 and N-1 stay 0: those slots never overtake
-    FLAGS = np.zeros(R, np.int32)
+    stride = uint64((n + 1023) // 1024 * 1024 + 256)
+    x, xn, v, vn_ = uint64(0), stride, uint64(2) * stride, uint64(3) * stride  # unsigned: no wrap-around code
+    z = uint64(4) * stride + uint64(R)
+    buf = np.zeros(4 * stride + 4 * R, np.int32)
+    X = buf[x:x + n]
+    V = buf[v:v + n]
+    # the same for the bytes: SU (rows 0 and N-1 stay 0: those slots never overtake), FLAGS
+    f = stride
+    U = np.zeros(2 * stride, np.uint8)
+    SU = U[:n]
+    FLAGS = U[f:f + n]
     S0 = np.empty(R, np.uint64)
     S1 = np.empty(R, np.uint64)
     xr = np.empty(N, np.int64)
@@ -375,10 +406,10 @@ def run_group(L, N, vmax, pthr, qthr, rule, steps, discard, S0in, S1in, rmax, g_
     occ = np.zeros(L + W, np.int32)
     acc = np.zeros(W, np.int32)
     # per-step sums (int32 keeps the row loops in int32 lanes; at most L * vmax < 2**31)
-    vs = np.zeros(R, np.int32)
-    zeros = np.zeros(R, np.int32)
-    draws = np.zeros(R, np.int32)
-    nsucc = np.zeros(R, np.int32)
+    vs = buf[4 * stride:4 * stride + R]
+    zeros = buf[z:z + R]
+    draws = buf[z + R:z + 2 * R]
+    nsucc = buf[z + 2 * R:z + 3 * R]
     counters[:, :] = 0
     gcount[:, :] = 0
     # p = q = 0 without g(r): a replica that enters an invariant set repeats its step sums forever,
@@ -394,10 +425,11 @@ def run_group(L, N, vmax, pthr, qthr, rule, steps, discard, S0in, S1in, rmax, g_
         draws[:] = 0
         nsucc[:] = 0
         if qthr == 0:
-            _step_ns(L, N, vmax, pthr, X, V, FLAGS, S0, S1, x0, vs, zeros)
+            _step_ns(L, N, vmax, pthr, X, V, FLAGS, S0, S1, x0, vs, zeros, draws)
         else:
-            _step_nsos(L, N, vmax, pthr, qthr, rule, X, X_new, V, VN, SU, FLAGS, S0, S1, vs, zeros, draws, nsucc)
-            X, X_new = X_new, X
+            _step_nsos(L, N, vmax, pthr, qthr, rule, buf, U, x, xn, v, vn_, f, z, S0, S1, vs, zeros, draws, nsucc)
+            x, xn = xn, x
+            X = buf[x:x + n]
         # the step counted the adjacent pairs of the configuration it started from (time t-1)
         for r in range(R_real):
             if t - 1 > discard:
