@@ -38,7 +38,8 @@ figures:
   fig08: {p: 0.25, q: 0.25, grid: near}
   fig09: {p: 0.0, q: [0.0], L: [1002, 1998, 4998, 9996, 19998], relax_factor: 10, T: 5000,  # L list chosen
           scaled_grid: {c: 0.05, k: 14},                                # rho_c ± j·round(0.05·sqrt(L))/L, chosen
-          paper_grid: {L: [1000, 2000, 5000, 10000, 20000], grid: relax, seeds: 25}}  # the old protocol
+          seeds: 1000,                                                  # chosen: z decided (deterministic runs stop early)
+          paper_grid: {L: [1000, 2000, 5000, 10000, 20000], grid: relax, seeds: 100}}  # the old protocol
   fig10: {p: 0.05, q: [0.0, 0.1], L: [1000], relax_factor: 10, T: 5000, grid: relax10, seeds: 2000}  # seeds chosen: claim 10 at 3σ
   fig11: {det_L: 1002, det_grid: det, p: 0.008, q: [0.0, 0.1], grid: corr, rho: 0.1666}  # det_L chosen
   fig12: {p: 0.008, q: [0.0, 0.1, 0.3, 0.5], grid: corr, rho: 0.1666}

@@ -68,10 +68,10 @@ class Curve:
     def simulated_steps(self) -> int:
         """Steps one run is predicted to simulate: all, except that a p = q = 0 run without g(r)
         stops once its replicas are in an invariant set of the deterministic rules
-        (kernels.run_group); the curves of config.yaml stop within 0.17 L + 64 steps at vmax = 5
-        and 0.45 L at vmax = 1, L = 1000 (docs/performance.md), so L/4 + 256 is charged."""
+        (kernels.run_group); the groups of config.yaml stop within 0.17 L + 64 steps at vmax = 5
+        and 0.45 L at vmax = 1, L = 1000 (docs/model.md), so L/5 + 512 is charged."""
         if self.p == 0 and self.q == 0 and not self.rmax:
-            return min(self.steps, self.L // 4 + 256)
+            return min(self.steps, self.L // 5 + 512)
         return self.steps
 
     def updates_per_seed(self) -> int:

@@ -53,15 +53,11 @@ _ROW = _enable_noalias_option()
 
 # The rows compute in int32: numba widens every scalar integer operation to int64, and casting
 # each result back with _I lets LLVM narrow it again, which doubles the lanes per vector.  The
-# bounds in params.check_params keep every intermediate (at most L + 2*vmax + 1) inside int32.
+# bounds in params.check_params keep every intermediate (positions are unwrapped, at most
+# 3L + 2*vmax + 1) inside int32.
 _I = np.int32
 #: lanes per 512-bit vector of int32 (a multiple of the 8 of 256-bit vectors): groups are padded to it
 PAD_LANES = 16
-
-
-@njit(inline="always")
-def _wrap_down(x, L):
-    return _I(x - L) if x >= L else x
 
 
 @njit(cache=True, **_ROW)
@@ -87,33 +83,32 @@ def _draws(pthr, qthr, S0, S1, FLAGS, draws, N, R):
 
 
 @njit(cache=True, **_ROW)
-def _row_ns(L, vmax, X, row, X_lead, lead, V, FLAGS, vs, zeros, R):
-    """Rules 1-3 and the move of one row (NS, q = 0) given its brake flags."""
+def _row_ns(lead_off, vmax, X, row, X_lead, lead, V, FLAGS, vs, zeros, R):
+    """Rules 1-3 and the move of one row (NS, q = 0) given its brake flags; the leader's position
+    is ``X_lead[lead + r] + lead_off`` (lead_off = L for slot N-1, whose leader is slot 0)."""
     for r in range(R):
         xr = X[row + r]
-        g = _I(X_lead[lead + r] - xr - 1)
-        g = _I(g + L) if g < 0 else g
+        g = _I(_I(X_lead[lead + r] + lead_off) - xr - 1)
         zeros[r] += g == 0
         vn = min(_I(V[row + r] + 1), vmax)
         vn = min(vn, g)
         vn = _I(vn - (FLAGS[row + r] & (vn > 0)))
         V[row + r] = vn
-        X[row + r] = _wrap_down(_I(xr + vn), L)
+        X[row + r] = _I(xr + vn)
         vs[r] += vn
 
 
 @njit(cache=True, **_ROW)
-def _row_deterministic(L, vmax, X, row, X_lead, lead, V, vs, zeros, R):
+def _row_deterministic(lead_off, vmax, X, row, X_lead, lead, V, vs, zeros, R):
     """p = q = 0: the same row without any random number (kept apart: no flag load, faster)."""
     for r in range(R):
         xr = X[row + r]
-        g = _I(X_lead[lead + r] - xr - 1)
-        g = _I(g + L) if g < 0 else g
+        g = _I(_I(X_lead[lead + r] + lead_off) - xr - 1)
         zeros[r] += g == 0
         vn = min(_I(V[row + r] + 1), vmax)
         vn = min(vn, g)
         V[row + r] = vn
-        X[row + r] = _wrap_down(_I(xr + vn), L)
+        X[row + r] = _I(xr + vn)
         vs[r] += vn
 
 
@@ -128,20 +123,19 @@ def _step_ns(L, N, vmax, pthr, X, V, FLAGS, S0, S1, x0, vs, zeros, draws):
     if pthr != 0:
         _draws(pthr, uint64(0), S0, S1, FLAGS, draws, N, R)
         for j in range(N - 1):
-            _row_ns(L32, vmax32, X, uint64(j) * R, X, uint64(j + 1) * R, V, FLAGS, vs, zeros, R)
+            _row_ns(_I(0), vmax32, X, uint64(j) * R, X, uint64(j + 1) * R, V, FLAGS, vs, zeros, R)
         _row_ns(L32, vmax32, X, uint64(N - 1) * R, x0, uint64(0), V, FLAGS, vs, zeros, R)
     else:
         for j in range(N - 1):
-            _row_deterministic(L32, vmax32, X, uint64(j) * R, X, uint64(j + 1) * R, V, vs, zeros, R)
+            _row_deterministic(_I(0), vmax32, X, uint64(j) * R, X, uint64(j + 1) * R, V, vs, zeros, R)
         _row_deterministic(L32, vmax32, X, uint64(N - 1) * R, x0, uint64(0), V, vs, zeros, R)
 
 
 @njit(cache=True, **_ROW)
-def _row_ordinary(L, vmax, X, row, lead, V, VN, FLAGS, zeros, R):
+def _row_ordinary(lead_off, vmax, X, row, lead, V, VN, FLAGS, zeros, R):
     """Rules 1 and 2(I) of a row of ordinary vehicles (slots 0 and N-1): VN gets the velocity."""
     for r in range(R):
-        g = _I(X[lead + r] - X[row + r] - 1)
-        g = _I(g + L) if g < 0 else g
+        g = _I(_I(X[lead + r] + lead_off) - X[row + r] - 1)
         zeros[r] += g == 0
         vn = min(_I(V[row + r] + 1), vmax)
         vn = min(vn, g)
@@ -149,12 +143,14 @@ def _row_ordinary(L, vmax, X, row, lead, V, VN, FLAGS, zeros, R):
 
 
 @njit(cache=True, **_ROW)
-def _row_overtake(L, vmax, back, nsfail, B, U, VN_w, X_new, V_w, SU_w, zeros, x, v, vn_, f, row, lead, ahead, ahead2, R):
+def _row_overtake(vmax, back, nsfail, B, U, VN_w, X_new, V_w, SU_w, zeros, x, v, vn_, f, row, lead, ahead, ahead2, ao,
+                  ao2, R):
     """Rules 1, 2(I) and 2(II) of one row of slots 1 … N-2, branch-free, fused with rule 4 for
     the new slot ``lead``, whose inputs are all final once this row is: the values are in
     registers already.  The failure branch's reading (rules.RULES): ``nsfail`` (ns-failure:
     min(v1, gap)) or else ``back`` cells behind the leader's new cell beyond the headway reading's
-    (1 for "gap", 0 for "headway").
+    (1 for "gap", 0 for "headway").  Rows ``ahead``/``ahead2`` past slot N-1 are slots 0, 1 one
+    ring further on: ``ao``/``ao2`` = L adds it to their positions (rows j, j+1 never wrap).
 
     Every cell read comes from one of two buffers (int32 ``B``: X at ``x``, V at ``v``, VN at
     ``vn_``; uint8 ``U``: SU at 0, FLAGS at ``f``); each array written is passed on its own (a
@@ -166,7 +162,6 @@ def _row_overtake(L, vmax, back, nsfail, B, U, VN_w, X_new, V_w, SU_w, zeros, x,
         vl = B[vn_ + lead + r]
         xl = B[x + lead + r]
         h = _I(xl - xo)
-        h = _I(h + L) if h <= 0 else h
         v1 = min(_I(B[v + row + r] + 1), vmax)
         fl = U[f + row + r]
         brake = _I(fl & 1)
@@ -181,10 +176,10 @@ def _row_overtake(L, vmax, back, nsfail, B, U, VN_w, X_new, V_w, SU_w, zeros, x,
         lead_passed = U[lead + r] != 0  # the leader overtook slot j+2 in this step
         ahead_passed = U[ahead + r] != 0  # slot j+2 jumped over j+3: j+3 is the next vehicle
         v_ahead = B[vn_ + ahead + r]
-        xa_ahead = _I(B[x + ahead + r] + v_ahead)
-        xa_ahead2 = _I(B[x + ahead2 + r] + B[vn_ + ahead2 + r])  # loaded unconditionally: a select, not a gather
-        xa = _wrap_down(xa_ahead2 if ahead_passed else xa_ahead, L)
-        target = _wrap_down(_I(xl + vl + 1), L)  # the cell in front of the leader's new cell
+        xa_ahead = _I(_I(B[x + ahead + r] + ao) + v_ahead)
+        xa_ahead2 = _I(_I(B[x + ahead2 + r] + ao2) + B[vn_ + ahead2 + r])  # loaded unconditionally: a select, not a gather
+        xa = xa_ahead2 if ahead_passed else xa_ahead
+        target = _I(xl + vl + 1)  # the cell in front of the leader's new cell
         good = ov & (v1 > reach) & lead_ok & (xa != target)
         follow = _I(_I(_I(reach - 1) - lead_passed) - back)
         v2 = max(min(_I(h - 1) if nsfail else follow, v1), _I(0))
@@ -195,26 +190,28 @@ def _row_overtake(L, vmax, back, nsfail, B, U, VN_w, X_new, V_w, SU_w, zeros, x,
         SU_w[row + r] = good
         # rule 4 for slot `lead`: its vehicle, or the one of `row` if that overtook it, or the one
         # of `ahead` if slot lead's own vehicle overtook that one
-        xn_lead = _wrap_down(_I(xl + vl), L)
-        xn_row = _wrap_down(_I(xo + vo), L)
-        xn_ahead = _wrap_down(xa_ahead, L)
-        X_new[lead + r] = xn_ahead if lead_passed else (xn_row if good else xn_lead)
+        # (lead_passed implies that row ahead is slot j+2 <= N-1: ao = 0)
+        xn_lead = _I(xl + vl)
+        xn_row = _I(xo + vo)
+        X_new[lead + r] = xa_ahead if lead_passed else (xn_row if good else xn_lead)
         V_w[lead + r] = v_ahead if lead_passed else (vo if good else vl)
 
 
 @njit(cache=True, **_ROW)
-def _row_move(L, X, behind, row, ahead, VN, SU, X_new, V, R):
-    """Rule 4 for new slot ``row``: movement fused with the swap of a successful overtaker and the
-    slot it passed (it takes the slot ahead); writes X_new."""
+def _row_move(X, behind, row, ahead, VN, SU, X_new, V, R):
+    """Rule 4 for new slot ``row`` (1 or 0): movement fused with the swap of a successful
+    overtaker and the slot it passed (it takes the slot ahead); writes X_new.  The wrapped rows
+    (slot N-1 behind slot 0, slot 0 ahead of slot 1 = N-1) are never selected: those slots never
+    overtake."""
     for r in range(R):
         from_ahead = SU[row + r] != 0
         from_behind = SU[behind + r] != 0
         vo = VN[row + r]
         va = VN[ahead + r]
         vb = VN[behind + r]
-        xo = _wrap_down(_I(X[row + r] + vo), L)
-        xa = _wrap_down(_I(X[ahead + r] + va), L)
-        xb = _wrap_down(_I(X[behind + r] + vb), L)
+        xo = _I(X[row + r] + vo)
+        xa = _I(X[ahead + r] + va)
+        xb = _I(X[behind + r] + vb)
         X_new[row + r] = xa if from_ahead else (xb if from_behind else xo)
         V[row + r] = va if from_ahead else (vb if from_behind else vo)
 
@@ -251,7 +248,7 @@ def _step_nsos(L, N, vmax, pthr, qthr, rule, buf, U, x, xn, v, vn_, f, z, S0, S1
     _draws(pthr, qthr, S0, S1, FLAGS, draws, N, R)
     _row_ordinary(L32, vmax32, X, uint64(N - 1) * R, uint64(0), V, VN, FLAGS, zeros, R)
     if N > 1:
-        _row_ordinary(L32, vmax32, X, uint64(0), uint64(1) * R, V, VN, FLAGS, zeros, R)
+        _row_ordinary(_I(0), vmax32, X, uint64(0), uint64(1) * R, V, VN, FLAGS, zeros, R)
     # rules 1-3 of slots N-2 … 1, from the front backwards so that the leader's row is final, and
     # rule 4 for the leader's slot once nothing reads its time-t state any more
     for j in range(N - 2, 0, -1):
@@ -259,13 +256,13 @@ def _step_nsos(L, N, vmax, pthr, qthr, rule, buf, U, x, xn, v, vn_, f, z, S0, S1
         k2 = k + 1 if k + 1 < N else 0
         if k2 == j:  # only for N = 3, where slot k = 0 never jumped, so row k2 is never used
             k2 = k
-        _row_overtake(L32, vmax32, back, nsfail, buf, U, VN, X_new, V, SU, zeros, x, v, vn_, f, uint64(j) * R,
-                      uint64(j + 1) * R, uint64(k) * R, uint64(k2) * R, R)
+        _row_overtake(vmax32, back, nsfail, buf, U, VN, X_new, V, SU, zeros, x, v, vn_, f, uint64(j) * R,
+                      uint64(j + 1) * R, uint64(k) * R, uint64(k2) * R, _I(L * (j + 2 >= N)), _I(L * (j + 3 >= N)), R)
     # rule 4 for slots 1 and 0 (SU of slots 0 and N-1 is always 0, so the wrapped rows are inert)
     for j in range(min(N - 1, 1), -1, -1):
         jp = j - 1 if j > 0 else N - 1
         jn = j + 1 if j + 1 < N else 0
-        _row_move(L32, X, uint64(jp) * R, uint64(j) * R, uint64(jn) * R, VN, SU, X_new, V, R)
+        _row_move(X, uint64(jp) * R, uint64(j) * R, uint64(jn) * R, VN, SU, X_new, V, R)
     _step_sums(VN, SU, vs, nsucc, N, R)
 
 
@@ -296,7 +293,8 @@ def _accumulate_g(L, N, X, R, R_real, rmax, occ, acc, xr, gcount):
     W = acc.shape[0]
     for r in range(R_real):
         for j in range(N):
-            xj = X[j * R + r]
+            xj = X[j * R + r]  # unwrapped (run_group): 0 <= x_0 <= x_j < x_0 + L
+            xj -= L * (xj >= L)
             xr[j] = xj
             occ[xj] = 1
         if W <= L:
@@ -430,6 +428,12 @@ def run_group(L, N, vmax, pthr, qthr, rule, steps, discard, S0in, S1in, rmax, g_
             _step_nsos(L, N, vmax, pthr, qthr, rule, buf, U, x, xn, v, vn_, f, z, S0, S1, vs, zeros, draws, nsucc)
             x, xn = xn, x
             X = buf[x:x + n]
+        # positions are unwrapped, x_0 <= x_1 <= … < x_0 + L in slot order, so that no row needs a
+        # modulo; a replica whose slot 0 has passed L moves back by one ring
+        for r in range(R):
+            if X[r] >= L:
+                for j in range(N):
+                    X[j * R + r] -= L
         # the step counted the adjacent pairs of the configuration it started from (time t-1)
         for r in range(R_real):
             if t - 1 > discard:
