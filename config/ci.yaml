@@ -25,6 +25,7 @@ figures:
   fig07: {p: 0.25, q: [0.0, 0.5, 1.0], grid: fd}
   fig08: {p: 0.25, q: 0.25, grid: near}
   fig09: {p: 0.0, q: [0.0], L: [60, 120, 240], relax_factor: 10, T: 300, scaled_grid: {c: 0.09, k: 6},
+          seeds: 8,  # explicit: --configfile merges into config.yaml, whose fig09 runs 1000
           paper_grid: {L: [50, 100, 200], grid: relax, seeds: 4}}
   fig10: {p: 0.05, q: [0.0, 0.1], L: [120], relax_factor: 10, T: 300, grid: relax10, seeds: 12}
   fig11: {det_L: 198, det_grid: det, p: 0.008, q: [0.0, 0.1], grid: corr, rho: 0.1666}

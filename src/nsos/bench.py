@@ -37,9 +37,11 @@ def median_time(fn, repeats):
     return statistics.median(ts)
 
 
-def time_group(rho, q, steps, lanes=LANES, repeats=3, p=P_BRAKE, L=L, vmax=VMAX, rmax=0, g_every=1):
+def time_group(rho, q, steps, lanes=LANES, repeats=3, p=P_BRAKE, L=L, vmax=VMAX, rmax=0, g_every=1, requested=False):
     """Median ns per vehicle-update of run_group for one point (lanes replicas); with rmax > 0 it
-    accumulates g(r), r <= rmax, every g_every-th of the steps // 2 sampled steps."""
+    accumulates g(r), r <= rmax, every g_every-th of the steps // 2 sampled steps.  p = q = 0 runs
+    stop once stationary (kernels.run_group): per simulated update, or with ``requested`` per
+    update of all ``steps`` (what such a run costs)."""
     N = n_vehicles(L, rho)
     st = [stream_state(L, N, vmax, p, q, s) for s in range(lanes)]
     s0 = np.array([a for a, _ in st], np.uint64)
@@ -53,7 +55,7 @@ def time_group(rho, q, steps, lanes=LANES, repeats=3, p=P_BRAKE, L=L, vmax=VMAX,
         simulated.append(kernels.run_group(L, N, vmax, threshold(p), threshold(q), 0, steps, steps // 2, s0, s1, rmax,
                                            g_every, c, g))
 
-    return median_time(fn, repeats) / (N * simulated[-1] * lanes) * 1e9
+    return median_time(fn, repeats) / (N * (steps if requested else simulated[-1]) * lanes) * 1e9
 
 
 def time_scalar(rho, q, steps, repeats=3):
@@ -114,7 +116,9 @@ def main(quick: bool = False, reference: bool = True, cpu: int | None = None) ->
         med = statistics.median(r[4] for r in rows if r[0] == name)
         print(f"median {name} SoA: {med:.2f} ns per vehicle-update")
     det = statistics.median(time_group(rho, 0.0, steps, lanes, repeats, p=0.0) for rho in RHOS)
-    print(f"deterministic p = q = 0 (no random numbers) SoA: {det:.2f} ns per vehicle-update")
+    det_all = statistics.median(time_group(rho, 0.0, steps, lanes, repeats, p=0.0, requested=True) for rho in RHOS)
+    print(f"deterministic p = q = 0 (no random numbers) SoA: {det:.2f} ns per simulated vehicle-update; the runs "
+          f"stop once stationary: {det_all:.4f} ns per vehicle-update of all {steps} steps")
     print(f"g(r), r <= {G_RMAX} (Figs. 11-14; the workflow samples every {G_EVERY}th step), NSOS q = 0.25, SoA, "
           f"target with/without <= {G_TARGET} at the same g_every:")
     print(f"{'rho':>5} {'without':>8} {'g/' + str(G_EVERY):>8} {'ratio':>6} {'g/1':>8} {'ratio':>6}")
