@@ -5,9 +5,10 @@ markdown tables for docs/performance.md.
     python benchmarks/cost_scaling.py [--cpu 1]
 
 Three sweeps, each from the point (rho = 1/6, vmax = 5, 4000 steps, 100 seeds, one density):
-  L      1000 ... 20000 (deterministic p = q = 0 and NSOS p = q = 0.25): ns per vehicle-update,
-         flat in L, so a job costs L * rho * steps * seeds * ns (a relaxation curve of Fig. 9 runs
-         10 L + T steps: its cost grows like L^2)
+  L      1000 ... 20000 (NSOS p = q = 0.25): ns per vehicle-update, flat in L, so a job costs
+         L * rho * steps * seeds * ns; beside it the deterministic relaxation run of Fig. 9
+         (L = 1002 ... 19998, N = L/6, 10 L + 5000 steps), which stops once every replica is
+         stationary (kernels.run_group): the steps it simulated and its seconds
   seeds  8 ... 128 seeds advanced together (SoA lanes): the per-update cost falls with the lanes
   grid   1 ... 16 densities (the same one) in one job: linear
 """
@@ -16,15 +17,31 @@ import argparse
 import sys
 
 import numba
+import numpy as np
 
-from nsos import simulate_batch
+from nsos import kernels, simulate_batch
 from nsos.bench import median_time, pin_to_cpu
+from nsos.simulate import stream_state
 
 STEPS = 4000
 
 
 def job_seconds(L, rhos, seeds, p, q, repeats=3):
     return median_time(lambda: simulate_batch(L, rhos, range(seeds), 5, p, q, STEPS, STEPS // 2, threads=1), repeats)
+
+
+def relaxation_run(L, seeds=100, repeats=3):
+    """(seconds, steps simulated) of Fig. 9's deterministic run at rho_c = 1/6: 10 L + 5000 steps."""
+    N, steps = L // 6, 10 * L + 5000
+    st = [stream_state(L, N, 5, 0.0, 0.0, s) for s in range(seeds)]
+    s0 = np.array([a for a, _ in st], np.uint64)
+    s1 = np.array([b for _, b in st], np.uint64)
+    c = np.zeros((seeds, kernels.N_COUNTERS), np.int64)
+    g = np.zeros((seeds, 1), np.int64)
+    done = []
+    t = median_time(lambda: done.append(kernels.run_group(L, N, 5, 0, 0, 0, steps, 10 * L, s0, s1, 0, 1, c, g)),
+                    repeats)
+    return t, done[-1], steps
 
 
 def updates(L, rhos, seeds):
@@ -40,13 +57,15 @@ def main(argv=None):
     numba.set_num_threads(1)
     rho = 1 / 6
     print(f"cost of one simulation job, {STEPS} steps, vmax = 5, one thread, median of 3\n")
-    print("| L | det: s | det: ns/update | NSOS: s | NSOS: ns/update |")
-    print("| --- | --- | --- | --- | --- |")
-    for L in (1000, 2000, 5000, 10000, 20000):
-        d = job_seconds(L, [rho], 100, 0.0, 0.0)
+    print("| L | NSOS: s | NSOS: ns/update | Fig. 9 run at rho_c (L') | steps simulated of 10 L' + 5000 | s |"
+          " ns per simulated update |")
+    print("| --- | --- | --- | --- | --- | --- | --- |")
+    for L, Ld in ((1000, 1002), (2000, 1998), (5000, 4998), (10000, 9996), (20000, 19998)):
         n = job_seconds(L, [rho], 100, 0.25, 0.25)
         u = updates(L, [rho], 100)
-        print(f"| {L} | {d:.2f} | {d / u * 1e9:.2f} | {n:.2f} | {n / u * 1e9:.2f} |", flush=True)
+        d, done, steps = relaxation_run(Ld)
+        print(f"| {L} | {n:.2f} | {n / u * 1e9:.2f} | {Ld} | {done} of {steps} | {d:.3f} | "
+              f"{d / (Ld // 6 * done * 100) * 1e9:.2f} |", flush=True)
     print("\n| seeds (lanes) | det: ns/update | NSOS: ns/update |")
     print("| --- | --- | --- |")
     for s in (8, 16, 32, 64, 100, 128):

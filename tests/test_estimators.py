@@ -176,7 +176,7 @@ def test_a_figures_seeds_override_its_curves_and_blocks():
     blocks = pl.seed_blocks(cid)
     assert blocks[0][0] == 0 and blocks[-1][1] == cfg["figures"]["fig10"]["seeds"] - 1
     assert all(b[1] - b[0] + 1 <= cfg["seeds_per_job"] for b in blocks)
-    assert plan.parse_block(plan.block_name(blocks[-1])).seeds == blocks[-1]
+    assert plan.parse_block(plan.Block(blocks[-1]).name).seeds == blocks[-1]
     other = pl.figure_curves[3][0]
     assert pl.curves[other].seeds == cfg["seeds"]
 

@@ -168,11 +168,6 @@ class Block:
         return c.rhos if self.rhos is None else c.rhos[self.rhos[0]:self.rhos[1] + 1]
 
 
-def block_name(block) -> str:
-    """The file-name label of a Block or of an inclusive seed block (a, b)."""
-    return (block if isinstance(block, Block) else Block(tuple(block))).name
-
-
 def parse_block(name: str) -> Block:
     seeds, _, rhos = name.partition("_r")
     a, b = seeds.split("-")
@@ -329,14 +324,8 @@ def kind(c: Curve) -> str:
     return "nsos" if c.q > 0 else ("det" if c.p == 0 else "ns")
 
 
-def job_updates(plan: Plan, curve_id: str, block) -> int:
-    """Vehicle-updates of one simulation job (curve, Block or inclusive seed block)."""
-    c = plan.curves[curve_id]
-    b = block if isinstance(block, Block) else Block(tuple(block))
-    return block_updates(c, b)
-
-
 def block_updates(c: Curve, b: Block) -> int:
+    """Vehicle-updates of one simulation job (``Curve.simulated_steps`` per run)."""
     return sum(n_vehicles(c.L, r) for r in b.densities(c)) * c.simulated_steps() * b.n_seeds()
 
 
@@ -355,17 +344,16 @@ def curve_cost_s(c: Curve, speed: dict | None = None) -> float:
     return c.updates_per_seed() * c.seeds * ns_per_update(c, speed) * 1e-9
 
 
-def job_runtime_min(plan: Plan, curve_id: str, block) -> int:
+def job_runtime_min(plan: Plan, curve_id: str, block: Block) -> int:
     """Minutes a simulation job may take (for cluster executors): its vehicle-updates at a
     pessimistic 10 ns per update, at least 5 minutes."""
-    return max(5, int(job_updates(plan, curve_id, block) * 10e-9 / 60) + 1)
+    return max(5, int(block_updates(plan.curves[curve_id], block) * 10e-9 / 60) + 1)
 
 
-def job_priority(plan: Plan, curve_id: str, block) -> int:
+def job_priority(plan: Plan, curve_id: str, block: Block) -> int:
     """Longest simulation jobs first, so that a run does not end with one long job on one core
     while the other idles: priority = 1 + expected kernel seconds."""
-    b = block if isinstance(block, Block) else Block(tuple(block))
-    return 1 + int(job_cost_s(plan.curves[curve_id], b))
+    return 1 + int(job_cost_s(plan.curves[curve_id], block))
 
 
 def schedule(costs, cores: int) -> float:

@@ -131,7 +131,7 @@ properties:
       fig09:
         type: object
         description: "deterministic relaxation time tau(rho) at rho_c: rings L divisible by vmax+1 on grids scaled with L, and the paper's apparent protocol for comparison"
-        default: {p: 0.0, q: [0.0], L: [1002, 1998, 4998, 9996, 19998], relax_factor: 10, T: 5000, scaled_grid: {c: 0.05, k: 14}, paper_grid: {L: [1000, 2000, 5000, 10000, 20000], grid: relax, seeds: 25}}
+        default: {p: 0.0, q: [0.0], L: [1002, 1998, 4998, 9996, 19998], relax_factor: 10, T: 5000, scaled_grid: {c: 0.05, k: 14}, seeds: 1000, paper_grid: {L: [1000, 2000, 5000, 10000, 20000], grid: relax, seeds: 100}}
         additionalProperties: false
         required: [p, q, L, relax_factor, T, scaled_grid, paper_grid]
         properties:
@@ -153,13 +153,13 @@ properties:
           paper_grid:
             type: object
             description: "the paper's apparent protocol: its ring lengths on one fixed grid (parabola vertex, FWHM)"
-            default: {L: [1000, 2000, 5000, 10000, 20000], grid: relax, seeds: 25}
+            default: {L: [1000, 2000, 5000, 10000, 20000], grid: relax, seeds: 100}
             additionalProperties: false
             required: [L, grid, seeds]
             properties:
               L: {type: array, items: {type: integer, minimum: 10, maximum: 2000000}, minItems: 2, default: [1000, 2000, 5000, 10000, 20000], description: "ring lengths"}
               grid: {$ref: "#/definitions/gridname", default: relax, description: "density grid"}
-              seeds: {type: integer, minimum: 2, default: 25, description: "seeds per point"}
+              seeds: {type: integer, minimum: 2, default: 100, description: "seeds per point"}
       fig10:
         type: object
         description: "relaxation time tau(rho): runs of relax_factor*L steps for v(t), then T steps for v_inf"
