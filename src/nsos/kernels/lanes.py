@@ -83,7 +83,21 @@ def _draws(pthr, qthr, S0, S1, FLAGS, draws, N, R):
 
 
 @njit(cache=True, **_ROW)
-def _row_ns(lead_off, vmax, X, row, X_lead, lead, V, FLAGS, vs, zeros, R):
+def _row_brakes(pthr, S0, S1, FLAGS, row, R):
+    """The draws of one NS row (FLAGS[row + r] = brake): NS takes them row by row, beside the row
+    that uses them (paired runs: 1.16-1.19x the time when one call draws the whole step first)."""
+    for r in range(R):
+        a = S0[r]
+        b = S1[r]
+        rnd = a + b
+        b ^= a
+        S0[r] = rotl(a, 24) ^ b ^ (b << uint64(16))
+        S1[r] = rotl(b, 37)
+        FLAGS[row + r] = (rnd >> uint64(32)) < pthr
+
+
+@njit(cache=True, **_ROW)
+def _row_ns(lead_off, vmax, X, row, X_lead, lead, V, FLAGS, frow, vs, zeros, R):
     """Rules 1-3 and the move of one row (NS, q = 0) given its brake flags; the leader's position
     is ``X_lead[lead + r] + lead_off`` (lead_off = L for slot N-1, whose leader is slot 0)."""
     for r in range(R):
@@ -92,7 +106,7 @@ def _row_ns(lead_off, vmax, X, row, X_lead, lead, V, FLAGS, vs, zeros, R):
         zeros[r] += g == 0
         vn = min(_I(V[row + r] + 1), vmax)
         vn = min(vn, g)
-        vn = _I(vn - (FLAGS[row + r] & (vn > 0)))
+        vn = _I(vn - (FLAGS[frow + r] & (vn > 0)))
         V[row + r] = vn
         X[row + r] = _I(xr + vn)
         vs[r] += vn
@@ -113,7 +127,7 @@ def _row_deterministic(lead_off, vmax, X, row, X_lead, lead, V, vs, zeros, R):
 
 
 @njit(inline="always")
-def _step_ns(L, N, vmax, pthr, X, V, FLAGS, S0, S1, x0, vs, zeros, draws):
+def _step_ns(L, N, vmax, pthr, X, V, FLAGS, S0, S1, x0, vs, zeros):
     """One NS step of all replicas in place; slot N-1 reads slot 0's position of time t from x0."""
     R = uint64(S0.shape[0])
     L32 = _I(L)
@@ -121,10 +135,11 @@ def _step_ns(L, N, vmax, pthr, X, V, FLAGS, S0, S1, x0, vs, zeros, draws):
     for r in range(R):
         x0[r] = X[r]  # slot 0 moves first; slot N-1 needs where it was
     if pthr != 0:
-        _draws(pthr, uint64(0), S0, S1, FLAGS, draws, N, R)
         for j in range(N - 1):
-            _row_ns(_I(0), vmax32, X, uint64(j) * R, X, uint64(j + 1) * R, V, FLAGS, vs, zeros, R)
-        _row_ns(L32, vmax32, X, uint64(N - 1) * R, x0, uint64(0), V, FLAGS, vs, zeros, R)
+            _row_brakes(pthr, S0, S1, FLAGS, uint64(0), R)
+            _row_ns(_I(0), vmax32, X, uint64(j) * R, X, uint64(j + 1) * R, V, FLAGS, uint64(0), vs, zeros, R)
+        _row_brakes(pthr, S0, S1, FLAGS, uint64(0), R)
+        _row_ns(L32, vmax32, X, uint64(N - 1) * R, x0, uint64(0), V, FLAGS, uint64(0), vs, zeros, R)
     else:
         for j in range(N - 1):
             _row_deterministic(_I(0), vmax32, X, uint64(j) * R, X, uint64(j + 1) * R, V, vs, zeros, R)
@@ -423,7 +438,7 @@ def run_group(L, N, vmax, pthr, qthr, rule, steps, discard, S0in, S1in, rmax, g_
         draws[:] = 0
         nsucc[:] = 0
         if qthr == 0:
-            _step_ns(L, N, vmax, pthr, X, V, FLAGS, S0, S1, x0, vs, zeros, draws)
+            _step_ns(L, N, vmax, pthr, X, V, FLAGS, S0, S1, x0, vs, zeros)
         else:
             _step_nsos(L, N, vmax, pthr, qthr, rule, buf, U, x, xn, v, vn_, f, z, S0, S1, vs, zeros, draws, nsucc)
             x, xn = xn, x

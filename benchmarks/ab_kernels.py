@@ -1,0 +1,42 @@
+"""Paired A/B timing of two versions of the SoA kernels in one process, robust to the VM's drift.
+
+    mkdir -p /tmp/old && git archive REV src/nsos/kernels | tar -x -C /tmp/old
+    CPU=1 STEPS=2000 python benchmarks/ab_kernels.py /tmp/old/src/nsos/kernels src/nsos/kernels [NAME q p]
+
+Both folders are copied as packages `ka` and `kb`; run_group of each is called alternately, 15
+times per point (L = 1000, vmax = 5, 100 lanes, rho = 0.1, 0.17, 0.5), and the median of the
+paired time ratios B/A is printed with both minima and whether the counters agree bit for bit.
+"""
+import sys, os, time, shutil, importlib, statistics
+import numpy as np
+os.sched_setaffinity(0, {int(os.environ.get("CPU", "1"))})
+A, B = sys.argv[1], sys.argv[2]
+root = "/tmp/ab_pkgs"; shutil.rmtree(root, ignore_errors=True); os.makedirs(root)
+for name, src in (("ka", A), ("kb", B)):
+    shutil.copytree(src, f"{root}/{name}", ignore=shutil.ignore_patterns("__pycache__"))
+sys.path.insert(0, root)
+os.environ.setdefault("NUMBA_CACHE_DIR", "/tmp/nc_ab")
+ka = importlib.import_module("ka"); kb = importlib.import_module("kb")
+import numba; numba.set_num_threads(1)
+from nsos.simulate import stream_state, threshold
+from nsos.params import n_vehicles
+steps = int(os.environ.get("STEPS", "1000")); L = 1000; lanes = 100
+cases = [("NS", 0.0, 0.25), ("NSOS", 0.25, 0.25)] if len(sys.argv) < 4 else [(sys.argv[3], float(sys.argv[4]), float(sys.argv[5]))]
+for name, q, p in cases:
+    for rho in (0.1, 0.17, 0.5):
+        N = n_vehicles(L, rho)
+        st = [stream_state(L, N, 5, p, q, s) for s in range(lanes)]
+        s0 = np.array([a for a, _ in st], np.uint64); s1 = np.array([b for _, b in st], np.uint64)
+        res = {}
+        tt = {"a": [], "b": []}
+        for k in range(15):
+            for key, mod in (("a", ka), ("b", kb)):
+                c = np.zeros((lanes, mod.N_COUNTERS), np.int64); g = np.zeros((lanes, 1), np.int64)
+                t = time.perf_counter()
+                mod.run_group(L, N, 5, threshold(p), threshold(q), 0, steps, steps // 2, s0, s1, 0, 1, c, g)
+                tt[key].append(time.perf_counter() - t)
+                res[key] = c.copy()
+        same = np.array_equal(res["a"], res["b"])
+        ratios = [b / a for a, b in zip(tt["a"][1:], tt["b"][1:])]
+        f = 1e9 / (N * steps * lanes)
+        print(f"{name} rho={rho}: A {min(tt['a'])*f:.3f} B {min(tt['b'])*f:.3f} ns (min); B/A median {statistics.median(ratios):.3f}; identical={same}", flush=True)
