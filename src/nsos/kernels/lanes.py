@@ -34,7 +34,7 @@ import numpy as np
 from numba import njit, prange, uint64
 
 from .rules import C_DRAWS, C_PAIRS, C_SUCCESS, C_VSUM, C_VSUM_TRANSIENT, N_COUNTERS, RULE_GAP, RULE_NS_FAILURE
-from .stream import LOW32, init_positions, rotl
+from .stream import LOW32, init_positions, next_draw
 
 
 def _enable_noalias_option():
@@ -70,12 +70,7 @@ def _draws(pthr, qthr, S0, S1, FLAGS, draws, N, R):
         can = (j >= 1) & (j <= N - 2)
         row = uint64(j) * R
         for r in range(R):
-            a = S0[r]
-            b = S1[r]
-            rnd = a + b
-            b ^= a
-            S0[r] = rotl(a, 24) ^ b ^ (b << uint64(16))
-            S1[r] = rotl(b, 37)
+            rnd, S0[r], S1[r] = next_draw(S0[r], S1[r])
             brake = (rnd >> uint64(32)) < pthr
             ov = ((rnd & LOW32) < qthr) & can
             FLAGS[row + r] = brake + 2 * ov
@@ -87,12 +82,7 @@ def _row_brakes(pthr, S0, S1, FLAGS, row, R):
     """The draws of one NS row (FLAGS[row + r] = brake): NS takes them row by row, beside the row
     that uses them (paired runs: 1.16-1.19x the time when one call draws the whole step first)."""
     for r in range(R):
-        a = S0[r]
-        b = S1[r]
-        rnd = a + b
-        b ^= a
-        S0[r] = rotl(a, 24) ^ b ^ (b << uint64(16))
-        S1[r] = rotl(b, 37)
+        rnd, S0[r], S1[r] = next_draw(S0[r], S1[r])
         FLAGS[row + r] = (rnd >> uint64(32)) < pthr
 
 
