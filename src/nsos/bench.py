@@ -40,22 +40,22 @@ def median_time(fn, repeats):
 def time_group(rho, q, steps, lanes=LANES, repeats=3, p=P_BRAKE, L=L, vmax=VMAX, rmax=0, g_every=1, requested=False):
     """Median ns per vehicle-update of run_group for one point (lanes replicas); with rmax > 0 it
     accumulates g(r), r <= rmax, every g_every-th of the steps // 2 sampled steps.  p = q = 0 runs
-    stop once stationary (kernels.run_group): per simulated update, or with ``requested`` per
-    update of all ``steps`` (what such a run costs)."""
+    stop once stationary (kernels.run_group): per simulated update, and with ``requested`` also
+    per update of all ``steps`` (what such a run costs), as a pair."""
     N = n_vehicles(L, rho)
     st = [stream_state(L, N, vmax, p, q, s) for s in range(lanes)]
     s0 = np.array([a for a, _ in st], np.uint64)
     s1 = np.array([b for _, b in st], np.uint64)
     c = np.zeros((lanes, kernels.N_COUNTERS), np.int64)
     g = np.zeros((lanes, rmax + 1), np.int64)
-
     simulated = []
 
-    def fn():  # p = q = 0 may stop early (kernels.run_group): per simulated update
+    def fn():
         simulated.append(kernels.run_group(L, N, vmax, threshold(p), threshold(q), 0, steps, steps // 2, s0, s1, rmax,
                                            g_every, c, g))
 
-    return median_time(fn, repeats) / (N * (steps if requested else simulated[-1]) * lanes) * 1e9
+    ns = median_time(fn, repeats) / (N * lanes) * 1e9
+    return (ns / simulated[-1], ns / steps) if requested else ns / simulated[-1]
 
 
 def time_scalar(rho, q, steps, repeats=3):
@@ -115,8 +115,9 @@ def main(quick: bool = False, reference: bool = True, cpu: int | None = None) ->
     for name in ("NS", "NSOS"):
         med = statistics.median(r[4] for r in rows if r[0] == name)
         print(f"median {name} SoA: {med:.2f} ns per vehicle-update")
-    det = statistics.median(time_group(rho, 0.0, steps, lanes, repeats, p=0.0) for rho in RHOS)
-    det_all = statistics.median(time_group(rho, 0.0, steps, lanes, repeats, p=0.0, requested=True) for rho in RHOS)
+    dets = [time_group(rho, 0.0, steps, lanes, repeats, p=0.0, requested=True) for rho in RHOS]
+    det = statistics.median(d[0] for d in dets)
+    det_all = statistics.median(d[1] for d in dets)
     print(f"deterministic p = q = 0 (no random numbers) SoA: {det:.2f} ns per simulated vehicle-update; the runs "
           f"stop once stationary: {det_all:.4f} ns per vehicle-update of all {steps} steps")
     print(f"g(r), r <= {G_RMAX} (Figs. 11-14; the workflow samples every {G_EVERY}th step), NSOS q = 0.25, SoA, "

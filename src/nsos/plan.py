@@ -70,7 +70,7 @@ class Curve:
         stops once its replicas are in an invariant set of the deterministic rules
         (kernels.run_group); the groups of config.yaml stop within 0.17 L + 64 steps at vmax = 5
         and 0.45 L at vmax = 1, L = 1000 (docs/model.md), so L/5 + 512 is charged."""
-        if self.p == 0 and self.q == 0 and not self.rmax:
+        if kind(self) == "det" and not self.rmax:
             return min(self.steps, self.L // 5 + 512)
         return self.steps
 

@@ -62,10 +62,10 @@ PAD_LANES = 16
 
 @njit(cache=True, **_ROW)
 def _draws(pthr, qthr, S0, S1, FLAGS, draws, N, R):
-    """The draws of a whole step, row after row (each replica's stream in slot order):
+    """The draws of a whole NSOS step, row after row (each replica's stream in slot order):
     FLAGS[j*R + r] = brake + 2 * overtaker, draws[r] += overtakers; slots 0 and N-1 are never
-    overtakers.  One call for
-    all rows (a call costs about what 16 lanes of a row do) and a loop of its own (64-bit lanes)."""
+    overtakers.  One call for all rows, so that rules 1-2(I) can run inside the backward
+    overtaking rows; a loop of its own (64-bit lanes)."""
     for j in range(N):
         can = (j >= 1) & (j <= N - 2)
         row = uint64(j) * R
@@ -78,16 +78,16 @@ def _draws(pthr, qthr, S0, S1, FLAGS, draws, N, R):
 
 
 @njit(cache=True, **_ROW)
-def _row_brakes(pthr, S0, S1, FLAGS, row, R):
-    """The draws of one NS row (FLAGS[row + r] = brake): NS takes them row by row, beside the row
-    that uses them (paired runs: 1.16-1.19x the time when one call draws the whole step first)."""
+def _row_brakes(pthr, S0, S1, FLAGS, R):
+    """The draws of one NS row (FLAGS[r] = brake): NS takes them row by row, beside the row that
+    uses them (paired runs: 1.16-1.19x the time when one call draws the whole step first)."""
     for r in range(R):
         rnd, S0[r], S1[r] = next_draw(S0[r], S1[r])
-        FLAGS[row + r] = (rnd >> uint64(32)) < pthr
+        FLAGS[r] = (rnd >> uint64(32)) < pthr
 
 
 @njit(cache=True, **_ROW)
-def _row_ns(lead_off, vmax, X, row, X_lead, lead, V, FLAGS, frow, vs, zeros, R):
+def _row_ns(lead_off, vmax, X, row, X_lead, lead, V, FLAGS, vs, zeros, R):
     """Rules 1-3 and the move of one row (NS, q = 0) given its brake flags; the leader's position
     is ``X_lead[lead + r] + lead_off`` (lead_off = L for slot N-1, whose leader is slot 0)."""
     for r in range(R):
@@ -96,7 +96,7 @@ def _row_ns(lead_off, vmax, X, row, X_lead, lead, V, FLAGS, frow, vs, zeros, R):
         zeros[r] += g == 0
         vn = min(_I(V[row + r] + 1), vmax)
         vn = min(vn, g)
-        vn = _I(vn - (FLAGS[frow + r] & (vn > 0)))
+        vn = _I(vn - (FLAGS[r] & (vn > 0)))
         V[row + r] = vn
         X[row + r] = _I(xr + vn)
         vs[r] += vn
@@ -126,10 +126,10 @@ def _step_ns(L, N, vmax, pthr, X, V, FLAGS, S0, S1, x0, vs, zeros):
         x0[r] = X[r]  # slot 0 moves first; slot N-1 needs where it was
     if pthr != 0:
         for j in range(N - 1):
-            _row_brakes(pthr, S0, S1, FLAGS, uint64(0), R)
-            _row_ns(_I(0), vmax32, X, uint64(j) * R, X, uint64(j + 1) * R, V, FLAGS, uint64(0), vs, zeros, R)
-        _row_brakes(pthr, S0, S1, FLAGS, uint64(0), R)
-        _row_ns(L32, vmax32, X, uint64(N - 1) * R, x0, uint64(0), V, FLAGS, uint64(0), vs, zeros, R)
+            _row_brakes(pthr, S0, S1, FLAGS, R)
+            _row_ns(_I(0), vmax32, X, uint64(j) * R, X, uint64(j + 1) * R, V, FLAGS, vs, zeros, R)
+        _row_brakes(pthr, S0, S1, FLAGS, R)
+        _row_ns(L32, vmax32, X, uint64(N - 1) * R, x0, uint64(0), V, FLAGS, vs, zeros, R)
     else:
         for j in range(N - 1):
             _row_deterministic(_I(0), vmax32, X, uint64(j) * R, X, uint64(j + 1) * R, V, vs, zeros, R)
@@ -233,7 +233,7 @@ def _step_sums(VN, SU, vs, nsucc, N, R):
 
 
 @njit(inline="always")
-def _step_nsos(L, N, vmax, pthr, qthr, rule, buf, U, x, xn, v, vn_, f, z, S0, S1, vs, zeros, draws, nsucc):
+def _step_nsos(L, N, vmax, pthr, qthr, rule, buf, U, x, xn, v, vn_, f, S0, S1, vs, zeros, draws, nsucc):
     """One NSOS step of all replicas; the new positions go to X_new (the caller swaps buffers).
     ``buf``/``U`` and the region offsets: see ``_row_overtake``; the other arrays are views."""
     n = N * S0.shape[0]
@@ -380,7 +380,6 @@ def run_group(L, N, vmax, pthr, qthr, rule, steps, discard, S0in, S1in, rmax, g_
     n = N * R
     stride = uint64((n + 1023) // 1024 * 1024 + 256)
     x, xn, v, vn_ = uint64(0), stride, uint64(2) * stride, uint64(3) * stride  # unsigned: no wrap-around code
-    z = uint64(4) * stride + uint64(R)
     buf = np.zeros(4 * stride + 4 * R, np.int32)
     X = buf[x:x + n]
     V = buf[v:v + n]
@@ -409,10 +408,11 @@ def run_group(L, N, vmax, pthr, qthr, rule, steps, discard, S0in, S1in, rmax, g_
     occ = np.zeros(L + W, np.int32)
     acc = np.zeros(W, np.int32)
     # per-step sums (int32 keeps the row loops in int32 lanes; at most L * vmax < 2**31)
-    vs = buf[4 * stride:4 * stride + R]
-    zeros = buf[z:z + R]
-    draws = buf[z + R:z + 2 * R]
-    nsucc = buf[z + 2 * R:z + 3 * R]
+    s4 = 4 * stride  # the sums follow the four state arrays
+    vs = buf[s4:s4 + R]
+    zeros = buf[s4 + R:s4 + 2 * R]
+    draws = buf[s4 + 2 * R:s4 + 3 * R]
+    nsucc = buf[s4 + 3 * R:s4 + 4 * R]
     counters[:, :] = 0
     gcount[:, :] = 0
     # p = q = 0 without g(r): a replica that enters an invariant set repeats its step sums forever,
@@ -430,7 +430,7 @@ def run_group(L, N, vmax, pthr, qthr, rule, steps, discard, S0in, S1in, rmax, g_
         if qthr == 0:
             _step_ns(L, N, vmax, pthr, X, V, FLAGS, S0, S1, x0, vs, zeros)
         else:
-            _step_nsos(L, N, vmax, pthr, qthr, rule, buf, U, x, xn, v, vn_, f, z, S0, S1, vs, zeros, draws, nsucc)
+            _step_nsos(L, N, vmax, pthr, qthr, rule, buf, U, x, xn, v, vn_, f, S0, S1, vs, zeros, draws, nsucc)
             x, xn = xn, x
             X = buf[x:x + n]
         # positions are unwrapped, x_0 <= x_1 <= … < x_0 + L in slot order, so that no row needs a
@@ -477,17 +477,15 @@ def run_batch(L, Ns, starts, vmax, pthr, qthr, rule, steps, discard, s0s, s1s, r
     Ns[i] vehicles, advanced together by ``run_group``; one prange task per group.
 
     Each replica has its own stream, so its result is the same in any batch, group and thread
-    count.  Returns (counters[R, N_COUNTERS], gcount[R, rmax+1]) for all R = starts[-1] replicas
-    and the steps each group simulated (``run_group``).
+    count.  Returns (counters[R, N_COUNTERS], gcount[R, rmax+1]) for all R = starts[-1] replicas.
     """
     G = Ns.shape[0]
     R = starts[G]
     counters = np.zeros((R, N_COUNTERS), np.int64)
     gcount = np.zeros((R, rmax + 1), np.int64)
-    simulated = np.zeros(G, np.int64)
     for i in prange(G):
         a = starts[i]
         b = starts[i + 1]
-        simulated[i] = run_group(L, Ns[i], vmax, pthr, qthr, rule, steps, discard, s0s[a:b], s1s[a:b], rmax,
-                                 g_every, counters[a:b], gcount[a:b])
-    return counters, gcount, simulated
+        run_group(L, Ns[i], vmax, pthr, qthr, rule, steps, discard, s0s[a:b], s1s[a:b], rmax, g_every,
+                  counters[a:b], gcount[a:b])
+    return counters, gcount
