@@ -155,3 +155,36 @@ def test_no_early_stop_with_g_of_r():
     # g(r) samples configurations, which the jammed set does not keep fixed: simulate every step
     _, simulated = _det_group(61, 20, 5, 300, 100, range(4), rmax=5)
     assert simulated == 300
+
+
+@pytest.mark.parametrize("p,q", [(0.25, 0.0), (0.25, 0.25), (0.0, 0.0)])
+def test_int16_and_int32_lanes_agree(p, q):
+    """run_group keeps the lanes in int16 when a run fits (lanes.fits_int16); the int32 lanes of
+    the same run give the same bits."""
+    from nsos.kernels import lanes
+    from nsos.params import stream_state, threshold
+
+    L, N, vmax, steps, rmax = 300, 90, 5, 400, 12
+    assert lanes.fits_int16(L, vmax)
+    st = [stream_state(L, N, vmax, p, q, s) for s in range(20)]
+    s0 = np.array([a for a, _ in st], np.uint64)
+    s1 = np.array([b for _, b in st], np.uint64)
+    out = []
+    for width in (np.int16, np.int32):
+        c = np.zeros((20, lanes.N_COUNTERS), np.int64)
+        g = np.zeros((20, rmax + 1), np.int64)
+        lanes._run_lanes(width, L, N, vmax, threshold(p), threshold(q), 0, steps, 200, s0, s1, rmax, 1, c, g)
+        out.append((c, g))
+    assert np.array_equal(out[0][0], out[1][0]) and np.array_equal(out[0][1], out[1][1])
+
+
+@pytest.mark.parametrize("q", [0.0, 0.25])
+def test_int32_lanes_equal_the_scalar_kernel(q):
+    # L * vmax > 32767: run_group takes the int32 lanes
+    from nsos.kernels import lanes
+
+    L, vmax = 400, 90
+    assert not lanes.fits_int16(L, vmax)
+    alone = {s: _key(simulate(L, 0.2, vmax, 0.25, q, 300, 100, s, rmax=8)) for s in range(5)}
+    batch = simulate_batch(L, [0.2], range(5), vmax, 0.25, q, 300, 100, rmax=8, lanes=5)
+    assert {r.seed: _key(r) for r in batch} == alone

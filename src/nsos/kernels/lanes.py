@@ -21,13 +21,13 @@ replicas, addressed by its offset ``j*R`` (unsigned, so numba emits no negative-
   vs, zeros, draws, nsucc   per-replica sums of the step: velocities, zero gaps, overtaker draws,
                successful overtakes
 
-NSOS groups are padded to whole vectors of PAD_LANES lanes (copies of lane 0, results dropped);
+NSOS groups are padded to a multiple of PAD_LANES lanes (copies of lane 0, results dropped);
 p = q = 0 groups stop early once every replica is stationary (``_settled``, exact; docs/model.md).
 
 What keeps LLVM's loop vectoriser working: one small function per row loop, unsigned offsets,
-``noalias`` on the row functions' pointer arguments, int32 arithmetic, the 64-bit random stream in a
-loop of its own, loads instead of gathers, and the NSOS movement fused into the backward
-overtaking pass.  docs/performance.md has the numbers.
+``noalias`` on the row functions' pointer arguments, narrow lanes (int16 where the run fits, else
+int32), the 64-bit random stream in a loop of its own, loads instead of gathers, and the NSOS
+movement fused into the backward overtaking pass.  docs/performance.md has the numbers.
 """
 
 import numpy as np
@@ -51,13 +51,20 @@ def _enable_noalias_option():
 
 _ROW = _enable_noalias_option()
 
-# The rows compute in int32: numba widens every scalar integer operation to int64, and casting
-# each result back with _I lets LLVM narrow it again, which doubles the lanes per vector.  The
-# bounds in params.check_params keep every intermediate (positions are unwrapped, at most
-# 3L + 2*vmax + 1) inside int32.
-_I = np.int32
-#: lanes per 512-bit vector of int32 (a multiple of the 8 of 256-bit vectors): groups are padded to it
+# The rows compute in the lanes' integer type I (int16 or int32, an argument of every row function):
+# numba widens every scalar integer operation to int64, and casting each result back with I lets
+# LLVM narrow it again, so that a 512-bit vector holds 32 (int16) or 16 (int32) lanes.  Positions
+# are unwrapped (at most 3L + 2*vmax + 1) and a step's velocity sum is at most L * vmax;
+# params.check_params keeps both inside int32, and fits_int16 says when they fit int16.
+INT16_MAX = 32767
+#: NSOS groups are padded to a multiple of 16 lanes (measured best for int16 and int32)
 PAD_LANES = 16
+
+
+@njit(inline="always")
+def fits_int16(L, vmax):
+    """True when every position, intermediate and per-step sum of a run fits int16."""
+    return 3 * L + 2 * vmax + 1 <= INT16_MAX and L * vmax <= INT16_MAX
 
 
 @njit(cache=True, **_ROW)
@@ -87,69 +94,69 @@ def _row_brakes(pthr, S0, S1, FLAGS, R):
 
 
 @njit(cache=True, **_ROW)
-def _row_ns(lead_off, vmax, X, row, X_lead, lead, V, FLAGS, vs, zeros, R):
+def _row_ns(I, lead_off, vmax, X, row, X_lead, lead, V, FLAGS, vs, zeros, R):
     """Rules 1-3 and the move of one row (NS, q = 0) given its brake flags; the leader's position
     is ``X_lead[lead + r] + lead_off`` (lead_off = L for slot N-1, whose leader is slot 0)."""
     for r in range(R):
         xr = X[row + r]
-        g = _I(_I(X_lead[lead + r] + lead_off) - xr - 1)
+        g = I(I(X_lead[lead + r] + lead_off) - xr - 1)
         zeros[r] += g == 0
-        vn = min(_I(V[row + r] + 1), vmax)
+        vn = min(I(V[row + r] + 1), vmax)
         vn = min(vn, g)
-        vn = _I(vn - (FLAGS[r] & (vn > 0)))
+        vn = I(vn - (FLAGS[r] & (vn > 0)))
         V[row + r] = vn
-        X[row + r] = _I(xr + vn)
+        X[row + r] = I(xr + vn)
         vs[r] += vn
 
 
 @njit(cache=True, **_ROW)
-def _row_deterministic(lead_off, vmax, X, row, X_lead, lead, V, vs, zeros, R):
+def _row_deterministic(I, lead_off, vmax, X, row, X_lead, lead, V, vs, zeros, R):
     """p = q = 0: the same row without any random number (kept apart: no flag load, faster)."""
     for r in range(R):
         xr = X[row + r]
-        g = _I(_I(X_lead[lead + r] + lead_off) - xr - 1)
+        g = I(I(X_lead[lead + r] + lead_off) - xr - 1)
         zeros[r] += g == 0
-        vn = min(_I(V[row + r] + 1), vmax)
+        vn = min(I(V[row + r] + 1), vmax)
         vn = min(vn, g)
         V[row + r] = vn
-        X[row + r] = _I(xr + vn)
+        X[row + r] = I(xr + vn)
         vs[r] += vn
 
 
 @njit(inline="always")
-def _step_ns(L, N, vmax, pthr, X, V, FLAGS, S0, S1, x0, vs, zeros):
+def _step_ns(I, L, N, vmax, pthr, X, V, FLAGS, S0, S1, x0, vs, zeros):
     """One NS step of all replicas in place; slot N-1 reads slot 0's position of time t from x0."""
     R = uint64(S0.shape[0])
-    L32 = _I(L)
-    vmax32 = _I(vmax)
+    L_ = I(L)
+    vmax_ = I(vmax)
     for r in range(R):
         x0[r] = X[r]  # slot 0 moves first; slot N-1 needs where it was
     if pthr != 0:
         for j in range(N - 1):
             _row_brakes(pthr, S0, S1, FLAGS, R)
-            _row_ns(_I(0), vmax32, X, uint64(j) * R, X, uint64(j + 1) * R, V, FLAGS, vs, zeros, R)
+            _row_ns(I, I(0), vmax_, X, uint64(j) * R, X, uint64(j + 1) * R, V, FLAGS, vs, zeros, R)
         _row_brakes(pthr, S0, S1, FLAGS, R)
-        _row_ns(L32, vmax32, X, uint64(N - 1) * R, x0, uint64(0), V, FLAGS, vs, zeros, R)
+        _row_ns(I, L_, vmax_, X, uint64(N - 1) * R, x0, uint64(0), V, FLAGS, vs, zeros, R)
     else:
         for j in range(N - 1):
-            _row_deterministic(_I(0), vmax32, X, uint64(j) * R, X, uint64(j + 1) * R, V, vs, zeros, R)
-        _row_deterministic(L32, vmax32, X, uint64(N - 1) * R, x0, uint64(0), V, vs, zeros, R)
+            _row_deterministic(I, I(0), vmax_, X, uint64(j) * R, X, uint64(j + 1) * R, V, vs, zeros, R)
+        _row_deterministic(I, L_, vmax_, X, uint64(N - 1) * R, x0, uint64(0), V, vs, zeros, R)
 
 
 @njit(cache=True, **_ROW)
-def _row_ordinary(lead_off, vmax, X, row, lead, V, VN, FLAGS, zeros, R):
+def _row_ordinary(I, lead_off, vmax, X, row, lead, V, VN, FLAGS, zeros, R):
     """Rules 1 and 2(I) of a row of ordinary vehicles (slots 0 and N-1): VN gets the velocity."""
     for r in range(R):
-        g = _I(_I(X[lead + r] + lead_off) - X[row + r] - 1)
+        g = I(I(X[lead + r] + lead_off) - X[row + r] - 1)
         zeros[r] += g == 0
-        vn = min(_I(V[row + r] + 1), vmax)
+        vn = min(I(V[row + r] + 1), vmax)
         vn = min(vn, g)
-        VN[row + r] = _I(vn - (FLAGS[row + r] & (vn > 0)))
+        VN[row + r] = I(vn - (FLAGS[row + r] & (vn > 0)))
 
 
 @njit(cache=True, **_ROW)
-def _row_overtake(vmax, back, nsfail, B, U, VN_w, X_new, V_w, SU_w, zeros, x, v, vn_, f, row, lead, ahead, ahead2, ao,
-                  ao2, R):
+def _row_overtake(I, vmax, back, nsfail, B, U, VN_w, X_new, V_w, SU_w, zeros, x, v, vn_, f, row, lead, ahead,
+                  ahead2, ao, ao2, R):
     """Rules 1, 2(I) and 2(II) of one row of slots 1 … N-2, branch-free, fused with rule 4 for
     the new slot ``lead``, whose inputs are all final once this row is: the values are in
     registers already.  The failure branch's reading (rules.RULES): ``nsfail`` (ns-failure:
@@ -157,7 +164,7 @@ def _row_overtake(vmax, back, nsfail, B, U, VN_w, X_new, V_w, SU_w, zeros, x, v,
     (1 for "gap", 0 for "headway").  Rows ``ahead``/``ahead2`` past slot N-1 are slots 0, 1 one
     ring further on: ``ao``/``ao2`` = L adds it to their positions (rows j, j+1 never wrap).
 
-    Every cell read comes from one of two buffers (int32 ``B``: X at ``x``, V at ``v``, VN at
+    Every cell read comes from one of two buffers (``B`` of type I: X at ``x``, V at ``v``, VN at
     ``vn_``; uint8 ``U``: SU at 0, FLAGS at ``f``); each array written is passed on its own (a
     store through the read buffer, or two stores through one pointer at unrelated offsets, would
     stop the vectoriser).  Seven arrays instead of ten: numba passes an array as seven words, so
@@ -166,44 +173,45 @@ def _row_overtake(vmax, back, nsfail, B, U, VN_w, X_new, V_w, SU_w, zeros, x, v,
         xo = B[x + row + r]
         vl = B[vn_ + lead + r]
         xl = B[x + lead + r]
-        h = _I(xl - xo)
-        v1 = min(_I(B[v + row + r] + 1), vmax)
+        h = I(xl - xo)
+        v1 = min(I(B[v + row + r] + 1), vmax)
         fl = U[f + row + r]
-        brake = _I(fl & 1)
+        brake = I(fl & 1)
         ov = fl >= 2
         # rules 1 and 2(I): the gap is h - 1
         zeros[r] += h == 1
-        vn = min(v1, _I(h - 1))
-        vn = _I(vn - (brake & (vn > 0)))
+        vn = min(v1, I(h - 1))
+        vn = I(vn - (brake & (vn > 0)))
         # rule 2(II)
-        reach = _I(h + vl)  # distance to the leader's new cell
+        reach = I(h + vl)  # distance to the leader's new cell
         lead_ok = U[lead + r] == 0
         lead_passed = U[lead + r] != 0  # the leader overtook slot j+2 in this step
         ahead_passed = U[ahead + r] != 0  # slot j+2 jumped over j+3: j+3 is the next vehicle
         v_ahead = B[vn_ + ahead + r]
-        xa_ahead = _I(_I(B[x + ahead + r] + ao) + v_ahead)
-        xa_ahead2 = _I(_I(B[x + ahead2 + r] + ao2) + B[vn_ + ahead2 + r])  # loaded unconditionally: a select, not a gather
+        xa_ahead = I(I(B[x + ahead + r] + ao) + v_ahead)
+        # loaded unconditionally: a select, not a gather
+        xa_ahead2 = I(I(B[x + ahead2 + r] + ao2) + B[vn_ + ahead2 + r])
         xa = xa_ahead2 if ahead_passed else xa_ahead
-        target = _I(xl + vl + 1)  # the cell in front of the leader's new cell
+        target = I(xl + vl + 1)  # the cell in front of the leader's new cell
         good = ov & (v1 > reach) & lead_ok & (xa != target)
-        follow = _I(_I(_I(reach - 1) - lead_passed) - back)
-        v2 = max(min(_I(h - 1) if nsfail else follow, v1), _I(0))
-        v2 = _I(v2 - (brake & (v2 > 0)))
-        vo = _I(reach + 1) if good else v2
+        follow = I(I(I(reach - 1) - lead_passed) - back)
+        v2 = max(min(I(h - 1) if nsfail else follow, v1), I(0))
+        v2 = I(v2 - (brake & (v2 > 0)))
+        vo = I(reach + 1) if good else v2
         vo = vo if ov else vn
         VN_w[row + r] = vo
         SU_w[row + r] = good
         # rule 4 for slot `lead`: its vehicle, or the one of `row` if that overtook it, or the one
         # of `ahead` if slot lead's own vehicle overtook that one
         # (lead_passed implies that row ahead is slot j+2 <= N-1: ao = 0)
-        xn_lead = _I(xl + vl)
-        xn_row = _I(xo + vo)
+        xn_lead = I(xl + vl)
+        xn_row = I(xo + vo)
         X_new[lead + r] = xa_ahead if lead_passed else (xn_row if good else xn_lead)
         V_w[lead + r] = v_ahead if lead_passed else (vo if good else vl)
 
 
 @njit(cache=True, **_ROW)
-def _row_move(X, behind, row, ahead, VN, SU, X_new, V, R):
+def _row_move(I, X, behind, row, ahead, VN, SU, X_new, V, R):
     """Rule 4 for new slot ``row`` (1 or 0): movement fused with the swap of a successful
     overtaker and the slot it passed (it takes the slot ahead); writes X_new.  The wrapped rows
     (slot N-1 behind slot 0, slot 0 ahead of slot 1 = N-1) are never selected: those slots never
@@ -214,9 +222,9 @@ def _row_move(X, behind, row, ahead, VN, SU, X_new, V, R):
         vo = VN[row + r]
         va = VN[ahead + r]
         vb = VN[behind + r]
-        xo = _I(X[row + r] + vo)
-        xa = _I(X[ahead + r] + va)
-        xb = _I(X[behind + r] + vb)
+        xo = I(X[row + r] + vo)
+        xa = I(X[ahead + r] + va)
+        xb = I(X[behind + r] + vb)
         X_new[row + r] = xa if from_ahead else (xb if from_behind else xo)
         V[row + r] = va if from_ahead else (vb if from_behind else vo)
 
@@ -233,7 +241,7 @@ def _step_sums(VN, SU, vs, nsucc, N, R):
 
 
 @njit(inline="always")
-def _step_nsos(L, N, vmax, pthr, qthr, rule, buf, U, x, xn, v, vn_, f, S0, S1, vs, zeros, draws, nsucc):
+def _step_nsos(I, L, N, vmax, pthr, qthr, rule, buf, U, x, xn, v, vn_, f, S0, S1, vs, zeros, draws, nsucc):
     """One NSOS step of all replicas; the new positions go to X_new (the caller swaps buffers).
     ``buf``/``U`` and the region offsets: see ``_row_overtake``; the other arrays are views."""
     n = N * S0.shape[0]
@@ -244,16 +252,16 @@ def _step_nsos(L, N, vmax, pthr, qthr, rule, buf, U, x, xn, v, vn_, f, S0, S1, v
     SU = U[:n]
     FLAGS = U[f:f + n]
     R = uint64(S0.shape[0])
-    L32 = _I(L)
-    vmax32 = _I(vmax)
-    back = _I(rule == RULE_GAP)
+    L_ = I(L)
+    vmax_ = I(vmax)
+    back = I(rule == RULE_GAP)
     nsfail = rule == RULE_NS_FAILURE
     # the draws of the step; rules 1 and 2(I) for slots N-1 and 0, which never overtake and are the
     # first ones the backward pass reads
     _draws(pthr, qthr, S0, S1, FLAGS, draws, N, R)
-    _row_ordinary(L32, vmax32, X, uint64(N - 1) * R, uint64(0), V, VN, FLAGS, zeros, R)
+    _row_ordinary(I, L_, vmax_, X, uint64(N - 1) * R, uint64(0), V, VN, FLAGS, zeros, R)
     if N > 1:
-        _row_ordinary(_I(0), vmax32, X, uint64(0), uint64(1) * R, V, VN, FLAGS, zeros, R)
+        _row_ordinary(I, I(0), vmax_, X, uint64(0), uint64(1) * R, V, VN, FLAGS, zeros, R)
     # rules 1-3 of slots N-2 … 1, from the front backwards so that the leader's row is final, and
     # rule 4 for the leader's slot once nothing reads its time-t state any more
     for j in range(N - 2, 0, -1):
@@ -261,13 +269,13 @@ def _step_nsos(L, N, vmax, pthr, qthr, rule, buf, U, x, xn, v, vn_, f, S0, S1, v
         k2 = k + 1 if k + 1 < N else 0
         if k2 == j:  # only for N = 3, where slot k = 0 never jumped, so row k2 is never used
             k2 = k
-        _row_overtake(vmax32, back, nsfail, buf, U, VN, X_new, V, SU, zeros, x, v, vn_, f, uint64(j) * R,
-                      uint64(j + 1) * R, uint64(k) * R, uint64(k2) * R, _I(L * (j + 2 >= N)), _I(L * (j + 3 >= N)), R)
+        _row_overtake(I, vmax_, back, nsfail, buf, U, VN, X_new, V, SU, zeros, x, v, vn_, f, uint64(j) * R,
+                      uint64(j + 1) * R, uint64(k) * R, uint64(k2) * R, I(L * (j + 2 >= N)), I(L * (j + 3 >= N)), R)
     # rule 4 for slots 1 and 0 (SU of slots 0 and N-1 is always 0, so the wrapped rows are inert)
     for j in range(min(N - 1, 1), -1, -1):
         jp = j - 1 if j > 0 else N - 1
         jn = j + 1 if j + 1 < N else 0
-        _row_move(X, uint64(jp) * R, uint64(j) * R, uint64(jn) * R, VN, SU, X_new, V, R)
+        _row_move(I, X, uint64(jp) * R, uint64(j) * R, uint64(jn) * R, VN, SU, X_new, V, R)
     _step_sums(VN, SU, vs, nsucc, N, R)
 
 
@@ -367,7 +375,18 @@ def run_group(L, N, vmax, pthr, qthr, rule, steps, discard, S0in, S1in, rmax, g_
     sums it then repeats; the counters are those of all ``steps`` either way.
 
     g(r) is accumulated every ``g_every``-th sampled step (1: every step, as in eq. 3).
+    The lanes hold int16 where every value fits (``fits_int16``), twice the lanes per vector.
     """
+    if fits_int16(L, vmax):
+        return _run_lanes(np.int16, L, N, vmax, pthr, qthr, rule, steps, discard, S0in, S1in, rmax, g_every, counters,
+                          gcount)
+    return _run_lanes(np.int32, L, N, vmax, pthr, qthr, rule, steps, discard, S0in, S1in, rmax, g_every, counters,
+                      gcount)
+
+
+@njit(cache=True)
+def _run_lanes(I, L, N, vmax, pthr, qthr, rule, steps, discard, S0in, S1in, rmax, g_every, counters, gcount):
+    """run_group with the state and the per-step sums in integers of type I."""
     # NSOS rows run over R lanes padded to whole vectors: the overtaking row's scalar remainder
     # costs per lane about what a whole vector costs for 16 (NS rows are cheap enough that the
     # padding does not pay, docs/performance.md); the padding lanes replay lane 0, results dropped
@@ -380,7 +399,7 @@ def run_group(L, N, vmax, pthr, qthr, rule, steps, discard, S0in, S1in, rmax, g_
     n = N * R
     stride = uint64((n + 1023) // 1024 * 1024 + 256)
     x, xn, v, vn_ = uint64(0), stride, uint64(2) * stride, uint64(3) * stride  # unsigned: no wrap-around code
-    buf = np.zeros(4 * stride + 4 * R, np.int32)
+    buf = np.zeros(4 * stride + 4 * R, I)
     X = buf[x:x + n]
     V = buf[v:v + n]
     # the same for the bytes: SU (rows 0 and N-1 stay 0: those slots never overtake), FLAGS
@@ -402,12 +421,12 @@ def run_group(L, N, vmax, pthr, qthr, rule, steps, discard, S0in, S1in, rmax, g_
         S1[r] = S1[0]
         for j in range(N):
             X[j * R + r] = X[j * R]
-    x0 = np.zeros(R, np.int32)
+    x0 = np.zeros(R, I)
     # g(r): the occupancy of one replica's ring, extended by W cells, and its window sums
     W = (rmax + 16) // 16 * 16 if rmax > 0 else 0
     occ = np.zeros(L + W, np.int32)
     acc = np.zeros(W, np.int32)
-    # per-step sums (int32 keeps the row loops in int32 lanes; at most L * vmax < 2**31)
+    # per-step sums, in the lanes' type (at most L * vmax: fits_int16 / params.L_MAX)
     s4 = 4 * stride  # the sums follow the four state arrays
     vs = buf[s4:s4 + R]
     zeros = buf[s4 + R:s4 + 2 * R]
@@ -428,9 +447,9 @@ def run_group(L, N, vmax, pthr, qthr, rule, steps, discard, S0in, S1in, rmax, g_
         draws[:] = 0
         nsucc[:] = 0
         if qthr == 0:
-            _step_ns(L, N, vmax, pthr, X, V, FLAGS, S0, S1, x0, vs, zeros)
+            _step_ns(I, L, N, vmax, pthr, X, V, FLAGS, S0, S1, x0, vs, zeros)
         else:
-            _step_nsos(L, N, vmax, pthr, qthr, rule, buf, U, x, xn, v, vn_, f, S0, S1, vs, zeros, draws, nsucc)
+            _step_nsos(I, L, N, vmax, pthr, qthr, rule, buf, U, x, xn, v, vn_, f, S0, S1, vs, zeros, draws, nsucc)
             x, xn = xn, x
             X = buf[x:x + n]
         # positions are unwrapped, x_0 <= x_1 <= … < x_0 + L in slot order, so that no row needs a
