@@ -2,11 +2,13 @@
 
 Per figure: simulation jobs, vehicle-updates, summed job wall time (Snakemake `benchmark:` files),
 the kernel time inside the jobs (the 'done in' line of each job log) and so the start-up overhead
-(interpreter, imports, numba cache load) and its share; the peak resident memory of a job.
+(interpreter, imports, numba cache load) and its share; the peak resident memory of a job; and
+the kernels' speed inside the jobs per kind (what nsos.plan.LOADED_NS_PER_UPDATE holds).
     python benchmarks/summarize_run.py [config.yaml] [total wall seconds]
 """
 
 import re
+import statistics
 import sys
 from pathlib import Path
 
@@ -19,6 +21,7 @@ cfgfile = sys.argv[1] if len(sys.argv) > 1 else "config.yaml"
 total_wall = float(sys.argv[2]) if len(sys.argv) > 2 else float("nan")
 the_plan = nsplan.build(yaml.safe_load(open(cfgfile)))
 rows, seen = [], set()
+loaded = {}  # kind -> ns per vehicle-update of each job (g(r) curves divided by the g factor)
 all_s = all_k = 0.0
 max_rss = 0.0
 njobs = 0
@@ -41,6 +44,11 @@ for fig in sorted(the_plan.figure_curves):
             m = re.search(r"done in ([0-9.]+) s", log.read_text()) if log.exists() else None
             k += float(m.group(1)) if m else float("nan")
             jobs += 1
+            c = the_plan.curves[cid]
+            blk = next(x for x in the_plan.blocks(cid) if x.name == b)
+            if m:
+                loaded.setdefault(nsplan.kind(c), []).append(
+                    float(m.group(1)) * 1e9 / nsplan.block_updates(c, blk) / (nsplan.G_COST_FACTOR if c.rmax else 1))
     all_s += s
     all_k += k
     njobs += jobs
@@ -58,3 +66,8 @@ print(f"start-up per job: {(all_s - all_k) / max(njobs, 1):.2f} s on average; pe
 if total_wall == total_wall:
     print(f"total wall time of `snakemake -j2 all`: {total_wall / 60:.1f} min; the 2 cores were busy with "
           f"simulation jobs {100 * all_s / (2 * total_wall):.0f}% of it")
+print()
+print("ns per vehicle-update inside the jobs (median over jobs; g(r) curves divided by "
+      f"G_COST_FACTOR = {nsplan.G_COST_FACTOR}), against nsos.plan.LOADED_NS_PER_UPDATE:")
+for kd, xs in sorted(loaded.items()):
+    print(f"  {kd}: {statistics.median(xs):.3f} ns over {len(xs)} jobs (plan: {nsplan.LOADED_NS_PER_UPDATE[kd]})")

@@ -122,3 +122,21 @@ def test_out_to_a_device_writes_through_it():
     r = nsos("simulate", "--L", "100", "--rho", "0.3", "--seeds", "0-1", "--steps", "20", "--out", os.devnull)
     assert r.returncode == 0, r.stderr
     assert stat.S_ISCHR(os.stat(os.devnull).st_mode)
+
+
+def test_estimate_merges_the_configfile_into_config_yaml(tmp_path):
+    # snakemake's --configfile X merges X into config.yaml; nsos estimate reads the same config
+    root = __import__("pathlib").Path(__file__).resolve().parents[1]
+    part = tmp_path / "part.yaml"
+    part.write_text("seeds: 4\nfigures:\n  fig09: {seeds: 4}\n")
+    e = subprocess.run([sys.executable, "-m", "nsos", "estimate", "--configfile", str(part), "--ns-per-update", "2"],
+                       capture_output=True, text=True, cwd=root)
+    assert e.returncode == 0, e.stderr
+    assert f"config config.yaml + {part}" in e.stdout and "seeds=4 " in e.stdout
+    alone = subprocess.run([sys.executable, "-m", "nsos", "estimate", "--configfile", str(part), "--base", "",
+                            "--ns-per-update", "2"], capture_output=True, text=True, cwd=root)
+    assert alone.returncode == 2 and "configfile" in alone.stderr and alone.stdout == ""
+    (tmp_path / "list.yaml").write_text("- 1\n- 2\n")
+    bad = subprocess.run([sys.executable, "-m", "nsos", "estimate", "--configfile", str(tmp_path / "list.yaml"),
+                          "--ns-per-update", "2"], capture_output=True, text=True, cwd=root)
+    assert bad.returncode == 2 and "list.yaml" in bad.stderr and "mapping" in bad.stderr

@@ -112,7 +112,8 @@ def _cmd_bench(a) -> int:
 def _cmd_estimate(a) -> int:
     from . import estimate
 
-    return estimate.main(a.configfile, a.ns_per_update, a.cores, progress=progress, plan_cores=a.plan_cores)
+    return estimate.main(a.configfile, a.ns_per_update, a.cores, progress=progress, plan_cores=a.plan_cores,
+                         base=a.base)
 
 
 def _cmd_render(a) -> int:
@@ -156,7 +157,10 @@ def build_parser() -> argparse.ArgumentParser:
     b.set_defaults(func=_cmd_bench)
 
     e = sub.add_parser("estimate", help="jobs, vehicle-updates and predicted wall time of a workflow config")
-    e.add_argument("--configfile", default="config.yaml")
+    e.add_argument("--configfile", default="config.yaml",
+                   help="the workflow config; merged into --base as snakemake's --configfile merges it")
+    e.add_argument("--base", default=None,
+                   help="the Snakefile's own configfile (default: ./config.yaml where it exists; '' for none)")
     e.add_argument("--ns-per-update", type=float, default=None,
                    help="kernel cost to predict with (default: measure it now)")
     e.add_argument("--cores", type=int, default=2, help="cores to predict the wall time on (default 2)")

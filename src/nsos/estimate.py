@@ -5,6 +5,7 @@ plan (``nsos.plan.summary`` and its cost model); this module only measures and p
 from __future__ import annotations
 
 import sys
+from pathlib import Path
 
 import yaml
 
@@ -42,26 +43,67 @@ def prediction(costs, cores: int) -> dict:
             "sim_wall_s": sim, "post_s": post, "wall_s": sim + post}
 
 
+#: the Snakefile's own ``configfile:``, which the workflow's ``--configfile`` merges into
+BASE_CONFIG = "config.yaml"
+
+
+def config_files(configfile: str, base: str | None = None) -> list[str]:
+    """The files the workflow reads with ``--configfile configfile``, in merge order: the
+    Snakefile's own config.yaml (``base``; None: BASE_CONFIG where it exists, "": none), then it."""
+    if base is None:
+        base = BASE_CONFIG if Path(BASE_CONFIG).is_file() else ""
+    if base and Path(base).resolve() != Path(configfile).resolve():
+        return [base, configfile]
+    return [configfile]
+
+
+def merged_config(files: list[str]) -> dict:
+    """``files`` merged in order as snakemake merges ``--configfile`` into its config, dict into
+    dict, so a key a later file leaves out keeps the earlier file's value."""
+    cfg = {}
+    for name in files:
+        try:
+            with open(name) as fh:
+                new = yaml.safe_load(fh) or {}
+        except OSError as e:
+            raise ParameterError(f"configfile={name!r} is invalid: {e.strerror}") from None
+        except yaml.YAMLError as e:
+            raise ParameterError(f"configfile={name!r} is invalid: not YAML ({e})") from None
+        if not isinstance(new, dict):
+            raise ParameterError(f"configfile={name!r} is invalid: a mapping of keys is needed, got "
+                                 f"{type(new).__name__}")
+        _merge(cfg, new)
+    return cfg
+
+
+def _merge(into: dict, new: dict) -> None:
+    """snakemake's update_config: nested dicts merge key by key, anything else is replaced."""
+    for k, v in new.items():
+        if isinstance(v, dict) and isinstance(into.get(k), dict):
+            _merge(into[k], v)
+        else:
+            into[k] = v
+
+
 def main(configfile: str, ns_per_update: float | None = None, cores: int = 2, progress=None,
-         plan_cores: int | None = None) -> int:
+         plan_cores: int | None = None, base: str | None = None) -> int:
     """Print the plan's cost on ``cores`` cores, with the job layout planned for ``plan_cores``
-    (default: the same cores, as `--config plan_cores=K` gives the workflow)."""
+    (default: the same cores, as `--config plan_cores=K` gives the workflow), for ``configfile``
+    merged into ``base`` as the workflow's ``--configfile`` merges it (``config_files``)."""
     if cores < 1:
         raise ParameterError(f"cores={cores!r} is invalid: cores must be >= 1")
     if plan_cores is not None and plan_cores < 1:
         raise ParameterError(f"plan_cores={plan_cores!r} is invalid: plan_cores must be >= 1")
+    files = config_files(configfile, base)
+    cfg = merged_config(files)
     try:
-        with open(configfile) as fh:
-            cfg = yaml.safe_load(fh)
         cfg["plan_cores"] = int(plan_cores or cores)
         plan = nsplan.build(cfg)
-    except OSError as e:
-        raise ParameterError(f"configfile={configfile!r} is invalid: {e.strerror}") from None
     except (KeyError, TypeError, ValueError) as e:
         raise ParameterError(f"configfile={configfile!r} is invalid: missing or malformed key {e}") from None
     lanes = max(1, min(int(cfg["seeds_per_job"]), int(cfg["seeds"]), LANES_MAX))
     speed = {k: ns_per_update for k in KINDS} if ns_per_update else measure(lanes, progress)
-    print(f"config {configfile}: L={cfg['L']} steps={cfg['steps']} seeds={cfg['seeds']} "
+    print(f"config {' + '.join(files)}: L={cfg['L']} steps={cfg['steps']} seeds={cfg['seeds']} "
           f"seeds_per_job={cfg['seeds_per_job']}; {len(plan.curves)} curves")
     print("kernel ns per vehicle-update" + ("" if ns_per_update else f" (measured now, one core, {lanes} lanes)") + ": "
           + ", ".join(f"{k} {v:.2f}" for k, v in speed.items()))

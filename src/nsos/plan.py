@@ -302,8 +302,9 @@ def build(config: dict, figures=None, cap_s: float | None = None) -> Plan:
 # --- the cost model: what a job costs, for scheduling and for ``nsos estimate`` -----------------
 
 #: ns per vehicle-update inside the jobs of the full run under the two-job load (median per kind,
-#: docs/performance.md); the workflow orders its simulation jobs by the time these predict
-LOADED_NS_PER_UPDATE = {"det": 0.38, "ns": 0.76, "nsos": 1.8}
+#: printed by benchmarks/summarize_run.py; the run of 2026-12-15 07:26 UTC, docs/performance.md);
+#: the workflow orders its simulation jobs by the time these predict
+LOADED_NS_PER_UPDATE = {"det": 0.47, "ns": 0.77, "nsos": 1.56}
 #: curves that accumulate g(r) cost about this many times more per update (docs/performance.md)
 G_COST_FACTOR = 1.3
 #: the work after the simulations (tables, fits with their bootstraps, figures, report: the sum of
