@@ -6,6 +6,7 @@
 Both folders are copied as packages `ka` and `kb`; run_group of each is called alternately, 15
 times per point (L = 1000, vmax = 5, 100 lanes, rho = 0.1, 0.17, 0.5), and the median of the
 paired time ratios B/A is printed with both minima and whether the counters agree bit for bit.
+RMAX=150 (G_EVERY=10 by default) times the runs with g(r), as the workflow samples it.
 """
 import sys, os, time, shutil, importlib, statistics
 import numpy as np
@@ -21,6 +22,7 @@ import numba; numba.set_num_threads(1)
 from nsos.simulate import stream_state, threshold
 from nsos.params import n_vehicles
 steps = int(os.environ.get("STEPS", "1000")); L = 1000; lanes = 100
+rmax = int(os.environ.get("RMAX", "0")); g_every = int(os.environ.get("G_EVERY", "10"))  # RMAX=150: with g(r)
 cases = [("NS", 0.0, 0.25), ("NSOS", 0.25, 0.25)] if len(sys.argv) < 4 else [(sys.argv[3], float(sys.argv[4]), float(sys.argv[5]))]
 for name, q, p in cases:
     for rho in (0.1, 0.17, 0.5):
@@ -31,12 +33,12 @@ for name, q, p in cases:
         tt = {"a": [], "b": []}
         for k in range(15):
             for key, mod in (("a", ka), ("b", kb)):
-                c = np.zeros((lanes, mod.N_COUNTERS), np.int64); g = np.zeros((lanes, 1), np.int64)
+                c = np.zeros((lanes, mod.N_COUNTERS), np.int64); g = np.zeros((lanes, rmax + 1), np.int64)
                 t = time.perf_counter()
-                mod.run_group(L, N, 5, threshold(p), threshold(q), 0, steps, steps // 2, s0, s1, 0, 1, c, g)
+                mod.run_group(L, N, 5, threshold(p), threshold(q), 0, steps, steps // 2, s0, s1, rmax, g_every, c, g)
                 tt[key].append(time.perf_counter() - t)
-                res[key] = c.copy()
-        same = np.array_equal(res["a"], res["b"])
+                res[key] = (c.copy(), g.copy())
+        same = all(np.array_equal(x, y) for x, y in zip(res["a"], res["b"]))
         ratios = [b / a for a, b in zip(tt["a"][1:], tt["b"][1:])]
         f = 1e9 / (N * steps * lanes)
         print(f"{name} rho={rho}: A {min(tt['a'])*f:.3f} B {min(tt['b'])*f:.3f} ns (min); B/A median {statistics.median(ratios):.3f}; identical={same}", flush=True)

@@ -37,11 +37,10 @@ def median_time(fn, repeats):
     return statistics.median(ts)
 
 
-def time_group(rho, q, steps, lanes=LANES, repeats=3, p=P_BRAKE, L=L, vmax=VMAX, rmax=0, g_every=1, requested=False):
-    """Median ns per vehicle-update of run_group for one point (lanes replicas); with rmax > 0 it
-    accumulates g(r), r <= rmax, every g_every-th of the steps // 2 sampled steps.  p = q = 0 runs
-    stop once stationary (kernels.run_group): per simulated update, and with ``requested`` also
-    per update of all ``steps`` (what such a run costs), as a pair."""
+def group_call(rho, q, steps, lanes=LANES, p=P_BRAKE, L=L, vmax=VMAX, rmax=0, g_every=1):
+    """(fn, N, simulated): fn runs run_group once for one point (lanes replicas) and appends the
+    steps it simulated to the list ``simulated``; with rmax > 0 it accumulates g(r), r <= rmax,
+    every g_every-th of the steps // 2 sampled steps."""
     N = n_vehicles(L, rho)
     st = [stream_state(L, N, vmax, p, q, s) for s in range(lanes)]
     s0 = np.array([a for a, _ in st], np.uint64)
@@ -54,8 +53,30 @@ def time_group(rho, q, steps, lanes=LANES, repeats=3, p=P_BRAKE, L=L, vmax=VMAX,
         simulated.append(kernels.run_group(L, N, vmax, threshold(p), threshold(q), 0, steps, steps // 2, s0, s1, rmax,
                                            g_every, c, g))
 
+    return fn, N, simulated
+
+
+def time_group(rho, q, steps, lanes=LANES, repeats=3, p=P_BRAKE, L=L, vmax=VMAX, rmax=0, g_every=1, requested=False):
+    """Median ns per vehicle-update of run_group for one point (``group_call``).  p = q = 0 runs
+    stop once stationary (kernels.run_group): per simulated update, and with ``requested`` also
+    per update of all ``steps`` (what such a run costs), as a pair."""
+    fn, N, simulated = group_call(rho, q, steps, lanes, p, L, vmax, rmax, g_every)
     ns = median_time(fn, repeats) / (N * lanes) * 1e9
     return (ns / simulated[-1], ns / steps) if requested else ns / simulated[-1]
+
+
+def paired_times(fns, repeats):
+    """Seconds of each of ``fns`` per round, the fns called in turn in every round (after one warm
+    call each), so that the VM's drift hits all of them alike: a list of ``repeats`` per fn."""
+    for fn in fns:
+        fn()
+    ts = [[] for _ in fns]
+    for _ in range(repeats):
+        for fn, out in zip(fns, ts):
+            t = time.perf_counter()
+            fn()
+            out.append(time.perf_counter() - t)
+    return ts
 
 
 def time_scalar(rho, q, steps, repeats=3):
@@ -121,15 +142,21 @@ def main(quick: bool = False, reference: bool = True, cpu: int | None = None) ->
     print(f"deterministic p = q = 0 (no random numbers) SoA: {det:.2f} ns per simulated vehicle-update; the runs "
           f"stop once stationary: {det_all:.4f} ns per vehicle-update of all {steps} steps")
     print(f"g(r), r <= {G_RMAX} (Figs. 11-14; the workflow samples every {G_EVERY}th step), NSOS q = 0.25, SoA, "
-          f"target with/without <= {G_TARGET} at the same g_every:")
+          f"target with/without <= {G_TARGET} at the same g_every (ratios: medians of paired runs):")
     print(f"{'rho':>5} {'without':>8} {'g/' + str(G_EVERY):>8} {'ratio':>6} {'g/1':>8} {'ratio':>6}")
     ratios = []
     for rho in RHOS:
-        t0 = time_group(rho, 0.25, steps, lanes, repeats)
-        tg = time_group(rho, 0.25, steps, lanes, repeats, rmax=G_RMAX, g_every=G_EVERY)
-        t1 = time_group(rho, 0.25, steps, lanes, repeats, rmax=G_RMAX, g_every=1)
-        ratios.append(tg / t0)
-        print(f"{rho:>5.2f} {t0:>8.2f} {tg:>8.2f} {tg / t0:>6.2f} {t1:>8.2f} {t1 / t0:>6.2f}", flush=True)
+        # without, every 10th and every sampled step, called in turn: the ratio is the median of
+        # the paired ratios (docs/performance.md: only paired timings survive the VM's drift)
+        calls = [group_call(rho, 0.25, steps, lanes, rmax=r, g_every=e)
+                 for r, e in ((0, 1), (G_RMAX, G_EVERY), (G_RMAX, 1))]
+        ts = paired_times([fn for fn, _, _ in calls], repeats)
+        per_update = 1e9 / (calls[0][1] * lanes * steps)
+        t0, tg, t1 = (statistics.median(t) * per_update for t in ts)
+        ratio = statistics.median(b / a for a, b in zip(ts[0], ts[1]))
+        ratio1 = statistics.median(b / a for a, b in zip(ts[0], ts[2]))
+        ratios.append(ratio)
+        print(f"{rho:>5.2f} {t0:>8.2f} {tg:>8.2f} {ratio:>6.2f} {t1:>8.2f} {ratio1:>6.2f}", flush=True)
     print(f"median g(r) cost ratio at g_every = {G_EVERY}: {statistics.median(ratios):.2f}")
     print("(ns per vehicle-update; 'SoA/ref' = production / reference; targets: docs/performance.md)")
     return 0

@@ -423,9 +423,10 @@ def _run_lanes(I, L, N, vmax, pthr, qthr, rule, steps, discard, S0in, S1in, rmax
             X[j * R + r] = X[j * R]
     x0 = np.zeros(R, I)
     # g(r): the occupancy of one replica's ring, extended by W cells, and its window sums
-    W = (rmax + 16) // 16 * 16 if rmax > 0 else 0
-    occ = np.zeros(L + W, np.int32)
-    acc = np.zeros(W, np.int32)
+    # (in the lanes' type: a window sum is at most N <= L, and int16 halves the vector work)
+    W = (rmax + 32) // 32 * 32 if rmax > 0 else 0
+    occ = np.zeros(L + W, I)
+    acc = np.zeros(W, I)
     # per-step sums, in the lanes' type (at most L * vmax: fits_int16 / params.L_MAX)
     s4 = 4 * stride  # the sums follow the four state arrays
     vs = buf[s4:s4 + R]
