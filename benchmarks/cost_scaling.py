@@ -17,11 +17,9 @@ import argparse
 import sys
 
 import numba
-import numpy as np
 
-from nsos import kernels, simulate_batch
-from nsos.bench import median_time, pin_to_cpu
-from nsos.simulate import stream_state
+from nsos import simulate_batch
+from nsos.bench import group_call, median_time, pin_to_cpu
 
 STEPS = 4000
 
@@ -31,17 +29,11 @@ def job_seconds(L, rhos, seeds, p, q, repeats=3):
 
 
 def relaxation_run(L, seeds=100, repeats=3):
-    """(seconds, steps simulated) of Fig. 9's deterministic run at rho_c = 1/6: 10 L + 5000 steps."""
-    N, steps = L // 6, 10 * L + 5000
-    st = [stream_state(L, N, 5, 0.0, 0.0, s) for s in range(seeds)]
-    s0 = np.array([a for a, _ in st], np.uint64)
-    s1 = np.array([b for _, b in st], np.uint64)
-    c = np.zeros((seeds, kernels.N_COUNTERS), np.int64)
-    g = np.zeros((seeds, 1), np.int64)
-    done = []
-    t = median_time(lambda: done.append(kernels.run_group(L, N, 5, 0, 0, 0, steps, 10 * L, s0, s1, 0, 1, c, g)),
-                    repeats)
-    return t, done[-1], steps
+    """(seconds, steps simulated, steps) of Fig. 9's deterministic run at rho_c = 1/6 (L divisible
+    by 6): 10 L + 5000 steps, the first 10 L discarded."""
+    steps = 10 * L + 5000
+    fn, _, done = group_call(1 / 6, 0.0, steps, seeds, p=0.0, L=L, vmax=5, discard=10 * L)
+    return median_time(fn, repeats), done[-1], steps
 
 
 def updates(L, rhos, seeds):

@@ -13,13 +13,13 @@ import sys
 from pathlib import Path
 
 import pandas as pd
-import yaml
 
 from nsos import plan as nsplan
+from nsos.estimate import config_files, merged_config
 
 cfgfile = sys.argv[1] if len(sys.argv) > 1 else "config.yaml"
 total_wall = float(sys.argv[2]) if len(sys.argv) > 2 else float("nan")
-the_plan = nsplan.build(yaml.safe_load(open(cfgfile)))
+the_plan = nsplan.build(merged_config(config_files(cfgfile)))  # as the workflow reads it
 rows, seen = [], set()
 loaded = {}  # kind -> ns per vehicle-update of each job (g(r) curves divided by the g factor)
 all_s = all_k = 0.0
@@ -32,8 +32,10 @@ for fig in sorted(the_plan.figure_curves):
     jobs = 0
     upd = 0
     for cid in new:
-        upd += the_plan.curves[cid].updates_per_seed() * the_plan.curves[cid].seeds
-        for b in the_plan.block_names(cid):
+        c = the_plan.curves[cid]
+        upd += c.updates_per_seed() * c.seeds
+        for blk in the_plan.blocks(cid):
+            b = blk.name
             bench = Path(f"results/benchmarks/simulate/{cid}/seeds{b}.tsv")
             log = Path(f"logs/simulate/{cid}/seeds{b}.log")
             if not bench.exists():
@@ -42,13 +44,12 @@ for fig in sorted(the_plan.figure_curves):
             s += float(d["s"].iloc[0])
             max_rss = max(max_rss, float(d["max_rss"].iloc[0]))
             m = re.search(r"done in ([0-9.]+) s", log.read_text()) if log.exists() else None
-            k += float(m.group(1)) if m else float("nan")
+            kernel_s = float(m.group(1)) if m else float("nan")
+            k += kernel_s
             jobs += 1
-            c = the_plan.curves[cid]
-            blk = next(x for x in the_plan.blocks(cid) if x.name == b)
             if m:
-                loaded.setdefault(nsplan.kind(c), []).append(
-                    float(m.group(1)) * 1e9 / nsplan.block_updates(c, blk) / (nsplan.G_COST_FACTOR if c.rmax else 1))
+                g_factor = nsplan.G_COST_FACTOR if c.rmax else 1
+                loaded.setdefault(nsplan.kind(c), []).append(kernel_s * 1e9 / nsplan.block_updates(c, blk) / g_factor)
     all_s += s
     all_k += k
     njobs += jobs

@@ -37,10 +37,11 @@ def median_time(fn, repeats):
     return statistics.median(ts)
 
 
-def group_call(rho, q, steps, lanes=LANES, p=P_BRAKE, L=L, vmax=VMAX, rmax=0, g_every=1):
+def group_call(rho, q, steps, lanes=LANES, p=P_BRAKE, L=L, vmax=VMAX, rmax=0, g_every=1, discard=None):
     """(fn, N, simulated): fn runs run_group once for one point (lanes replicas) and appends the
-    steps it simulated to the list ``simulated``; with rmax > 0 it accumulates g(r), r <= rmax,
-    every g_every-th of the steps // 2 sampled steps."""
+    steps it simulated to the list ``simulated``; the last steps - discard steps are sampled
+    (default discard: steps // 2), and with rmax > 0 it accumulates g(r), r <= rmax, every
+    g_every-th sampled step."""
     N = n_vehicles(L, rho)
     st = [stream_state(L, N, vmax, p, q, s) for s in range(lanes)]
     s0 = np.array([a for a, _ in st], np.uint64)
@@ -48,9 +49,10 @@ def group_call(rho, q, steps, lanes=LANES, p=P_BRAKE, L=L, vmax=VMAX, rmax=0, g_
     c = np.zeros((lanes, kernels.N_COUNTERS), np.int64)
     g = np.zeros((lanes, rmax + 1), np.int64)
     simulated = []
+    discard = steps // 2 if discard is None else discard
 
     def fn():
-        simulated.append(kernels.run_group(L, N, vmax, threshold(p), threshold(q), 0, steps, steps // 2, s0, s1, rmax,
+        simulated.append(kernels.run_group(L, N, vmax, threshold(p), threshold(q), 0, steps, discard, s0, s1, rmax,
                                            g_every, c, g))
 
     return fn, N, simulated

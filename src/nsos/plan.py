@@ -310,11 +310,11 @@ G_COST_FACTOR = 1.3
 #: the work after the simulations (tables, fits with their bootstraps, figures, report: the sum of
 #: those jobs, 162 s) and its longest chain (a table, the 46 s fit of Figs. 12-14, a figure, the
 #: report: 54 s), seconds measured in the full run on the 2-core reference machine, and the one-off
-#: compilation of the kernels into an empty numba cache before any simulation (18 s;
-#: docs/performance.md)
+#: compilation of the kernels into an empty numba cache before any simulation (both lane types,
+#: int16 and int32: 29.5 s in the run of 2026-12-15 08:33 UTC; docs/performance.md)
 POST_WORK_S = 165.0
 POST_CHAIN_S = 55.0
-COMPILE_S = 18.0
+COMPILE_S = 30.0
 #: seconds of interpreter start, imports and numba cache load per simulation job (1.0-1.4 s measured
 #: on the 2-core reference machine, docs/performance.md)
 JOB_OVERHEAD_S = 1.2

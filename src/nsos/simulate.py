@@ -135,7 +135,8 @@ def simulate_batch(L: int, rhos: Iterable[float], seeds: Iterable[int], vmax: in
     s0s = np.array([a for a, _ in states], np.uint64)
     s1s = np.array([b for _, b in states], np.uint64)
     counters, gcount = kernels.run_batch(L, np.array(Ns, np.int64), np.array(starts, np.int64), vmax,
-                                         threshold(p), threshold(q), params[0].rule_code, steps, discard, s0s, s1s, rmax, g_every)
+                                         threshold(p), threshold(q), params[0].rule_code, steps, discard, s0s, s1s,
+                                         rmax, g_every)
     return [_result(P, s, counters[i], gcount[i]) for i, (P, s) in enumerate(pairs)]
 
 

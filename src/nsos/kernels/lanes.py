@@ -387,9 +387,10 @@ def run_group(L, N, vmax, pthr, qthr, rule, steps, discard, S0in, S1in, rmax, g_
 @njit(cache=True)
 def _run_lanes(I, L, N, vmax, pthr, qthr, rule, steps, discard, S0in, S1in, rmax, g_every, counters, gcount):
     """run_group with the state and the per-step sums in integers of type I."""
-    # NSOS rows run over R lanes padded to whole vectors: the overtaking row's scalar remainder
-    # costs per lane about what a whole vector costs for 16 (NS rows are cheap enough that the
-    # padding does not pay, docs/performance.md); the padding lanes replay lane 0, results dropped
+    # NSOS rows run over R lanes padded to a multiple of PAD_LANES: the overtaking row's scalar
+    # remainder costs per lane about what a vector costs for all its lanes (NS rows are cheap
+    # enough that the padding does not pay, docs/performance.md); the padding lanes replay lane 0,
+    # results dropped
     R_real = S0in.shape[0]
     R = (R_real + PAD_LANES - 1) // PAD_LANES * PAD_LANES if qthr != 0 else R_real
     # one buffer, the four arrays starting 1 KiB apart modulo 4 KiB, so that malloc can never give
