@@ -7,6 +7,10 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export PATH="$PWD/.venv/bin:$PATH"
+if [ -n "$(git status --porcelain --untracked-files=no 2>/dev/null)" ]; then
+  echo "WARNING: the checkout has uncommitted changes: the run's provenance record will say 'dirty'" >&2
+  echo "         (commit first, or retake it afterwards: snakemake -j2 all --forcerun provenance)" >&2
+fi
 mkdir -p logs
 LOG=logs/full_run.log
 {

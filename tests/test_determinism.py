@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 
 from nsos import simulate, simulate_batch
+from nsos.simulate import simulate_readings
 from nsos.params import RULES
 
 POINTS = [(0.1, 0.25, 0.0), (0.3, 0.25, 0.25), (0.6, 0.0, 0.5), (0.17, 0.008, 0.1)]
@@ -31,6 +32,30 @@ def test_alone_vs_batch_vs_threads(rho, p, q, rule):
                                    threads=threads, lanes=lanes, rule=rule)
             got = {r.seed: _key(r) for r in batch if r.params.rho == rho}
             assert got == alone
+
+
+@pytest.mark.parametrize("rules", [("gap", "ns-failure"), RULES, ("ns-failure", "headway")])
+@pytest.mark.parametrize("L,rho,p,q", [(300, 0.3, 0.25, 0.25), (10, 0.5, 0.5, 1.0), (10, 0.3, 0.0, 0.5),
+                                       (300, 0.2, 0.25, 0.0), (40000, 0.001, 0.25, 0.5)])
+def test_readings_run_together_equal_each_alone(rules, L, rho, p, q):
+    """kernels.run_readings advances the readings of the same seeds in one group (shared draws,
+    wider rows): each reading's results are those of its own run, padding, small rings (the
+    wrap-around rows), q = 0 (run once) and int32 lanes (L = 40000) included."""
+    seeds = range(19)  # 19 seeds: padded to 32 lanes per reading
+    together = simulate_readings(L, [rho], seeds, 5, p, q, 300, 100, rmax=min(L - 1, 12), g_every=3, rules=rules)
+    assert list(together) == list(rules)
+    for rule in rules:
+        alone = simulate_batch(L, [rho], seeds, 5, p, q, 300, 100, rmax=min(L - 1, 12), g_every=3, rule=rule)
+        assert [_key(r) for r in together[rule]] == [_key(r) for r in alone]
+        assert {r.params.rule for r in together[rule]} == {rule}
+
+
+def test_readings_are_checked():
+    for bad in ((), ("gap", "gap")):
+        with pytest.raises(ValueError, match=r"rules=.* is invalid: need one or more distinct readings"):
+            simulate_readings(300, [0.3], range(2), 5, 0.25, 0.5, 30, 10, rules=bad)
+    with pytest.raises(ValueError, match=r"rule='lane' is invalid"):
+        simulate_readings(300, [0.3], range(2), 5, 0.25, 0.5, 30, 10, rules=("gap", "lane"))
 
 
 def test_seed_subset_is_independent_of_the_rest():
@@ -171,9 +196,10 @@ def test_int16_and_int32_lanes_agree(p, q):
     s1 = np.array([b for _, b in st], np.uint64)
     out = []
     for width in (np.int16, np.int32):
-        c = np.zeros((20, lanes.N_COUNTERS), np.int64)
-        g = np.zeros((20, rmax + 1), np.int64)
-        lanes._run_lanes(width, L, N, vmax, threshold(p), threshold(q), 0, steps, 200, s0, s1, rmax, 1, c, g)
+        c = np.zeros((2, 20, lanes.N_COUNTERS), np.int64)
+        g = np.zeros((2, 20, rmax + 1), np.int64)
+        lanes._run_lanes(width, L, N, vmax, threshold(p), threshold(q), np.array([0, 2]), steps, 200, s0, s1, rmax, 1,
+                         c, g)
         out.append((c, g))
     assert np.array_equal(out[0][0], out[1][0]) and np.array_equal(out[0][1], out[1][1])
 

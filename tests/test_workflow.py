@@ -156,11 +156,17 @@ def test_tables_have_columns_and_sane_values(full_run):
 
 
 def test_variants_on_the_reduced_config(full_run):
-    """`variants` simulates only the q > 0 curves of the other readings, writes the claims table
-    and the figures per reading, and leaves `all` up to date."""
+    """`variants` simulates only the q > 0 curves of the other readings, each (curve, block) under
+    both readings in one job, writes the claims table and the figures per reading, and leaves `all`
+    up to date."""
     dry = smk(full_run, "-n", *CI, "variants").stdout
-    sims = re.findall(r"wildcards: curve=(\S+), block", dry)
-    assert sims and all(c.endswith(("_gap", "_nsfailure")) for c in sims)
+    assert not re.search(r"^rule simulate:", dry, re.M)
+    jobs = re.findall(r"^rule simulate_readings:\n.*\n\s+output: (.*)\n", dry, re.M)
+    assert jobs and len(jobs) == len(re.findall(r"wildcards: curve=\S+, block", dry))
+    for outs in jobs:
+        gap, nsfailure = outs.split(", ")
+        assert re.fullmatch(r"results/sim/(\S+)_gap/seeds(\S+)\.csv", gap)
+        assert nsfailure == gap.replace("_gap/", "_nsfailure/")
     smk(full_run, "-j2", *CI, "variants")
     text = (full_run / "results/variants.md").read_text()
     rows = [line for line in text.splitlines() if re.match(r"\| \d+ \|", line)]

@@ -5,6 +5,7 @@ kernel with and without g(r)):
   reference   nsos.kernels.reference, plain numba with np.random per vehicle
   scalar      the production scalar kernel (kernels.run_replica), one replica
   NS / NSOS   the production structure-of-arrays kernel (kernels.run_group), LANES replicas
+then the readings of a variants job apart and together (kernels.run_readings).
 """
 
 from __future__ import annotations
@@ -25,6 +26,7 @@ RHOS = (0.1, 0.17, 0.5)
 QS = (0.0, 0.25)
 LANES = 100  # the paper's 100 initial configurations per point
 G_RMAX, G_EVERY, G_TARGET = 150, 10, 1.5  # config.yaml's correlation settings; the performance issue's target
+VARIANT_RULES = ("gap", "ns-failure")  # config.yaml's variants.rules
 
 
 def median_time(fn, repeats):
@@ -37,11 +39,11 @@ def median_time(fn, repeats):
     return statistics.median(ts)
 
 
-def group_call(rho, q, steps, lanes=LANES, p=P_BRAKE, L=L, vmax=VMAX, rmax=0, g_every=1, discard=None):
+def group_call(rho, q, steps, lanes=LANES, p=P_BRAKE, L=L, vmax=VMAX, rmax=0, g_every=1, discard=None, rule=0):
     """(fn, N, simulated): fn runs run_group once for one point (lanes replicas) and appends the
     steps it simulated to the list ``simulated``; the last steps - discard steps are sampled
     (default discard: steps // 2), and with rmax > 0 it accumulates g(r), r <= rmax, every
-    g_every-th sampled step."""
+    g_every-th sampled step; ``rule`` indexes kernels.RULES."""
     N = n_vehicles(L, rho)
     st = [stream_state(L, N, vmax, p, q, s) for s in range(lanes)]
     s0 = np.array([a for a, _ in st], np.uint64)
@@ -52,10 +54,27 @@ def group_call(rho, q, steps, lanes=LANES, p=P_BRAKE, L=L, vmax=VMAX, rmax=0, g_
     discard = steps // 2 if discard is None else discard
 
     def fn():
-        simulated.append(kernels.run_group(L, N, vmax, threshold(p), threshold(q), 0, steps, discard, s0, s1, rmax,
+        simulated.append(kernels.run_group(L, N, vmax, threshold(p), threshold(q), rule, steps, discard, s0, s1, rmax,
                                            g_every, c, g))
 
     return fn, N, simulated
+
+
+def readings_call(rho, q, steps, rules, lanes=LANES, p=P_BRAKE, L=L, vmax=VMAX):
+    """(fn, N): fn runs kernels.run_readings once for one point, ``lanes`` replicas under each
+    reading of ``rules`` (indices into kernels.RULES) in one group, as a variants job does."""
+    N = n_vehicles(L, rho)
+    st = [stream_state(L, N, vmax, p, q, s) for s in range(lanes)]
+    s0 = np.array([a for a, _ in st], np.uint64)
+    s1 = np.array([b for _, b in st], np.uint64)
+    codes = np.array(rules, np.int64)
+    c = np.zeros((len(rules), lanes, kernels.N_COUNTERS), np.int64)
+    g = np.zeros((len(rules), lanes, 1), np.int64)
+
+    def fn():
+        kernels.run_readings(L, N, vmax, threshold(p), threshold(q), codes, steps, steps // 2, s0, s1, 0, 1, c, g)
+
+    return fn, N
 
 
 def time_group(rho, q, steps, lanes=LANES, repeats=3, p=P_BRAKE, L=L, vmax=VMAX, rmax=0, g_every=1, requested=False):
@@ -160,6 +179,21 @@ def main(quick: bool = False, reference: bool = True, cpu: int | None = None) ->
         ratios.append(ratio)
         print(f"{rho:>5.2f} {t0:>8.2f} {tg:>8.2f} {ratio:>6.2f} {t1:>8.2f} {ratio1:>6.2f}", flush=True)
     print(f"median g(r) cost ratio at g_every = {G_EVERY}: {statistics.median(ratios):.2f}")
+    variants = [kernels.RULES.index(r) for r in VARIANT_RULES]
+    print(f"the readings {' and '.join(VARIANT_RULES)} of a variants job (NSOS q = 0.25, {lanes} seeds): one after "
+          f"the other (run_group each) against together in one group (run_readings); paired runs:")
+    print(f"{'rho':>5} {'apart':>8} {'together':>9} {'ratio':>6}")
+    ratios = []
+    for rho in RHOS:
+        apart = [group_call(rho, 0.25, steps, lanes, rule=k)[0] for k in variants]
+        together, N = readings_call(rho, 0.25, steps, variants, lanes)
+        ts = paired_times([lambda: [fn() for fn in apart], together], repeats)
+        per_update = 1e9 / (N * lanes * steps * len(variants))
+        ratio = statistics.median(b / a for a, b in zip(ts[0], ts[1]))
+        ratios.append(ratio)
+        print(f"{rho:>5.2f} {statistics.median(ts[0]) * per_update:>8.2f} {statistics.median(ts[1]) * per_update:>9.2f} "
+              f"{ratio:>6.2f}", flush=True)
+    print(f"median time of the readings together / apart: {statistics.median(ratios):.2f}")
     print("(ns per vehicle-update; 'SoA/ref' = production / reference; targets: docs/performance.md)")
     return 0
 

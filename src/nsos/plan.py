@@ -38,6 +38,11 @@ def expand_grid(items) -> list[float]:
     return sorted(set(out))
 
 
+def rule_suffix(rule: str) -> str:
+    """What a reading of rule 2(II) appends to a curve's id: nothing for the default "headway"."""
+    return "" if rule == "headway" else "_" + rule.replace("-", "")
+
+
 @dataclass(frozen=True)
 class Curve:
     L: int
@@ -63,7 +68,7 @@ class Curve:
         if self.rmax:
             s += f"_r{self.rmax}g{self.g_every}"
         s += f"_{self.grid}"
-        return s if self.rule == "headway" else s + "_" + self.rule.replace("-", "")
+        return s + rule_suffix(self.rule)
 
     def simulated_steps(self) -> int:
         """Steps one run is predicted to simulate: all, except that a p = q = 0 run without g(r)

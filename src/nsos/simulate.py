@@ -8,7 +8,7 @@ from typing import Iterable, Sequence
 import numpy as np
 
 from . import kernels, observables
-from .params import ParameterError, Params, check_params, n_vehicles, stream_state, threshold
+from .params import RULES, ParameterError, Params, check_params, check_rule, n_vehicles, stream_state, threshold
 
 #: The columns of one CSV row per (rho, seed); ``nsos simulate`` writes exactly these.
 CSV_COLUMNS = ["L", "N", "rho", "vmax", "p", "q", "steps", "discard", "seed",
@@ -105,6 +105,19 @@ def simulate_batch(L: int, rhos: Iterable[float], seeds: Iterable[int], vmax: in
     replica owns its random stream, so the results are bit-identical to calling :func:`simulate`
     for each pair, for any ``threads`` and ``lanes``.
     """
+    return simulate_readings(L, rhos, seeds, vmax, p, q, steps, discard, rmax, g_every, threads, lanes, (rule,))[rule]
+
+
+def simulate_readings(L: int, rhos: Iterable[float], seeds: Iterable[int], vmax: int, p: float, q: float,
+                      steps: int, discard: int, rmax: int = 0, g_every: int = 1, threads: int | None = None,
+                      lanes: int = LANES_MAX, rules: Sequence[str] = ("headway",)) -> dict[str, list[Result]]:
+    """:func:`simulate_batch` under each reading of ``rules`` (``params.RULES``) at once:
+    {rule: results}.  The readings of a group's seeds advance together in one structure-of-arrays
+    group (``kernels.run_readings``: the random numbers are drawn once, the rows are wider), and
+    every result is bit-identical to :func:`simulate_batch` with that ``rule``."""
+    rules = list(rules)
+    if not rules or len(set(rules)) != len(rules):
+        raise ParameterError(f"rules={rules!r} is invalid: need one or more distinct readings")
     rhos = list(rhos)
     seeds = list(seeds)
     if not rhos or not seeds:
@@ -113,7 +126,11 @@ def simulate_batch(L: int, rhos: Iterable[float], seeds: Iterable[int], vmax: in
     g_every = max(1, int(g_every))
     if not isinstance(lanes, (int, np.integer)) or lanes < 1:
         raise ParameterError(f"lanes={lanes!r} is invalid: lanes must be an integer >= 1")
-    params = [Params(L, r, vmax, p, q, steps, discard, rmax, rule) for r in rhos]
+    params = [Params(L, r, vmax, p, q, steps, discard, rmax) for r in rhos]
+    for r in rules:
+        check_rule(r)
+    # one reading as an integer: the kernels' code for it is compiled apart from that for several
+    codes = np.int64(RULES.index(rules[0])) if len(rules) == 1 else np.array([RULES.index(r) for r in rules], np.int64)
     import numba
 
     if threads is not None:
@@ -135,9 +152,12 @@ def simulate_batch(L: int, rhos: Iterable[float], seeds: Iterable[int], vmax: in
     s0s = np.array([a for a, _ in states], np.uint64)
     s1s = np.array([b for _, b in states], np.uint64)
     counters, gcount = kernels.run_batch(L, np.array(Ns, np.int64), np.array(starts, np.int64), vmax,
-                                         threshold(p), threshold(q), params[0].rule_code, steps, discard, s0s, s1s,
-                                         rmax, g_every)
-    return [_result(P, s, counters[i], gcount[i]) for i, (P, s) in enumerate(pairs)]
+                                         threshold(p), threshold(q), codes, steps, discard, s0s, s1s, rmax, g_every)
+    out = {}
+    for k, rule in enumerate(rules):
+        out[rule] = [_result(Params(L, P.rho, vmax, p, q, steps, discard, rmax, rule), s, counters[k, i], gcount[k, i])
+                     for i, (P, s) in enumerate(pairs)]
+    return out
 
 
 def curve_frame(L: int, rhos: Sequence[float], seeds: Sequence[int], vmax: int, p: float, q: float, steps: int,
@@ -146,23 +166,32 @@ def curve_frame(L: int, rhos: Sequence[float], seeds: Sequence[int], vmax: int, 
     """One tidy table of a density sweep: a row per (rho, seed) with CSV_COLUMNS + EXTRA_COLUMNS, plus
     g0..g<rmax> when ``rmax > 0`` (the workflow's simulation output).  The densities run one after the
     other; ``progress(i, rho, seconds)`` is called after each."""
+    return curve_frames(L, rhos, seeds, vmax, p, q, steps, discard, rmax, g_every, threads, progress, (rule,))[rule]
+
+
+def curve_frames(L: int, rhos: Sequence[float], seeds: Sequence[int], vmax: int, p: float, q: float, steps: int,
+                 discard: int, rmax: int = 0, g_every: int = 1, threads: int | None = None, progress=None,
+                 rules: Sequence[str] = ("headway",)):
+    """:func:`curve_frame` under each reading of ``rules``, simulated together
+    (:func:`simulate_readings`): {rule: table}."""
     import time
 
     import pandas as pd
 
-    frames = []
+    frames = {r: [] for r in rules}
     for i, rho in enumerate(rhos):
         t = time.perf_counter()
-        res = simulate_batch(L, [rho], seeds, vmax, p, q, steps, discard, rmax=rmax, g_every=g_every, threads=threads,
-                             rule=rule)
-        df = pd.DataFrame([r.row() for r in res])[CSV_COLUMNS + EXTRA_COLUMNS]
-        if rmax:
-            g = pd.DataFrame([r.g for r in res], columns=[f"g{k}" for k in range(rmax + 1)])
-            df = pd.concat([df, g], axis=1)
-        frames.append(df)
+        out = simulate_readings(L, [rho], seeds, vmax, p, q, steps, discard, rmax=rmax, g_every=g_every,
+                                threads=threads, rules=rules)
+        for rule, res in out.items():
+            df = pd.DataFrame([r.row() for r in res])[CSV_COLUMNS + EXTRA_COLUMNS]
+            if rmax:
+                g = pd.DataFrame([r.g for r in res], columns=[f"g{k}" for k in range(rmax + 1)])
+                df = pd.concat([df, g], axis=1)
+            frames[rule].append(df)
         if progress is not None:
             progress(i, rho, time.perf_counter() - t)
-    return pd.concat(frames, ignore_index=True)
+    return {rule: pd.concat(fs, ignore_index=True) for rule, fs in frames.items()}
 
 
 @dataclass

@@ -61,6 +61,9 @@ VPLANS = {
     r: nsplan.build({**config, "rule": r}, cap_s=PLAN.job_cap_s())
     for r in VARIANT_RULES
 }
+# the variants' q > 0 curves carry a suffix per reading; one job simulates a (curve, block) under
+# all of these readings at once (the job simulate_readings; shared random numbers, wider rows)
+FUSED_RULES = [r for r in VARIANT_RULES if nsplan.rule_suffix(r)]
 # every curve a simulation job may be asked for, in the main plan's job layout
 SIMPLAN = nsplan.Plan(config, cap_s=PLAN.job_cap_s())
 for _pl in [PLAN, *VPLANS.values()]:
@@ -99,7 +102,11 @@ wildcard_constraints:
 
 def curve_params(wildcards):
     """The job's point: its curve's parameters and the densities of its block."""
-    c = SIMPLAN.curves[wildcards.curve]
+    return point(SIMPLAN.curves[wildcards.curve], wildcards.block)
+
+
+def point(c, block):
+    """A curve's parameters and the densities of one of its blocks (a job's params.point)."""
     return {
         "L": c.L,
         "vmax": c.vmax,
@@ -107,11 +114,49 @@ def curve_params(wildcards):
         "q": c.q,
         "steps": c.steps,
         "discard": c.discard,
-        "rhos": list(nsplan.parse_block(wildcards.block).densities(c)),
+        "rhos": list(nsplan.parse_block(block).densities(c)),
         "rmax": c.rmax,
         "g_every": c.g_every,
         "rule": c.rule,
     }
+
+
+# a simulate_readings job writes every reading's file of one block: the readings' layouts must agree
+# (they do: a job's predicted cost does not depend on the reading)
+for _cid in PLAN.curves:
+    _layouts = {
+        tuple(VPLANS[r].block_names(_cid + nsplan.rule_suffix(r)))
+        for r in FUSED_RULES
+        if _cid + nsplan.rule_suffix(r) in VPLANS[r].curves
+    }
+    if len(_layouts) > 1:
+        raise WorkflowError(
+            f"the readings of curve {_cid} have different job layouts: {_layouts}"
+        )
+
+
+def fused_curves(wildcards):
+    """The curves of a simulate_readings job: its base curve under each of FUSED_RULES."""
+    return [
+        VPLANS[r].curves[wildcards.curve + nsplan.rule_suffix(r)] for r in FUSED_RULES
+    ]
+
+
+def readings_params(wildcards):
+    """The job's point (as curve_params) and the readings it simulates together."""
+    return {**point(fused_curves(wildcards)[0], wildcards.block), "rules": FUSED_RULES}
+
+
+def readings_runtime(wildcards):
+    b = nsplan.parse_block(wildcards.block)
+    return sum(
+        nsplan.job_runtime_min(SIMPLAN, c.id, b) for c in fused_curves(wildcards)
+    )
+
+
+def readings_priority(wildcards):
+    c = fused_curves(wildcards)[0]
+    return nsplan.job_priority(SIMPLAN, c.id, nsplan.parse_block(wildcards.block))
 
 
 def block_seeds(wildcards):

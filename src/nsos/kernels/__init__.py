@@ -8,7 +8,7 @@
   reference.py  a plain baseline implementation, only for ``nsos bench``'s speed comparison
 """
 
-from .lanes import run_batch, run_group
+from .lanes import run_batch, run_group, run_readings
 from .rules import (C_DRAWS, C_PAIRS, C_SUCCESS, C_VSUM, C_VSUM_TRANSIENT, N_COUNTERS, RULES, run_record,
                     run_replica)
 
@@ -16,4 +16,4 @@ from .rules import (C_DRAWS, C_PAIRS, C_SUCCESS, C_VSUM, C_VSUM_TRANSIENT, N_COU
 SOURCES = ("stream.py", "rules.py", "lanes.py")
 
 __all__ = ["C_DRAWS", "C_PAIRS", "C_SUCCESS", "C_VSUM", "C_VSUM_TRANSIENT", "N_COUNTERS", "RULES", "SOURCES",
-           "run_batch", "run_group", "run_record", "run_replica"]
+           "run_batch", "run_group", "run_readings", "run_record", "run_replica"]

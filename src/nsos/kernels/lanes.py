@@ -23,6 +23,9 @@ replicas, addressed by its offset ``j*R`` (unsigned, so numba emits no negative-
 
 NSOS groups are padded to a multiple of PAD_LANES lanes (copies of lane 0, results dropped);
 p = q = 0 groups stop early once every replica is stationary (``_settled``, exact; docs/model.md).
+``run_readings`` runs the same replicas under K readings of rule 2(II) in one group of K blocks of
+D lanes: the D lanes of block 0 draw, the other blocks copy their flags (the readings share the
+random numbers), and the rows run over all K*D lanes (wider rows: a row's fixed cost is shared).
 
 What keeps LLVM's loop vectoriser working: one small function per row loop, unsigned offsets,
 ``noalias`` on the row functions' pointer arguments, narrow lanes (int16 where the run fits, else
@@ -31,7 +34,8 @@ movement fused into the backward overtaking pass.  docs/performance.md has the n
 """
 
 import numpy as np
-from numba import njit, prange, uint64
+from numba import njit, prange, types, uint64
+from numba.extending import overload
 
 from .rules import C_DRAWS, C_PAIRS, C_SUCCESS, C_VSUM, C_VSUM_TRANSIENT, N_COUNTERS, RULE_GAP, RULE_NS_FAILURE
 from .stream import LOW32, init_positions, next_draw
@@ -61,6 +65,54 @@ INT16_MAX = 32767
 PAD_LANES = 16
 
 
+# The readings of rule 2(II) a group runs: one (an integer, rules.RULES' index) or several (an
+# array, run_readings).  The helpers below are typed at compile time, so that a group of one reading
+# compiles to the code of a scalar reading and the several-readings code is compiled only when used.
+def _n_readings(rules):
+    """How many readings: len(rules), or 1 for a single reading."""
+
+
+@overload(_n_readings, inline="always")
+def _n_readings_impl(rules):
+    if isinstance(rules, types.Array):
+        return lambda rules: rules.shape[0]
+    return lambda rules: 1
+
+
+def _reading(rules, k):
+    """Reading k: rules[k], or the single reading."""
+
+
+@overload(_reading, inline="always")
+def _reading_impl(rules, k):
+    if isinstance(rules, types.Array):
+        return lambda rules, k: rules[k]
+    return lambda rules, k: rules
+
+
+def _row_readings(I, rules, buf, U):
+    """What the overtaking row takes as BK and NF (``_row_overtake``): the buffers holding each
+    lane's reading, or for a single reading the scalars themselves."""
+
+
+@overload(_row_readings, inline="always")
+def _row_readings_impl(I, rules, buf, U):
+    if isinstance(rules, types.Array):
+        return lambda I, rules, buf, U: (buf, U)
+    return lambda I, rules, buf, U: (I(rules == RULE_GAP), np.uint8(rules == RULE_NS_FAILURE))
+
+
+def _per_lane(a, off, r):
+    """a[off + r] when the lanes' readings differ (a is a buffer), else a itself (a scalar)."""
+
+
+@overload(_per_lane, inline="always")
+def _per_lane_impl(a, off, r):
+    if isinstance(a, types.Array):
+        return lambda a, off, r: a[off + r]
+    return lambda a, off, r: a
+
+
 @njit(inline="always")
 def fits_int16(L, vmax):
     """True when every position, intermediate and per-step sum of a run fits int16."""
@@ -70,18 +122,25 @@ def fits_int16(L, vmax):
 @njit(cache=True, **_ROW)
 def _draws(pthr, qthr, S0, S1, FLAGS, draws, N, R):
     """The draws of a whole NSOS step, row after row (each replica's stream in slot order):
-    FLAGS[j*R + r] = brake + 2 * overtaker, draws[r] += overtakers; slots 0 and N-1 are never
-    overtakers.  One call for all rows, so that rules 1-2(I) can run inside the backward
-    overtaking rows; a loop of its own (64-bit lanes)."""
+    FLAGS[j*R + r] = brake + 2 * overtaker, draws[r] += overtakers for the D = len(S0) lanes that
+    draw; slots 0 and N-1 are never overtakers.  With R = K*D lanes (K readings of rule 2(II) of
+    the same seeds, ``run_readings``) the flags of lane r are copied to lanes r + k*D: the readings
+    share every random number (common random numbers), so the stream is drawn once.  One call for
+    all rows, so that rules 1-2(I) can run inside the backward overtaking rows; a loop of its own
+    (64-bit lanes)."""
+    D = uint64(S0.shape[0])
     for j in range(N):
         can = (j >= 1) & (j <= N - 2)
         row = uint64(j) * R
-        for r in range(R):
+        for r in range(D):
             rnd, S0[r], S1[r] = next_draw(S0[r], S1[r])
             brake = (rnd >> uint64(32)) < pthr
             ov = ((rnd & LOW32) < qthr) & can
             FLAGS[row + r] = brake + 2 * ov
             draws[r] += ov
+        for o in range(row + D, row + R, D):
+            for r in range(D):
+                FLAGS[o + r] = FLAGS[row + r]
 
 
 @njit(cache=True, **_ROW)
@@ -155,13 +214,14 @@ def _row_ordinary(I, lead_off, vmax, X, row, lead, V, VN, FLAGS, zeros, R):
 
 
 @njit(cache=True, **_ROW)
-def _row_overtake(I, vmax, back, nsfail, B, U, VN_w, X_new, V_w, SU_w, zeros, x, v, vn_, f, row, lead, ahead,
+def _row_overtake(I, vmax, BK, bk, NF, nf, B, U, VN_w, X_new, V_w, SU_w, zeros, x, v, vn_, f, row, lead, ahead,
                   ahead2, ao, ao2, R):
     """Rules 1, 2(I) and 2(II) of one row of slots 1 … N-2, branch-free, fused with rule 4 for
     the new slot ``lead``, whose inputs are all final once this row is: the values are in
-    registers already.  The failure branch's reading (rules.RULES): ``nsfail`` (ns-failure:
-    min(v1, gap)) or else ``back`` cells behind the leader's new cell beyond the headway reading's
-    (1 for "gap", 0 for "headway").  Rows ``ahead``/``ahead2`` past slot N-1 are slots 0, 1 one
+    registers already.  The failure branch's reading (rules.RULES): ``NF`` (ns-failure:
+    min(v1, gap)) or else ``BK`` cells behind the leader's new cell beyond the headway reading's (1
+    for "gap", 0 for "headway"); scalars for a group of one reading, else the buffers B and U, which
+    hold each lane's at offsets ``bk`` and ``nf`` (``_per_lane``).  Rows ``ahead``/``ahead2`` past slot N-1 are slots 0, 1 one
     ring further on: ``ao``/``ao2`` = L adds it to their positions (rows j, j+1 never wrap).
 
     Every cell read comes from one of two buffers (``B`` of type I: X at ``x``, V at ``v``, VN at
@@ -194,8 +254,8 @@ def _row_overtake(I, vmax, back, nsfail, B, U, VN_w, X_new, V_w, SU_w, zeros, x,
         xa = xa_ahead2 if ahead_passed else xa_ahead
         target = I(xl + vl + 1)  # the cell in front of the leader's new cell
         good = ov & (v1 > reach) & lead_ok & (xa != target)
-        follow = I(I(I(reach - 1) - lead_passed) - back)
-        v2 = max(min(I(h - 1) if nsfail else follow, v1), I(0))
+        follow = I(I(I(reach - 1) - lead_passed) - _per_lane(BK, bk, r))
+        v2 = max(min(I(h - 1) if _per_lane(NF, nf, r) != 0 else follow, v1), I(0))
         v2 = I(v2 - (brake & (v2 > 0)))
         vo = I(reach + 1) if good else v2
         vo = vo if ov else vn
@@ -241,21 +301,20 @@ def _step_sums(VN, SU, vs, nsucc, N, R):
 
 
 @njit(inline="always")
-def _step_nsos(I, L, N, vmax, pthr, qthr, rule, buf, U, x, xn, v, vn_, f, S0, S1, vs, zeros, draws, nsucc):
-    """One NSOS step of all replicas; the new positions go to X_new (the caller swaps buffers).
-    ``buf``/``U`` and the region offsets: see ``_row_overtake``; the other arrays are views."""
-    n = N * S0.shape[0]
+def _step_nsos(I, L, N, vmax, pthr, qthr, R, buf, U, x, xn, v, vn_, f, BK, bk, NF, nf, S0, S1, vs, zeros, draws,
+               nsucc):
+    """One NSOS step of all R lanes; the new positions go to X_new (the caller swaps buffers).
+    ``buf``/``U``, the region offsets and the readings: see ``_row_overtake``; the other arrays are
+    views."""
+    n = N * R
     X = buf[x:x + n]
     X_new = buf[xn:xn + n]
     V = buf[v:v + n]
     VN = buf[vn_:vn_ + n]
     SU = U[:n]
     FLAGS = U[f:f + n]
-    R = uint64(S0.shape[0])
     L_ = I(L)
     vmax_ = I(vmax)
-    back = I(rule == RULE_GAP)
-    nsfail = rule == RULE_NS_FAILURE
     # the draws of the step; rules 1 and 2(I) for slots N-1 and 0, which never overtake and are the
     # first ones the backward pass reads
     _draws(pthr, qthr, S0, S1, FLAGS, draws, N, R)
@@ -269,7 +328,7 @@ def _step_nsos(I, L, N, vmax, pthr, qthr, rule, buf, U, x, xn, v, vn_, f, S0, S1
         k2 = k + 1 if k + 1 < N else 0
         if k2 == j:  # only for N = 3, where slot k = 0 never jumped, so row k2 is never used
             k2 = k
-        _row_overtake(I, vmax_, back, nsfail, buf, U, VN, X_new, V, SU, zeros, x, v, vn_, f, uint64(j) * R,
+        _row_overtake(I, vmax_, BK, bk, NF, nf, buf, U, VN, X_new, V, SU, zeros, x, v, vn_, f, uint64(j) * R,
                       uint64(j + 1) * R, uint64(k) * R, uint64(k2) * R, I(L * (j + 2 >= N)), I(L * (j + 3 >= N)), R)
     # rule 4 for slots 1 and 0 (SU of slots 0 and N-1 is always 0, so the wrapped rows are inert)
     for j in range(min(N - 1, 1), -1, -1):
@@ -297,8 +356,9 @@ def _add_window(occ, base, acc, W):
 
 
 @njit(cache=True)
-def _accumulate_g(L, N, X, R, R_real, rmax, occ, acc, xr, gcount):
-    """gcount[r, s] += sum_i n_i n_(i+s) (eq. 3's numerator) for s = 0..rmax, replica by replica:
+def _accumulate_g(L, N, X, R, lane0, R_real, rmax, occ, acc, xr, gcount):
+    """gcount[r, s] += sum_i n_i n_(i+s) (eq. 3's numerator) for s = 0..rmax, replica by replica
+    (replica r in lane lane0 + r):
     mark the occupied cells, then add the W cells ahead of every vehicle, a dense vector loop
     with no data-dependent branch (the walk of rules.accumulate_g stops at a different neighbour
     for each vehicle, a mispredicted branch per vehicle).  W = len(acc) >= rmax + 1 is a multiple
@@ -306,7 +366,7 @@ def _accumulate_g(L, N, X, R, R_real, rmax, occ, acc, xr, gcount):
     W = acc.shape[0]
     for r in range(R_real):
         for j in range(N):
-            xj = X[j * R + r]  # unwrapped (run_group): 0 <= x_0 <= x_j < x_0 + L
+            xj = X[j * R + lane0 + r]  # unwrapped (run_group): 0 <= x_0 <= x_j < x_0 + L
             xj -= L * (xj >= L)
             xr[j] = xj
             occ[xj] = 1
@@ -369,47 +429,69 @@ def _count_in(a, b):
 
 @njit(cache=True)
 def run_group(L, N, vmax, pthr, qthr, rule, steps, discard, S0in, S1in, rmax, g_every, counters, gcount):
-    """Run R = len(S0in) replicas of one point together; fills counters[R, :], gcount[R, :] and
-    returns the steps it simulated: ``steps``, or fewer when p = q = 0 (and no g(r)) and every
-    replica has entered an invariant set of the deterministic rules (``_settled``), whose step
-    sums it then repeats; the counters are those of all ``steps`` either way.
+    """Run R = len(S0in) replicas of one point together under the reading ``rule`` of rule 2(II);
+    fills counters[R, :], gcount[R, :] and returns the steps it simulated: ``steps``, or fewer when
+    p = q = 0 (and no g(r)) and every replica has entered an invariant set of the deterministic
+    rules (``_settled``), whose step sums it then repeats; the counters are those of all ``steps``
+    either way.
 
     g(r) is accumulated every ``g_every``-th sampled step (1: every step, as in eq. 3).
     The lanes hold int16 where every value fits (``fits_int16``), twice the lanes per vector.
     """
+    c = np.zeros((1,) + counters.shape, np.int64)
+    g = np.zeros((1,) + gcount.shape, np.int64)
+    last = run_readings(L, N, vmax, pthr, qthr, rule, steps, discard, S0in, S1in, rmax, g_every, c, g)
+    counters[:, :] = c[0]
+    gcount[:, :] = g[0]
+    return last
+
+
+@njit(cache=True)
+def run_readings(L, N, vmax, pthr, qthr, rules, steps, discard, S0in, S1in, rmax, g_every, counters, gcount):
+    """``run_group`` for the same R = len(S0in) replicas under each reading rules[k] at once:
+    counters[k, r, :], gcount[k, r, :] are replica r's under rules[k], bit-identical to
+    run_group(..., rules[k], ...); ``rules`` may also be one reading (an integer, K = 1).  The K*R lanes advance in one group: the random numbers are
+    drawn once for all readings (they share them), and the rows are K times wider (per update, a
+    row's fixed cost shrinks; docs/performance.md).  At q = 0 every reading is the NS model: it
+    runs once and the counters are copied."""
     if fits_int16(L, vmax):
-        return _run_lanes(np.int16, L, N, vmax, pthr, qthr, rule, steps, discard, S0in, S1in, rmax, g_every, counters,
+        return _run_lanes(np.int16, L, N, vmax, pthr, qthr, rules, steps, discard, S0in, S1in, rmax, g_every, counters,
                           gcount)
-    return _run_lanes(np.int32, L, N, vmax, pthr, qthr, rule, steps, discard, S0in, S1in, rmax, g_every, counters,
+    return _run_lanes(np.int32, L, N, vmax, pthr, qthr, rules, steps, discard, S0in, S1in, rmax, g_every, counters,
                       gcount)
 
 
 @njit(cache=True)
-def _run_lanes(I, L, N, vmax, pthr, qthr, rule, steps, discard, S0in, S1in, rmax, g_every, counters, gcount):
-    """run_group with the state and the per-step sums in integers of type I."""
-    # NSOS rows run over R lanes padded to a multiple of PAD_LANES: the overtaking row's scalar
-    # remainder costs per lane about what a vector costs for all its lanes (NS rows are cheap
-    # enough that the padding does not pay, docs/performance.md); the padding lanes replay lane 0,
-    # results dropped
+def _run_lanes(I, L, N, vmax, pthr, qthr, rules, steps, discard, S0in, S1in, rmax, g_every, counters, gcount):
+    """run_readings with the state and the per-step sums in integers of type I."""
+    # NSOS: D lanes draw, R_real replicas padded to a multiple of PAD_LANES (the overtaking row's
+    # scalar remainder costs per lane about what a vector costs for all its lanes; NS rows are
+    # cheap enough that the padding does not pay, docs/performance.md); the padding lanes replay
+    # lane 0, results dropped.  Reading k of rules takes lanes k*D .. k*D + D-1 (R = K*D lanes).
     R_real = S0in.shape[0]
-    R = (R_real + PAD_LANES - 1) // PAD_LANES * PAD_LANES if qthr != 0 else R_real
+    K = _n_readings(rules) if qthr != 0 else 1
+    D = (R_real + PAD_LANES - 1) // PAD_LANES * PAD_LANES if qthr != 0 else R_real
+    R = K * D
     # one buffer, the four arrays starting 1 KiB apart modulo 4 KiB, so that malloc can never give
     # two of them the same offset modulo 4 KiB (a store to one and a later load from the other
     # would then falsely depend on each other, "4K aliasing")
-    # (X and X_new swap regions every NSOS step); after them the step's per-replica sums
+    # (X and X_new swap regions every NSOS step); after them the step's per-replica sums and each
+    # lane's reading (rule 2(II)'s "back", see _row_overtake)
     n = N * R
     stride = uint64((n + 1023) // 1024 * 1024 + 256)
     x, xn, v, vn_ = uint64(0), stride, uint64(2) * stride, uint64(3) * stride  # unsigned: no wrap-around code
-    buf = np.zeros(4 * stride + 4 * R, I)
+    buf = np.zeros(4 * stride + 5 * R, I)
     X = buf[x:x + n]
     V = buf[v:v + n]
-    # the same for the bytes: SU (rows 0 and N-1 stay 0: those slots never overtake), FLAGS
+    # the same for the bytes: SU (rows 0 and N-1 stay 0: those slots never overtake), FLAGS, and
+    # each lane's ns-failure flag
     f = stride
-    U = np.zeros(2 * stride, np.uint8)
+    nf = uint64(2) * stride
+    U = np.zeros(2 * stride + R, np.uint8)
     SU = U[:n]
     FLAGS = U[f:f + n]
-    S0 = np.empty(R, np.uint64)
-    S1 = np.empty(R, np.uint64)
+    S0 = np.empty(D, np.uint64)
+    S1 = np.empty(D, np.uint64)
     xr = np.empty(N, np.int64)
     for r in range(R_real):
         a, b = init_positions(L, N, S0in[r], S1in[r], xr)
@@ -417,11 +499,15 @@ def _run_lanes(I, L, N, vmax, pthr, qthr, rule, steps, discard, S0in, S1in, rmax
         S1[r] = b
         for j in range(N):
             X[j * R + r] = xr[j]
-    for r in range(R_real, R):  # padding: a copy of lane 0
+    for r in range(R_real, D):  # padding: a copy of lane 0
         S0[r] = S0[0]
         S1[r] = S1[0]
         for j in range(N):
             X[j * R + r] = X[j * R]
+    for k in range(1, K):  # the other readings start where the first does
+        for j in range(N):
+            for r in range(D):
+                X[j * R + k * D + r] = X[j * R + r]
     x0 = np.zeros(R, I)
     # g(r): the occupancy of one replica's ring, extended by W cells, and its window sums
     # (in the lanes' type: a window sum is at most N <= L, and int16 halves the vector work)
@@ -434,8 +520,14 @@ def _run_lanes(I, L, N, vmax, pthr, qthr, rule, steps, discard, S0in, S1in, rmax
     zeros = buf[s4 + R:s4 + 2 * R]
     draws = buf[s4 + 2 * R:s4 + 3 * R]
     nsucc = buf[s4 + 3 * R:s4 + 4 * R]
-    counters[:, :] = 0
-    gcount[:, :] = 0
+    bk = uint64(s4 + 4 * R)
+    for k in range(K):
+        for r in range(D):
+            buf[bk + k * D + r] = I(_reading(rules, k) == RULE_GAP)
+            U[nf + k * D + r] = np.uint8(_reading(rules, k) == RULE_NS_FAILURE)
+    BK, NF = _row_readings(I, rules, buf, U)
+    counters[:, :, :] = 0
+    gcount[:, :, :] = 0
     # p = q = 0 without g(r): a replica that enters an invariant set repeats its step sums forever,
     # so once all have, the remaining steps are added in closed form (exact: integer sums)
     settle = pthr == 0 and qthr == 0 and rmax == 0
@@ -451,7 +543,8 @@ def _run_lanes(I, L, N, vmax, pthr, qthr, rule, steps, discard, S0in, S1in, rmax
         if qthr == 0:
             _step_ns(I, L, N, vmax, pthr, X, V, FLAGS, S0, S1, x0, vs, zeros)
         else:
-            _step_nsos(I, L, N, vmax, pthr, qthr, rule, buf, U, x, xn, v, vn_, f, S0, S1, vs, zeros, draws, nsucc)
+            _step_nsos(I, L, N, vmax, pthr, qthr, uint64(R), buf, U, x, xn, v, vn_, f, BK, bk, NF, nf, S0, S1, vs, zeros,
+                       draws, nsucc)
             x, xn = xn, x
             X = buf[x:x + n]
         # positions are unwrapped, x_0 <= x_1 <= … < x_0 + L in slot order, so that no row needs a
@@ -460,18 +553,22 @@ def _run_lanes(I, L, N, vmax, pthr, qthr, rule, steps, discard, S0in, S1in, rmax
             if X[r] >= L:
                 for j in range(N):
                     X[j * R + r] -= L
-        # the step counted the adjacent pairs of the configuration it started from (time t-1)
-        for r in range(R_real):
-            if t - 1 > discard:
-                counters[r, C_PAIRS] += zeros[r]
-            if t > discard:
-                counters[r, C_VSUM] += vs[r]
-                counters[r, C_DRAWS] += draws[r]
-                counters[r, C_SUCCESS] += nsucc[r]
-            elif t < discard:
-                counters[r, C_VSUM_TRANSIENT] += vs[r]
+        # the step counted the adjacent pairs of the configuration it started from (time t-1);
+        # every reading of a replica makes the same overtaker draws
+        for k in range(K):
+            for r in range(R_real):
+                lane = k * D + r
+                if t - 1 > discard:
+                    counters[k, r, C_PAIRS] += zeros[lane]
+                if t > discard:
+                    counters[k, r, C_VSUM] += vs[lane]
+                    counters[k, r, C_DRAWS] += draws[r]
+                    counters[k, r, C_SUCCESS] += nsucc[lane]
+                elif t < discard:
+                    counters[k, r, C_VSUM_TRANSIENT] += vs[lane]
         if rmax > 0 and t > discard and (t - discard - 1) % g_every == 0:
-            _accumulate_g(L, N, X, R, R_real, rmax, occ, acc, xr, gcount)
+            for k in range(K):
+                _accumulate_g(L, N, X, R, k * D, R_real, rmax, occ, acc, xr, gcount[k])
         if settle and t % SETTLE_EVERY == 0 and t < steps:
             for r in range(R):
                 if vs_inf[r] < 0:
@@ -481,32 +578,39 @@ def _run_lanes(I, L, N, vmax, pthr, qthr, rule, steps, discard, S0in, S1in, rmax
                 last = t
                 break
     for r in range(R_real):
-        if last < steps:  # steps last+1 .. steps, counted as the loop above would
-            counters[r, C_PAIRS] += zeros_inf[r] * _count_in(max(last + 1, discard + 2), steps)
-            counters[r, C_VSUM] += vs_inf[r] * _count_in(max(last + 1, discard + 1), steps)
-            counters[r, C_VSUM_TRANSIENT] += vs_inf[r] * _count_in(last + 1, discard - 1)
+        if last < steps:  # steps last+1 .. steps, counted as the loop above would (K = 1 here)
+            counters[0, r, C_PAIRS] += zeros_inf[r] * _count_in(max(last + 1, discard + 2), steps)
+            counters[0, r, C_VSUM] += vs_inf[r] * _count_in(max(last + 1, discard + 1), steps)
+            counters[0, r, C_VSUM_TRANSIENT] += vs_inf[r] * _count_in(last + 1, discard - 1)
     zeros[:] = 0
     _count_pairs(L, N, X, zeros, R)
-    for r in range(R_real):
-        counters[r, C_PAIRS] += zeros[r]
+    for k in range(K):
+        for r in range(R_real):
+            counters[k, r, C_PAIRS] += zeros[k * D + r]
+    for k in range(K, _n_readings(rules)):  # q = 0: the NS model under every reading
+        counters[k] = counters[0]
+        gcount[k] = gcount[0]
     return last
 
 
 @njit(cache=True, parallel=True)
-def run_batch(L, Ns, starts, vmax, pthr, qthr, rule, steps, discard, s0s, s1s, rmax, g_every):
+def run_batch(L, Ns, starts, vmax, pthr, qthr, rules, steps, discard, s0s, s1s, rmax, g_every):
     """Many groups of replicas in one call: group i is replicas starts[i]:starts[i+1], all with
-    Ns[i] vehicles, advanced together by ``run_group``; one prange task per group.
+    Ns[i] vehicles, advanced together under every reading of ``rules`` (an array, or one reading
+    as an integer) by ``run_readings``; one prange task per group.
 
     Each replica has its own stream, so its result is the same in any batch, group and thread
-    count.  Returns (counters[R, N_COUNTERS], gcount[R, rmax+1]) for all R = starts[-1] replicas.
+    count.  Returns (counters[K, R, N_COUNTERS], gcount[K, R, rmax+1]) for all R = starts[-1]
+    replicas under each of the K = len(rules) readings.
     """
     G = Ns.shape[0]
     R = starts[G]
-    counters = np.zeros((R, N_COUNTERS), np.int64)
-    gcount = np.zeros((R, rmax + 1), np.int64)
+    K = _n_readings(rules)
+    counters = np.zeros((K, R, N_COUNTERS), np.int64)
+    gcount = np.zeros((K, R, rmax + 1), np.int64)
     for i in prange(G):
         a = starts[i]
         b = starts[i + 1]
-        run_group(L, Ns[i], vmax, pthr, qthr, rule, steps, discard, s0s[a:b], s1s[a:b], rmax, g_every,
-                  counters[a:b], gcount[a:b])
+        run_readings(L, Ns[i], vmax, pthr, qthr, rules, steps, discard, s0s[a:b], s1s[a:b], rmax, g_every,
+                     counters[:, a:b], gcount[:, a:b])
     return counters, gcount
