@@ -191,8 +191,8 @@ def main(quick: bool = False, reference: bool = True, cpu: int | None = None) ->
         per_update = 1e9 / (N * lanes * steps * len(variants))
         ratio = statistics.median(b / a for a, b in zip(ts[0], ts[1]))
         ratios.append(ratio)
-        print(f"{rho:>5.2f} {statistics.median(ts[0]) * per_update:>8.2f} {statistics.median(ts[1]) * per_update:>9.2f} "
-              f"{ratio:>6.2f}", flush=True)
+        t_apart, t_together = (statistics.median(t) * per_update for t in ts)
+        print(f"{rho:>5.2f} {t_apart:>8.2f} {t_together:>9.2f} {ratio:>6.2f}", flush=True)
     print(f"median time of the readings together / apart: {statistics.median(ratios):.2f}")
     print("(ns per vehicle-update; 'SoA/ref' = production / reference; targets: docs/performance.md)")
     return 0

@@ -5,52 +5,53 @@
 
 # A q > 0 curve's block under every reading of FUSED_RULES in one job: the readings share their
 # random numbers and advance in one group twice as wide (nsos.simulate.curve_frames), bit-identical
-# to one job per reading (tests/test_determinism.py), in 0.7-0.8 of the time (docs/performance.md).
-rule warm_numba_readings:
-    input:
-        f"results/numba_cache/warm-{CORE_HASH}.flag",
-    output:
-        touch(f"results/numba_cache/warm-readings-{CORE_HASH}.flag"),
-    log:
-        "logs/warm_numba_readings.log",
-    localrule: True
-    conda:
-        "../envs/nsos.yaml"
-    params:
-        code=CORE_HASH,
-        readings=True,
-    script:
-        "../scripts/warm_numba.py"
+# to one job per reading (tests/test_determinism.py), in about 0.84 of the time of those jobs
+# (docs/performance.md).  Their kernels compile apart from the main run's, once, after those.
+if FUSED_RULES:
 
+    rule warm_numba_readings:
+        input:
+            f"results/numba_cache/warm-{CORE_HASH}.flag",
+        output:
+            touch(f"results/numba_cache/warm-readings-{CORE_HASH}.flag"),
+        log:
+            "logs/warm_numba_readings.log",
+        localrule: True
+        conda:
+            "../envs/nsos.yaml"
+        params:
+            code=CORE_HASH,
+            readings=True,
+        script:
+            "../scripts/warm_numba.py"
 
-rule simulate_readings:
-    input:
-        warm=f"results/numba_cache/warm-readings-{CORE_HASH}.flag",
-    output:
-        [
-            f"results/sim/{{curve}}{nsplan.rule_suffix(r)}/seeds{{block}}.csv"
-            for r in FUSED_RULES
-        ],
-    log:
-        "logs/simulate/{curve}_readings/seeds{block}.log",
-    benchmark:
-        "results/benchmarks/simulate/{curve}_readings/seeds{block}.tsv"
-    priority: readings_priority
-    conda:
-        "../envs/nsos.yaml"
-    threads: config["threads"]
-    resources:
-        runtime=readings_runtime,
-        mem_mb=1000,
-    params:
-        point=readings_params,
-        seeds=block_seeds,
-        code=CORE_HASH,
-    script:
-        "../scripts/simulate.py"
+    rule simulate_readings:
+        input:
+            warm=f"results/numba_cache/warm-readings-{CORE_HASH}.flag",
+        output:
+            [
+                f"results/sim/{{curve}}{nsplan.rule_suffix(r)}/seeds{{block}}.csv"
+                for r in FUSED_RULES
+            ],
+        log:
+            "logs/simulate/{curve}_readings/seeds{block}.log",
+        benchmark:
+            "results/benchmarks/simulate/{curve}_readings/seeds{block}.tsv"
+        priority: readings_priority
+        conda:
+            "../envs/nsos.yaml"
+        threads: config["threads"]
+        resources:
+            runtime=readings_runtime,
+            mem_mb=1000,
+        params:
+            point=readings_params,
+            seeds=block_seeds,
+            code=CORE_HASH,
+        script:
+            "../scripts/simulate.py"
 
-
-ruleorder: simulate_readings > simulate
+    ruleorder: simulate_readings > simulate
 
 
 use rule table as variant_table with:

@@ -220,9 +220,10 @@ def _row_overtake(I, vmax, BK, bk, NF, nf, B, U, VN_w, X_new, V_w, SU_w, zeros, 
     the new slot ``lead``, whose inputs are all final once this row is: the values are in
     registers already.  The failure branch's reading (rules.RULES): ``NF`` (ns-failure:
     min(v1, gap)) or else ``BK`` cells behind the leader's new cell beyond the headway reading's (1
-    for "gap", 0 for "headway"); scalars for a group of one reading, else the buffers B and U, which
-    hold each lane's at offsets ``bk`` and ``nf`` (``_per_lane``).  Rows ``ahead``/``ahead2`` past slot N-1 are slots 0, 1 one
-    ring further on: ``ao``/``ao2`` = L adds it to their positions (rows j, j+1 never wrap).
+    for "gap", 0 for "headway"); scalars for a group of one reading, else the buffers B and U,
+    which hold each lane's at offsets ``bk`` and ``nf`` (``_per_lane``).  Rows ``ahead``/``ahead2``
+    past slot N-1 are slots 0, 1 one ring further on: ``ao``/``ao2`` = L adds it to their positions
+    (rows j, j+1 never wrap).
 
     Every cell read comes from one of two buffers (``B`` of type I: X at ``x``, V at ``v``, VN at
     ``vn_``; uint8 ``U``: SU at 0, FLAGS at ``f``); each array written is passed on its own (a
@@ -358,11 +359,11 @@ def _add_window(occ, base, acc, W):
 @njit(cache=True)
 def _accumulate_g(L, N, X, R, lane0, R_real, rmax, occ, acc, xr, gcount):
     """gcount[r, s] += sum_i n_i n_(i+s) (eq. 3's numerator) for s = 0..rmax, replica by replica
-    (replica r in lane lane0 + r):
-    mark the occupied cells, then add the W cells ahead of every vehicle, a dense vector loop
-    with no data-dependent branch (the walk of rules.accumulate_g stops at a different neighbour
-    for each vehicle, a mispredicted branch per vehicle).  W = len(acc) >= rmax + 1 is a multiple
-    of the vector width; occ has L + W cells, the last W repeating the first (the ring)."""
+    (replica r in lane lane0 + r): mark the occupied cells, then add the W cells ahead of every
+    vehicle, a dense vector loop with no data-dependent branch (the walk of rules.accumulate_g
+    stops at a different neighbour for each vehicle, a mispredicted branch per vehicle).
+    W = len(acc) >= rmax + 1 is a multiple of the vector width; occ has L + W cells, the last W
+    repeating the first (the ring)."""
     W = acc.shape[0]
     for r in range(R_real):
         for j in range(N):
@@ -450,9 +451,10 @@ def run_group(L, N, vmax, pthr, qthr, rule, steps, discard, S0in, S1in, rmax, g_
 def run_readings(L, N, vmax, pthr, qthr, rules, steps, discard, S0in, S1in, rmax, g_every, counters, gcount):
     """``run_group`` for the same R = len(S0in) replicas under each reading rules[k] at once:
     counters[k, r, :], gcount[k, r, :] are replica r's under rules[k], bit-identical to
-    run_group(..., rules[k], ...); ``rules`` may also be one reading (an integer, K = 1).  The K*R lanes advance in one group: the random numbers are
-    drawn once for all readings (they share them), and the rows are K times wider (per update, a
-    row's fixed cost shrinks; docs/performance.md).  At q = 0 every reading is the NS model: it
+    run_group(..., rules[k], ...); ``rules`` may also be one reading (an integer, K = 1).  The K*R
+    lanes advance in one group: the random numbers are drawn once for all readings (they share
+    them), and the rows are K times wider (per update, a row's fixed cost shrinks;
+    docs/performance.md).  At q = 0 every reading is the NS model: it
     runs once and the counters are copied."""
     if fits_int16(L, vmax):
         return _run_lanes(np.int16, L, N, vmax, pthr, qthr, rules, steps, discard, S0in, S1in, rmax, g_every, counters,
@@ -543,8 +545,8 @@ def _run_lanes(I, L, N, vmax, pthr, qthr, rules, steps, discard, S0in, S1in, rma
         if qthr == 0:
             _step_ns(I, L, N, vmax, pthr, X, V, FLAGS, S0, S1, x0, vs, zeros)
         else:
-            _step_nsos(I, L, N, vmax, pthr, qthr, uint64(R), buf, U, x, xn, v, vn_, f, BK, bk, NF, nf, S0, S1, vs, zeros,
-                       draws, nsucc)
+            _step_nsos(I, L, N, vmax, pthr, qthr, uint64(R), buf, U, x, xn, v, vn_, f, BK, bk, NF, nf, S0, S1, vs,
+                       zeros, draws, nsucc)
             x, xn = xn, x
             X = buf[x:x + n]
         # positions are unwrapped, x_0 <= x_1 <= … < x_0 + L in slot order, so that no row needs a
