@@ -10,7 +10,7 @@ discard: 10000     # the last steps - discard = 10000 steps are sampled
 seeds: 100         # random initial configurations per point
 
 # --- execution (chosen) ---
-seeds_per_job: 100  # seeds of one curve simulated by one job = SoA lanes (speed depends on it, docs/performance.md); results do not
+seeds_per_job: 128  # seeds of one curve simulated by one job = SoA lanes, whole 512-bit vectors (docs/performance.md); results do not
 plan_cores: 2      # cores the job layout is planned for (longer jobs are split; profiles/slurm: 64); results do not
 threads: 1         # numba threads per simulation job (-j2 then runs two jobs at once)
 

@@ -17,6 +17,8 @@ for name, src in (("ka", A), ("kb", B)):
     shutil.copytree(src, f"{root}/{name}", ignore=shutil.ignore_patterns("__pycache__"))
 sys.path.insert(0, root)
 os.environ.setdefault("NUMBA_CACHE_DIR", "/tmp/nc_ab")
+from nsos import vector_width  # noqa: E402  (before ka/kb import numba: the production vector width)
+print(vector_width.describe())
 ka = importlib.import_module("ka"); kb = importlib.import_module("kb")
 import numba; numba.set_num_threads(1)
 from nsos.simulate import stream_state, threshold

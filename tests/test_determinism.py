@@ -114,6 +114,16 @@ def test_vector_width_does_not_change_results():
     assert outs[0] == outs[1] and len(json.loads(outs[0])) == 16
 
 
+@pytest.mark.parametrize("features,nbytes", [("+sse2,+avx2,+avx512f,-prefer-256-bit", 64),
+                                             ("+sse2,+avx2,+avx512f", 32), ("+sse2,+avx", 32), ("+sse2", 16)])
+def test_vector_bytes_follow_the_cpu_features(monkeypatch, features, nbytes):
+    # the groups are padded to whole vectors of this many bytes (kernels.lanes._group_width)
+    from nsos import vector_width
+
+    monkeypatch.setenv("NUMBA_CPU_FEATURES", features)
+    assert vector_width.vector_bytes() == nbytes
+
+
 @pytest.mark.parametrize("L,rmax", [(40, 39), (64, 17), (300, 150)])
 def test_g_of_r_of_the_lanes_equals_the_scalar_walk(L, rmax):
     """kernels.lanes counts g(r) by dense windows over an occupancy ring (W >= rmax + 1 cells, a
@@ -185,7 +195,7 @@ def test_no_early_stop_with_g_of_r():
 @pytest.mark.parametrize("p,q", [(0.25, 0.0), (0.25, 0.25), (0.0, 0.0)])
 def test_int16_and_int32_lanes_agree(p, q):
     """run_group keeps the lanes in int16 when a run fits (lanes.fits_int16); the int32 lanes of
-    the same run give the same bits."""
+    the same run give the same bits, and so does any padding of the group (lanes per vector)."""
     from nsos.kernels import lanes
     from nsos.params import stream_state, threshold
 
@@ -195,13 +205,29 @@ def test_int16_and_int32_lanes_agree(p, q):
     s0 = np.array([a for a, _ in st], np.uint64)
     s1 = np.array([b for _, b in st], np.uint64)
     out = []
-    for width in (np.int16, np.int32):
+    for width, per_vector in ((np.int16, 32), (np.int16, 8), (np.int32, 16), (np.int32, 64)):
         c = np.zeros((2, 20, lanes.N_COUNTERS), np.int64)
         g = np.zeros((2, 20, rmax + 1), np.int64)
-        lanes._run_lanes(width, L, N, vmax, threshold(p), threshold(q), np.array([0, 2]), steps, 200, s0, s1, rmax, 1,
-                         c, g)
+        lanes._run_lanes(width, per_vector, L, N, vmax, threshold(p), threshold(q), np.array([0, 2]), steps, 200, s0,
+                         s1, rmax, 1, c, g)
         out.append((c, g))
-    assert np.array_equal(out[0][0], out[1][0]) and np.array_equal(out[0][1], out[1][1])
+    for c, g in out[1:]:
+        assert np.array_equal(out[0][0], c) and np.array_equal(out[0][1], g)
+
+
+@pytest.mark.parametrize("per_vector", [8, 16, 32, 64])
+@pytest.mark.parametrize("K", [1, 2, 3])
+def test_groups_are_padded_to_whole_vectors(K, per_vector):
+    """lanes._group_width: the rows' K*D lanes fill whole vectors, the draws' D lanes whole vectors of
+    64-bit words, with less than one padding unit added; p = q = 0 groups are never padded."""
+    from nsos.kernels import lanes
+
+    words = lanes.VECTOR_BYTES // 8
+    for R in (1, 5, 16, 19, 100, 112, 128, 2000):
+        D = lanes._group_width(R, K, per_vector, True)
+        assert D >= R and (K * D) % per_vector == 0 and D % words == 0
+        assert D - R < max(per_vector, words)
+        assert lanes._group_width(R, K, per_vector, False) == R
 
 
 @pytest.mark.parametrize("q", [0.0, 0.25])

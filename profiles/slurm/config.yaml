@@ -20,9 +20,9 @@ set-resources:
 # one sbatch per job: the plugin's array mode (slurm-array-jobs) packs the commands of all array
 # tasks into one argument of the job script, which breaks beyond ~75 tasks (seen with the reduced
 # config's 133 split jobs: "File name too long"), and a paper-fidelity DAG level has 94-150
-# cluster jobs should run minutes, not seconds: all 100 seeds of a curve in one job, and the job
+# cluster jobs should run minutes, not seconds: all seeds of a curve (up to 128) in one job, and the job
 # layout planned for 64 cores: curves longer than 1/64 of the work split into density runs
 # (`nsos estimate --cores 64`); neither changes a result
 config:
-  - seeds_per_job=100
+  - seeds_per_job=128
   - plan_cores=64

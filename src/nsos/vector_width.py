@@ -33,6 +33,25 @@ def prefer_512_bit_vectors() -> bool:
     return True
 
 
+def vector_bytes() -> int:
+    """Bytes per vector register the loop vectoriser uses in this process: 64 where 512-bit vectors
+    are preferred (AVX-512 and ``-prefer-256-bit``), 32 with AVX/AVX2 (or AVX-512 at LLVM's default
+    width), else 16.  The kernels pad their groups to whole vectors of it (``kernels.lanes``); only
+    the speed depends on it."""
+    feats = os.environ.get("NUMBA_CPU_FEATURES", "")
+    if not feats:
+        try:
+            import llvmlite.binding as ll
+
+            feats = ll.get_host_cpu_features().flatten()
+        except Exception:  # pragma: no cover - an exotic platform
+            return 16
+    flags = set(feats.split(","))
+    if "+avx512f" in flags and _WIDE[1:] in flags:
+        return 64
+    return 32 if flags & {"+avx", "+avx2"} else 16
+
+
 def describe() -> str:
     """The vector-width setting numba runs with in this process, in words (for ``nsos bench``)."""
     feats = os.environ.get("NUMBA_CPU_FEATURES", "")

@@ -195,7 +195,7 @@ CI=(--configfile=config/ci.yaml)
 # of well under a second, each paying ~6 s of SLURM start-up here; plan_cores=24 splits 13 curves
 # (46 jobs), which is what the split-versus-unsplit comparison needs (the config list replaces the
 # profile's, so it repeats seeds_per_job)
-LAYOUT=(--config seeds_per_job=100 plan_cores=24)
+LAYOUT=(--config seeds_per_job=128 plan_cores=24)
 SLURM=(--workflow-profile profiles/slurm --slurm-init-seconds-before-status-checks 2)
 
 copy_repo "$WORK/local"

@@ -22,7 +22,7 @@ properties:
   steps: {type: integer, minimum: 2, default: 20000, description: "time steps per stationary run"}
   discard: {type: integer, minimum: 0, default: 10000, description: "unsampled first steps (< steps)"}
   seeds: {type: integer, minimum: 2, default: 100, description: "random initial configurations per point"}
-  seeds_per_job: {type: integer, minimum: 1, default: 100, description: "seeds of one curve run by one simulation job, advanced together as SoA lanes (the kernel speed depends on it, docs/performance.md); the results do not depend on it"}
+  seeds_per_job: {type: integer, minimum: 1, default: 128, description: "seeds of one curve run by one simulation job, advanced together as SoA lanes (the kernel speed depends on it, docs/performance.md); the results do not depend on it"}
   rule: {type: string, enum: [headway, gap, ns-failure], default: headway, description: "reading of rule 2(II)'s failure branch for `all` (docs/model.md)"}
   variants:
     type: object

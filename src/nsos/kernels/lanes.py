@@ -21,7 +21,7 @@ replicas, addressed by its offset ``j*R`` (unsigned, so numba emits no negative-
   vs, zeros, draws, nsucc   per-replica sums of the step: velocities, zero gaps, overtaker draws,
                successful overtakes
 
-NSOS groups are padded to a multiple of PAD_LANES lanes (copies of lane 0, results dropped);
+Random groups are padded to whole vectors (``_group_width``; copies of lane 0, results dropped);
 p = q = 0 groups stop early once every replica is stationary (``_settled``, exact; docs/model.md).
 ``run_readings`` runs the same replicas under K readings of rule 2(II) in one group of K blocks of
 D lanes: the D lanes of block 0 draw, the other blocks copy their flags (the readings share the
@@ -37,6 +37,7 @@ import numpy as np
 from numba import njit, prange, types, uint64
 from numba.extending import overload
 
+from nsos.vector_width import vector_bytes
 from .rules import C_DRAWS, C_PAIRS, C_SUCCESS, C_VSUM, C_VSUM_TRANSIENT, N_COUNTERS, RULE_GAP, RULE_NS_FAILURE
 from .stream import LOW32, init_positions, next_draw
 
@@ -61,8 +62,9 @@ _ROW = _enable_noalias_option()
 # are unwrapped (at most 3L + 2*vmax + 1) and a step's velocity sum is at most L * vmax;
 # params.check_params keeps both inside int32, and fits_int16 says when they fit int16.
 INT16_MAX = 32767
-#: NSOS groups are padded to a multiple of 16 lanes (measured best for int16 and int32)
-PAD_LANES = 16
+#: bytes per vector of the loop vectoriser in this process (64 with nsos.vector_width's 512 bits); a
+#: compile-time constant of the kernels, as the CPU features that fix it are part of numba's cache key
+VECTOR_BYTES = vector_bytes()
 
 
 # The readings of rule 2(II) a group runs: one (an integer, rules.RULES' index) or several (an
@@ -457,22 +459,36 @@ def run_readings(L, N, vmax, pthr, qthr, rules, steps, discard, S0in, S1in, rmax
     docs/performance.md).  At q = 0 every reading is the NS model: it
     runs once and the counters are copied."""
     if fits_int16(L, vmax):
-        return _run_lanes(np.int16, L, N, vmax, pthr, qthr, rules, steps, discard, S0in, S1in, rmax, g_every, counters,
-                          gcount)
-    return _run_lanes(np.int32, L, N, vmax, pthr, qthr, rules, steps, discard, S0in, S1in, rmax, g_every, counters,
-                      gcount)
+        return _run_lanes(np.int16, VECTOR_BYTES // 2, L, N, vmax, pthr, qthr, rules, steps, discard, S0in, S1in, rmax,
+                          g_every, counters, gcount)
+    return _run_lanes(np.int32, VECTOR_BYTES // 4, L, N, vmax, pthr, qthr, rules, steps, discard, S0in, S1in, rmax,
+                      g_every, counters, gcount)
 
 
 @njit(cache=True)
-def _run_lanes(I, L, N, vmax, pthr, qthr, rules, steps, discard, S0in, S1in, rmax, g_every, counters, gcount):
-    """run_readings with the state and the per-step sums in integers of type I."""
-    # NSOS: D lanes draw, R_real replicas padded to a multiple of PAD_LANES (the overtaking row's
-    # scalar remainder costs per lane about what a vector costs for all its lanes; NS rows are
-    # cheap enough that the padding does not pay, docs/performance.md); the padding lanes replay
-    # lane 0, results dropped.  Reading k of rules takes lanes k*D .. k*D + D-1 (R = K*D lanes).
+def _group_width(R_real, K, per_vector, random):
+    """D, the lanes of each of the K readings: the R_real replicas padded so that the rows' K*D lanes
+    fill whole vectors of ``per_vector`` lanes and the draws' D lanes whole vectors of 64-bit words.
+    The vectoriser's remainder loop costs about as much as a vector for all its lanes: 100 replicas
+    padded to 128 int16 lanes (512-bit vectors) take about 0.9x the time at 112 lanes, NS and NSOS
+    (paired, docs/performance.md item 14).  p = q = 0 groups (no draws; they stop
+    early) are not padded."""
+    if not random:
+        return R_real
+    unit = max(per_vector // K if per_vector % K == 0 else per_vector, VECTOR_BYTES // 8)
+    return (R_real + unit - 1) // unit * unit
+
+
+@njit(cache=True)
+def _run_lanes(I, per_vector, L, N, vmax, pthr, qthr, rules, steps, discard, S0in, S1in, rmax, g_every, counters,
+               gcount):
+    """run_readings with the state and the per-step sums in integers of type I, ``per_vector`` of
+    them per vector."""
+    # D lanes draw (R_real replicas, then padding lanes that replay lane 0, results dropped);
+    # reading k of rules takes lanes k*D .. k*D + D-1 (R = K*D lanes)
     R_real = S0in.shape[0]
     K = _n_readings(rules) if qthr != 0 else 1
-    D = (R_real + PAD_LANES - 1) // PAD_LANES * PAD_LANES if qthr != 0 else R_real
+    D = _group_width(R_real, K, per_vector, (pthr != 0) | (qthr != 0))
     R = K * D
     # one buffer, the four arrays starting 1 KiB apart modulo 4 KiB, so that malloc can never give
     # two of them the same offset modulo 4 KiB (a store to one and a later load from the other
