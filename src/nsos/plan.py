@@ -215,7 +215,7 @@ def _split(c: Curve, seeds: tuple[int, int], cap: float) -> list[Block]:
         k = min(n_seeds, math.ceil(job_cost_s(c, blk) / cap))
         size = math.ceil(n_seeds / k)
         if 16 < size < n_seeds:
-            size = math.ceil(size / 16) * 16  # whole vectors of lanes (docs/performance.md, "Lanes matter")
+            size = math.ceil(size / 16) * 16  # whole 256-bit int16 vectors, half a 512-bit one (docs/performance.md, item 14)
         for s0 in range(seeds[0], seeds[1] + 1, size):
             out.append(Block((s0, min(s0 + size - 1, seeds[1])), blk.rhos))
     return out
