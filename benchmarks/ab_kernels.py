@@ -7,6 +7,8 @@ Both folders are copied as packages `ka` and `kb`; run_group of each is called a
 times per point (L = 1000, vmax = 5, 100 lanes, rho = 0.1, 0.17, 0.5), and the median of the
 paired time ratios B/A is printed with both minima and whether the counters agree bit for bit.
 RMAX=150 (G_EVERY=10 by default) times the runs with g(r), as the workflow samples it.
+READINGS=1,2 times run_readings instead, the readings (indices into kernels.RULES) of a variants
+job in one group.
 """
 import sys, os, time, shutil, importlib, statistics
 import numpy as np
@@ -24,6 +26,8 @@ import numba; numba.set_num_threads(1)
 from nsos.simulate import stream_state, threshold
 from nsos.params import n_vehicles
 steps = int(os.environ.get("STEPS", "1000")); L = 1000; lanes = 100
+readings = np.array([int(k) for k in os.environ["READINGS"].split(",")], np.int64) if os.environ.get("READINGS") else None
+K = 1 if readings is None else len(readings)
 rmax = int(os.environ.get("RMAX", "0")); g_every = int(os.environ.get("G_EVERY", "10"))  # RMAX=150: with g(r)
 cases = [("NS", 0.0, 0.25), ("NSOS", 0.25, 0.25)] if len(sys.argv) < 4 else [(sys.argv[3], float(sys.argv[4]), float(sys.argv[5]))]
 for name, q, p in cases:
@@ -35,9 +39,14 @@ for name, q, p in cases:
         tt = {"a": [], "b": []}
         for k in range(15):
             for key, mod in (("a", ka), ("b", kb)):
-                c = np.zeros((lanes, mod.N_COUNTERS), np.int64); g = np.zeros((lanes, rmax + 1), np.int64)
+                c = np.zeros((K, lanes, mod.N_COUNTERS), np.int64); g = np.zeros((K, lanes, rmax + 1), np.int64)
                 t = time.perf_counter()
-                mod.run_group(L, N, 5, threshold(p), threshold(q), 0, steps, steps // 2, s0, s1, rmax, g_every, c, g)
+                if readings is None:
+                    mod.run_group(L, N, 5, threshold(p), threshold(q), 0, steps, steps // 2, s0, s1, rmax, g_every,
+                                  c[0], g[0])
+                else:
+                    mod.run_readings(L, N, 5, threshold(p), threshold(q), readings, steps, steps // 2, s0, s1, rmax,
+                                     g_every, c, g)
                 tt[key].append(time.perf_counter() - t)
                 res[key] = (c.copy(), g.copy())
         same = all(np.array_equal(x, y) for x, y in zip(res["a"], res["b"]))

@@ -122,10 +122,10 @@ def fits_int16(L, vmax):
 
 
 @njit(cache=True, **_ROW)
-def _draws(pthr, qthr, S0, S1, FLAGS, draws, N, R):
+def _draws(pthr, qthr, S0, S1, FLAGS, N, R):
     """The draws of a whole NSOS step, row after row (each replica's stream in slot order):
-    FLAGS[j*R + r] = brake + 2 * overtaker, draws[r] += overtakers for the D = len(S0) lanes that
-    draw; slots 0 and N-1 are never overtakers.  With R = K*D lanes (K readings of rule 2(II) of
+    FLAGS[j*R + r] = brake + 2 * overtaker for the D = len(S0) lanes that draw; slots 0 and N-1
+    are never overtakers (``_step_sums`` counts the overtakers from FLAGS).  With R = K*D lanes (K readings of rule 2(II) of
     the same seeds, ``run_readings``) the flags of lane r are copied to lanes r + k*D: the readings
     share every random number (common random numbers), so the stream is drawn once.  One call for
     all rows, so that rules 1-2(I) can run inside the backward overtaking rows; a loop of its own
@@ -139,7 +139,6 @@ def _draws(pthr, qthr, S0, S1, FLAGS, draws, N, R):
             brake = (rnd >> uint64(32)) < pthr
             ov = ((rnd & LOW32) < qthr) & can
             FLAGS[row + r] = brake + 2 * ov
-            draws[r] += ov
         for o in range(row + D, row + R, D):
             for r in range(D):
                 FLAGS[o + r] = FLAGS[row + r]
@@ -293,13 +292,15 @@ def _row_move(I, X, behind, row, ahead, VN, SU, X_new, V, R):
 
 
 @njit(cache=True, **_ROW)
-def _step_sums(VN, SU, vs, nsucc, N, R):
-    """Per replica, the sum of the step's velocities and its successful overtakes: one pass
-    after the rows (summing inside them would cost each row two more arrays)."""
+def _step_sums(VN, SU, FLAGS, vs, draws, nsucc, N, R):
+    """Per lane, the sums of the step's velocities, overtaker draws and successful overtakes: one
+    pass after the rows (summing inside them would cost each row more arrays, and counting the
+    draws here keeps the 64-bit draw loop short)."""
     for j in range(N):
         row = uint64(j) * R
         for r in range(R):
             vs[r] += VN[row + r]
+            draws[r] += FLAGS[row + r] >= 2
             nsucc[r] += SU[row + r]
 
 
@@ -320,7 +321,7 @@ def _step_nsos(I, L, N, vmax, pthr, qthr, R, buf, U, x, xn, v, vn_, f, BK, bk, N
     vmax_ = I(vmax)
     # the draws of the step; rules 1 and 2(I) for slots N-1 and 0, which never overtake and are the
     # first ones the backward pass reads
-    _draws(pthr, qthr, S0, S1, FLAGS, draws, N, R)
+    _draws(pthr, qthr, S0, S1, FLAGS, N, R)
     _row_ordinary(I, L_, vmax_, X, uint64(N - 1) * R, uint64(0), V, VN, FLAGS, zeros, R)
     if N > 1:
         _row_ordinary(I, I(0), vmax_, X, uint64(0), uint64(1) * R, V, VN, FLAGS, zeros, R)
@@ -338,7 +339,7 @@ def _step_nsos(I, L, N, vmax, pthr, qthr, R, buf, U, x, xn, v, vn_, f, BK, bk, N
         jp = j - 1 if j > 0 else N - 1
         jn = j + 1 if j + 1 < N else 0
         _row_move(I, X, uint64(jp) * R, uint64(j) * R, uint64(jn) * R, VN, SU, X_new, V, R)
-    _step_sums(VN, SU, vs, nsucc, N, R)
+    _step_sums(VN, SU, FLAGS, vs, draws, nsucc, N, R)
 
 
 @njit(cache=True)
