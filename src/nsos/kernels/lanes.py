@@ -125,11 +125,11 @@ def fits_int16(L, vmax):
 def _draws(pthr, qthr, S0, S1, FLAGS, N, R):
     """The draws of a whole NSOS step, row after row (each replica's stream in slot order):
     FLAGS[j*R + r] = brake + 2 * overtaker for the D = len(S0) lanes that draw; slots 0 and N-1
-    are never overtakers (``_step_sums`` counts the overtakers from FLAGS).  With R = K*D lanes (K readings of rule 2(II) of
-    the same seeds, ``run_readings``) the flags of lane r are copied to lanes r + k*D: the readings
-    share every random number (common random numbers), so the stream is drawn once.  One call for
-    all rows, so that rules 1-2(I) can run inside the backward overtaking rows; a loop of its own
-    (64-bit lanes)."""
+    are never overtakers.  With R = K*D lanes (K readings of rule 2(II) of the same seeds,
+    ``run_readings``) the flags of lane r are copied to lanes r + k*D: the readings share every
+    random number (common random numbers), so the stream is drawn once.  One call for all rows,
+    so that rules 1-2(I) can run inside the backward overtaking rows; a loop of its own (64-bit
+    lanes), kept short: ``_step_sums`` counts the overtakers from FLAGS."""
     D = uint64(S0.shape[0])
     for j in range(N):
         can = (j >= 1) & (j <= N - 2)
