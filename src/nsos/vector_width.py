@@ -17,17 +17,22 @@ import sys
 _WIDE = ",-prefer-256-bit"
 
 
+def _host_features() -> str | None:
+    """LLVM's feature string of this CPU ("+avx512f,..."), or None where llvmlite cannot tell."""
+    try:
+        import llvmlite.binding as ll
+
+        return ll.get_host_cpu_features().flatten()
+    except Exception:  # pragma: no cover - an exotic platform
+        return None
+
+
 def prefer_512_bit_vectors() -> bool:
     """Set ``NUMBA_CPU_FEATURES`` to the host's features minus ``prefer-256-bit``; True if it did."""
     if "numba" in sys.modules or os.environ.get("NUMBA_CPU_FEATURES") or os.environ.get("NSOS_VECTOR_BITS") == "256":
         return False
-    try:
-        import llvmlite.binding as ll
-
-        features = ll.get_host_cpu_features().flatten()
-    except Exception:  # pragma: no cover - an exotic platform: keep numba's defaults
-        return False
-    if "+avx512f" not in features.split(","):
+    features = _host_features()
+    if features is None or "+avx512f" not in features.split(","):  # keep numba's defaults
         return False
     os.environ["NUMBA_CPU_FEATURES"] = features + _WIDE
     return True
@@ -38,14 +43,9 @@ def vector_bytes() -> int:
     are preferred (AVX-512 and ``-prefer-256-bit``), 32 with AVX/AVX2 (or AVX-512 at LLVM's default
     width), else 16.  The kernels pad their groups to whole vectors of it (``kernels.lanes``); only
     the speed depends on it."""
-    feats = os.environ.get("NUMBA_CPU_FEATURES", "")
-    if not feats:
-        try:
-            import llvmlite.binding as ll
-
-            feats = ll.get_host_cpu_features().flatten()
-        except Exception:  # pragma: no cover - an exotic platform
-            return 16
+    feats = os.environ.get("NUMBA_CPU_FEATURES", "") or _host_features()
+    if feats is None:
+        return 16
     flags = set(feats.split(","))
     if "+avx512f" in flags and _WIDE[1:] in flags:
         return 64
