@@ -6,7 +6,8 @@ Each round starts two workers at once: one with nsos.vector_width's 512-bit vect
 NSOS_VECTOR_BITS=256 (LLVM's default width), each pinned to its own core, the cores swapped every
 round, so that a drift of the VM in time hits both alike.  Each worker times NSOS and NS (rho =
 0.17, q = 0.25 / 0, 100 lanes, 1000 steps) and the two readings of a variants job together (q =
-0.5) for SECONDS, and the round prints the medians (ns per vehicle-update) and their ratio 512/256.
+0.5) for SECONDS, and the round prints the medians (ns per vehicle-update; for the readings per
+seed-update, both readings together) and their ratio 512/256.
 Two jobs at a time is also how `snakemake -j2` runs them.
 """
 
