@@ -21,16 +21,17 @@ import time
 from pathlib import Path
 
 CASES = ("NSOS", "NS", "readings")
+STEPS = 1000
 
 
 def worker(cpu: int, seconds: float, out: str) -> None:
-    os.sched_setaffinity(0, {cpu})
-    from nsos import bench, vector_width  # vector_width first: it must precede numba
+    from nsos import bench, vector_width  # importing nsos sets the vector width before numba loads
     import numba
 
+    bench.pin_to_cpu(cpu)
     numba.set_num_threads(1)
-    calls = {"NSOS": bench.group_call(0.17, 0.25, 1000)[:2], "NS": bench.group_call(0.17, 0.0, 1000)[:2],
-             "readings": bench.readings_call(0.17, 0.5, 1000, (1, 2))}
+    calls = {"NSOS": bench.group_call(0.17, 0.25, STEPS)[:2], "NS": bench.group_call(0.17, 0.0, STEPS)[:2],
+             "readings": bench.readings_call(0.17, 0.5, STEPS, (1, 2))}
     for fn, _ in calls.values():
         fn()  # compile and warm
     Path(out + ".ready").touch()
@@ -42,7 +43,7 @@ def worker(cpu: int, seconds: float, out: str) -> None:
         for name, (fn, N) in calls.items():
             t = time.perf_counter()
             fn()
-            times[name].append((time.perf_counter() - t) / (N * bench.LANES * 1000) * 1e9)
+            times[name].append((time.perf_counter() - t) / (N * bench.LANES * STEPS) * 1e9)
     json.dump({"width": vector_width.describe(), "times": times}, open(out, "w"))
 
 
