@@ -124,6 +124,25 @@ def test_vector_bytes_follow_the_cpu_features(monkeypatch, features, nbytes):
     assert vector_width.vector_bytes() == nbytes
 
 
+@pytest.mark.parametrize("mask_compares", [True, False])
+def test_both_forms_of_the_draw_flags_are_brake_plus_twice_overtaker(monkeypatch, mask_compares):
+    # kernels.lanes._flags compiles one of two forms, by the CPU (AVX-512 or not); the CI machine runs
+    # only one of them, so both are checked here in Python, at the thresholds' edges 0 and 2**32
+    from nsos.kernels import lanes
+
+    monkeypatch.setattr(lanes, "MASK_COMPARES", mask_compares)
+    rng = np.random.default_rng(7)
+    words = [int(w) for w in rng.integers(0, 2**63, 200, dtype=np.int64)] + [0, 2**64 - 1, 2**32 - 1, 2**32]
+    edges = [0, 1, 2**31, 2**32 - 1, 2**32]
+    for w in words:
+        hi, lo = w >> 32, w & (2**32 - 1)
+        for pthr in edges + [hi, hi + 1]:
+            for qthr in edges + [lo, lo + 1]:
+                for can in (False, True):
+                    got = lanes._flags.py_func(np.uint64(w), np.uint64(pthr), np.uint64(qthr), can)
+                    assert int(got) == (hi < pthr) + 2 * ((lo < qthr) and can), (w, pthr, qthr, can)
+
+
 @pytest.mark.parametrize("L,rmax", [(40, 39), (64, 17), (300, 150)])
 def test_g_of_r_of_the_lanes_equals_the_scalar_walk(L, rmax):
     """kernels.lanes counts g(r) by dense windows over an occupancy ring (W >= rmax + 1 cells, a

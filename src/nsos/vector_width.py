@@ -52,6 +52,13 @@ def vector_bytes() -> int:
     return 32 if flags & {"+avx", "+avx2"} else 16
 
 
+def has_avx512() -> bool:
+    """True where numba compiles for AVX-512 (``NUMBA_CPU_FEATURES`` or the host): the kernels pick
+    the form of the draw flags by it (``kernels.lanes._flags``); only the speed depends on it."""
+    feats = os.environ.get("NUMBA_CPU_FEATURES", "") or _host_features() or ""
+    return "+avx512f" in feats.split(",")
+
+
 def describe() -> str:
     """The vector-width setting numba runs with in this process, in words (for ``nsos bench``)."""
     feats = os.environ.get("NUMBA_CPU_FEATURES", "")

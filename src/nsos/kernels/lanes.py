@@ -37,9 +37,9 @@ import numpy as np
 from numba import njit, prange, types, uint64
 from numba.extending import overload
 
-from nsos.vector_width import vector_bytes
+from nsos.vector_width import has_avx512, vector_bytes
 from .rules import C_DRAWS, C_PAIRS, C_SUCCESS, C_VSUM, C_VSUM_TRANSIENT, N_COUNTERS, RULE_GAP, RULE_NS_FAILURE
-from .stream import LOW32, init_positions, next_draw
+from .stream import LOW32, below, init_positions, next_draw
 
 
 def _enable_noalias_option():
@@ -121,6 +121,22 @@ def fits_int16(L, vmax):
     return 3 * L + 2 * vmax + 1 <= INT16_MAX and L * vmax <= INT16_MAX
 
 
+#: AVX-512 compares unsigned 64-bit lanes into mask registers, which store bytes directly; AVX2 has
+#: no unsigned compare and narrows its 64-bit masks to bytes with shuffles (``_flags``)
+MASK_COMPARES = has_avx512()
+
+
+@njit(inline="always")
+def _flags(rnd, pthr, qthr, can):
+    """FLAGS of one draw: brake + 2 * overtaker (``can``: the slot may overtake).  The same byte
+    either way, in the form each instruction set draws faster: compares on AVX-512, else the sign
+    bits of ``stream.below``, whose overtaker bit needs no mask narrowed (paired on AVX2: NSOS
+    0.94x; docs/performance.md item 16)."""
+    if MASK_COMPARES:
+        return ((rnd >> uint64(32)) < pthr) + 2 * (((rnd & LOW32) < qthr) & can)
+    return np.uint8(below(rnd >> uint64(32), pthr, 1) | (below(rnd & LOW32, qthr, 2) & uint64(2 * can)))
+
+
 @njit(cache=True, **_ROW)
 def _draws(pthr, qthr, S0, S1, FLAGS, N, R):
     """The draws of a whole NSOS step, row after row (each replica's stream in slot order):
@@ -136,9 +152,7 @@ def _draws(pthr, qthr, S0, S1, FLAGS, N, R):
         row = uint64(j) * R
         for r in range(D):
             rnd, S0[r], S1[r] = next_draw(S0[r], S1[r])
-            brake = (rnd >> uint64(32)) < pthr
-            ov = ((rnd & LOW32) < qthr) & can
-            FLAGS[row + r] = brake + 2 * ov
+            FLAGS[row + r] = _flags(rnd, pthr, qthr, can)
         for o in range(row + D, row + R, D):
             for r in range(D):
                 FLAGS[o + r] = FLAGS[row + r]

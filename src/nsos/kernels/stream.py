@@ -8,7 +8,7 @@ Nothing here touches numba's global ``np.random``, so results depend only on the
 point, seed) and never on batching or thread count.
 """
 
-from numba import njit, uint64
+from numba import int64, njit, uint64
 
 LOW32 = uint64(0xFFFFFFFF)
 
@@ -26,6 +26,17 @@ def next_draw(s0, s1):
     s0 = rotl(s0, 24) ^ s1 ^ (s1 << uint64(16))
     s1 = rotl(s1, 37)
     return r, s0, s1
+
+
+@njit(inline="always")
+def below(u32, thr, bits):
+    """2**bits - 1 where the 32-bit draw ``u32`` is below the threshold ``thr`` (<= 2**32), else 0.
+
+    The top ``bits`` bits of the 64-bit difference, i.e. ``u32 < thr`` times 2**bits - 1: a
+    compare would need an unsigned 64-bit one, which AVX2 lacks, and narrowing its mask to a
+    byte costs shuffles (with ``bits`` = 2 and a mask the overtaker flag needs none; the draw
+    loop of lanes.py: docs/performance.md item 16)."""
+    return uint64(int64(u32) - int64(thr)) >> uint64(64 - bits)
 
 
 @njit(cache=True)
