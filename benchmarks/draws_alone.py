@@ -1,0 +1,63 @@
+"""The 64-bit draw loop of an NSOS step timed alone, and the length of its vector loop.
+
+    CPU=1 python benchmarks/draws_alone.py
+
+Calls ``kernels.lanes._draws`` (all rows of one step: N rows of R lanes) 500 times per run, five
+runs, at N = 170 (rho = 0.17, L = 1000) and R = 112 lanes (100 replicas padded to whole vectors),
+and prints the fastest run in ns per draw, then the instructions of each vector loop of the
+compiled function (read from its assembly) and what numba compiled for (docs/performance.md,
+items 15 and 16).
+"""
+import os
+import re
+import time
+
+import numpy as np
+
+os.sched_setaffinity(0, {int(os.environ.get("CPU", "1"))})
+from nsos import vector_width  # noqa: E402  (importing nsos sets the vector width before numba)
+from nsos.kernels import lanes  # noqa: E402
+from nsos.params import threshold  # noqa: E402
+
+N, R, CALLS = 170, 112, 500
+pthr, qthr = threshold(0.25), threshold(0.25)
+
+
+def vector_loops(asm):
+    """(label, instructions) of every loop in ``asm`` that uses vector registers."""
+    lines = asm.splitlines()
+    out = []
+    for i, line in enumerate(lines):
+        m = re.match(r"^(\.LBB\d+_\d+):", line)
+        if not m:
+            continue
+        body = []
+        for nxt in lines[i + 1:]:
+            if re.match(r"^\.LBB", nxt):
+                break
+            if nxt.strip() and not nxt.strip().startswith("."):
+                body.append(nxt)
+            if re.search(r"j\w+\s+" + re.escape(m.group(1)) + r"$", nxt):
+                if any("mm" in b for b in body):
+                    out.append((m.group(1), len(body)))
+                break
+    return out
+
+
+S0 = np.arange(1, R + 1, dtype=np.uint64) * np.uint64(0x9E3779B97F4A7C15)
+S1 = S0 ^ np.uint64(12345)
+FLAGS = np.zeros(N * R, np.uint8)
+lanes._draws(pthr, qthr, S0, S1, FLAGS, N, np.uint64(R))  # compile
+best = np.inf
+for _ in range(5):
+    t = time.perf_counter()
+    for _ in range(CALLS):
+        lanes._draws(pthr, qthr, S0, S1, FLAGS, N, np.uint64(R))
+    best = min(best, time.perf_counter() - t)
+print(f"{vector_width.describe()}; AVX-512 mask compares: {lanes.MASK_COMPARES}")
+print(f"lanes._draws alone, N={N} R={R}: {best / (CALLS * N * R) * 1e9:.3f} ns per draw (fastest of 5 runs)")
+try:
+    loops = vector_loops(lanes._draws.inspect_asm(lanes._draws.signatures[0]))
+    print("vector loops (label, instructions):", loops or "none found (cached code: set NUMBA_CACHE_DIR to an empty folder)")
+except Exception as exc:  # inspection is unavailable for code loaded from numba's cache
+    print("assembly not available:", exc)
