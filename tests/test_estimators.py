@@ -161,6 +161,15 @@ def test_decide_and_directional():
     assert report.directional(-4.0, 1.0) is False and report.directional(np.nan, 1.0) is False
 
 
+def test_an_uncertainty_at_rounding_level_prints_as_zero():
+    # the spread of identical deterministic runs comes out as 1e-18-ish, with digits that depend on
+    # the CPU's summation order; the report prints it as 0 so that its text does not
+    x = 0.172
+    assert report._pm(x, 8.3e-18) == report._pm(x, 2.8e-18) == report._pm(x, 0.0) == "0.172 ± 0"
+    assert report._pm(x, 1e-6) == "0.172 ± 1e-06" and report._pm(x, np.nan) == "0.172"
+    assert report._pm(np.nan, 0.1) == "n/a"
+
+
 # --- per-figure seeds ----------------------------------------------------------------------------
 
 def _config():

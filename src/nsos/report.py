@@ -162,10 +162,19 @@ def kind_of(v: str) -> str:
     return UNRESOLVED if v.startswith(UNRESOLVED) else v
 
 
+#: an uncertainty below this fraction of its value is rounding noise of an exact value (the spread
+#: of identical deterministic runs): ``_pm`` prints it as 0
+ROUNDING_NOISE = 1e-12
+
+
 def _pm(x, s, nd=3) -> str:
+    """"x ± s".  An s below ROUNDING_NOISE·|x| is printed as 0: its digits come from the order of
+    floating-point sums, which numpy picks by CPU (AVX2 or AVX-512), and the report must not."""
     if not np.isfinite(x):
         return "n/a"
-    return f"{x:.{nd}g} ± {s:.2g}" if np.isfinite(s) else f"{x:.{nd}g}"
+    if not np.isfinite(s):
+        return f"{x:.{nd}g}"
+    return f"{x:.{nd}g} ± {0 if s < ROUNDING_NOISE * abs(x) else s:.2g}"
 
 
 def _fmax(e: pd.DataFrame, B: int):
