@@ -168,8 +168,9 @@ ROUNDING_NOISE = 1e-12
 
 
 def _pm(x, s, nd=3) -> str:
-    """"x ± s".  An s below ROUNDING_NOISE·|x| is printed as 0: its digits come from the order of
-    floating-point sums, which numpy picks by CPU (AVX2 or AVX-512), and the report must not."""
+    """"x ± s".  An s below ROUNDING_NOISE·|x| is printed as 0: its digits are the rounding of the
+    least-squares fits behind it (``np.polyfit``), whose LAPACK kernels OpenBLAS picks by CPU, and
+    the report must not depend on the CPU."""
     if not np.isfinite(x):
         return "n/a"
     if not np.isfinite(s):
