@@ -54,7 +54,8 @@ for _ in range(5):
     for _ in range(CALLS):
         lanes._draws(pthr, qthr, S0, S1, FLAGS, N, np.uint64(R))
     best = min(best, time.perf_counter() - t)
-print(f"{vector_width.describe()}; AVX-512 mask compares: {lanes.MASK_COMPARES}")
+mask = getattr(lanes, "MASK_COMPARES", "n/a (kernels before item 16)")
+print(f"{vector_width.describe()}; AVX-512 mask compares: {mask}")
 print(f"lanes._draws alone, N={N} R={R}: {best / (CALLS * N * R) * 1e9:.3f} ns per draw (fastest of 5 runs)")
 try:
     loops = vector_loops(lanes._draws.inspect_asm(lanes._draws.signatures[0]))
