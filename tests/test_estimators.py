@@ -163,7 +163,7 @@ def test_decide_and_directional():
 
 def test_an_uncertainty_at_rounding_level_prints_as_zero():
     # the spread of identical deterministic runs comes out as 1e-18-ish, with digits that depend on
-    # the CPU's LAPACK kernels (np.polyfit); the report prints it as 0 so that its text does not
+    # the CPU's floating-point kernels; the report prints it as 0 so that its text does not
     x = 0.172
     assert report._pm(x, 8.3e-18) == report._pm(x, 2.8e-18) == report._pm(x, 0.0) == "0.172 ± 0"
     assert report._pm(x, 1e-6) == "0.172 ± 1e-06" and report._pm(x, np.nan) == "0.172"

@@ -210,8 +210,10 @@ def flow_max_density_se(rho, f, f_se, B: int, seed: int = BOOTSTRAP_SEED):
     rho, f, f_se = (np.asarray(a, float) for a in (rho, f, f_se))
     x0 = flow_max_density(rho, f)
     rng = np.random.default_rng(seed)
-    boots = [flow_max_density(rho, f + rng.normal(0, 1, len(f)) * f_se) for _ in range(B)]
-    return x0, float(np.std(boots, ddof=1)), grid_step_at(rho, x0)
+    boots = np.array([flow_max_density(rho, f + rng.normal(0, 1, len(f)) * f_se) for _ in range(B)])
+    # the spread about the first value: exactly 0 when every resample gives the same vertex (the
+    # mean of n equal numbers is not always that number, and its rounding differs between CPUs)
+    return x0, float(np.std(boots - boots[0], ddof=1)), grid_step_at(rho, x0)
 
 
 # --- measures on tables (one row per curve and density: rho, {obs}_mean, {obs}_se) ---------------

@@ -168,9 +168,10 @@ ROUNDING_NOISE = 1e-12
 
 
 def _pm(x, s, nd=3) -> str:
-    """"x ± s".  An s below ROUNDING_NOISE·|x| is printed as 0: its digits are the rounding of the
-    least-squares fits behind it (``np.polyfit``), whose LAPACK kernels OpenBLAS picks by CPU, and
-    the report must not depend on the CPU."""
+    """"x ± s".  An s below ROUNDING_NOISE·|x| is printed as 0: its digits are rounding noise (the
+    tables' SE of identical deterministic runs is ~1e-17, not 0, and the fits and sums built on it
+    round differently on different CPUs: numpy's vector kernels, OpenBLAS's LAPACK), and the
+    report must not depend on the CPU."""
     if not np.isfinite(x):
         return "n/a"
     if not np.isfinite(s):
