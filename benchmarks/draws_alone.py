@@ -14,10 +14,11 @@ import time
 
 import numpy as np
 
-os.sched_setaffinity(0, {int(os.environ.get("CPU", "1"))})
-from nsos import vector_width  # noqa: E402  (importing nsos sets the vector width before numba)
-from nsos.kernels import lanes  # noqa: E402
-from nsos.params import threshold  # noqa: E402
+from nsos import bench, vector_width  # importing nsos sets the vector width before numba loads
+from nsos.kernels import lanes
+from nsos.params import threshold
+
+bench.pin_to_cpu(int(os.environ.get("CPU", "1")))
 
 N, R, CALLS = 170, 112, 500
 pthr, qthr = threshold(0.25), threshold(0.25)

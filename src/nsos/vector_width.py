@@ -38,15 +38,21 @@ def prefer_512_bit_vectors() -> bool:
     return True
 
 
+def _compile_features() -> set[str] | None:
+    """The CPU features numba compiles for in this process: ``NUMBA_CPU_FEATURES`` where set, else
+    the host's; None where llvmlite cannot tell."""
+    feats = os.environ.get("NUMBA_CPU_FEATURES", "") or _host_features()
+    return None if feats is None else set(feats.split(","))
+
+
 def vector_bytes() -> int:
     """Bytes per vector register the loop vectoriser uses in this process: 64 where 512-bit vectors
     are preferred (AVX-512 and ``-prefer-256-bit``), 32 with AVX/AVX2 (or AVX-512 at LLVM's default
     width), else 16.  The kernels pad their groups to whole vectors of it (``kernels.lanes``); only
     the speed depends on it."""
-    feats = os.environ.get("NUMBA_CPU_FEATURES", "") or _host_features()
-    if feats is None:
+    flags = _compile_features()
+    if flags is None:
         return 16
-    flags = set(feats.split(","))
     if "+avx512f" in flags and _WIDE[1:] in flags:
         return 64
     return 32 if flags & {"+avx", "+avx2"} else 16
@@ -55,8 +61,7 @@ def vector_bytes() -> int:
 def has_avx512() -> bool:
     """True where numba compiles for AVX-512 (``NUMBA_CPU_FEATURES`` or the host): the kernels pick
     the form of the draw flags by it (``kernels.lanes._flags``); only the speed depends on it."""
-    feats = os.environ.get("NUMBA_CPU_FEATURES", "") or _host_features() or ""
-    return "+avx512f" in feats.split(",")
+    return "+avx512f" in (_compile_features() or set())
 
 
 def describe() -> str:
