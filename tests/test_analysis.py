@@ -11,6 +11,28 @@ def test_mean_se():
     assert m[0] == 3 and se[0] == pytest.approx(2 / np.sqrt(3)) and n.tolist() == [3, 2]
 
 
+def test_spread_of_equal_values_is_exactly_zero():
+    # three copies of 0.1: their mean is not 0.1, so the plain formula leaves ~1.7e-17
+    x = np.full(3, 0.1)
+    assert np.std(x, ddof=1) > 0
+    assert analysis.spread(x) == 0.0
+    # identical deterministic seeds: every SE of mean_se is exactly 0
+    _, se, n = analysis.mean_se(np.tile([0.1, 0.172, 0.7], (7, 1)))
+    assert list(n) == [7, 7, 7] and np.all(se == 0.0)
+
+
+def test_spread_is_the_sample_standard_deviation():
+    rng = np.random.default_rng(3)
+    x = rng.normal(5.0, 2.0, size=(40, 3))
+    x[0, 1] = np.nan  # the first finite value of that column is the second row's
+    x[1:, 2] = np.nan  # one finite value: no spread
+    want = [np.std(x[:, 0], ddof=1), np.std(x[1:, 1], ddof=1)]
+    got = analysis.spread(x)
+    assert np.allclose(got[:2], want, rtol=1e-13, atol=0) and np.isnan(got[2])
+    assert np.isnan(analysis.spread(np.array([]))) and np.isnan(analysis.spread(np.array([1.0])))
+    assert analysis.spread([1.0, 3.0]) == pytest.approx(np.sqrt(2.0), rel=1e-15)
+
+
 def test_exact_exponential_window_fit():
     r = np.arange(0, 121)
     xi, A = 12.5, 0.2

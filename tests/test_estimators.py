@@ -161,12 +161,18 @@ def test_decide_and_directional():
     assert report.directional(-4.0, 1.0) is False and report.directional(np.nan, 1.0) is False
 
 
-def test_an_uncertainty_at_rounding_level_prints_as_zero():
-    # the spread of identical deterministic runs comes out as 1e-18-ish, with digits that depend on
-    # the CPU's floating-point kernels; the report prints it as 0 so that its text does not
-    x = 0.172
-    assert report._pm(x, 8.3e-18) == report._pm(x, 2.8e-18) == report._pm(x, 0.0) == "0.172 ± 0"
-    assert report._pm(x, 1e-6) == "0.172 ± 1e-06" and report._pm(x, np.nan) == "0.172"
+def test_identical_deterministic_runs_are_reported_with_an_uncertainty_of_zero():
+    # seven seeds with the same flows, as identical deterministic runs give them: the plain standard
+    # deviation leaves ~1e-17 (the mean of equal numbers is not always that number, and its
+    # rounding depends on the CPU), analysis.spread exactly 0, and so does the bootstrap built on it
+    rho = np.round(np.arange(0.10, 0.26, 0.01), 2)
+    per_seed = np.tile(np.minimum(5 * rho, 1 - rho), (7, 1))
+    assert np.std(per_seed, axis=0, ddof=1).max() > 0
+    f, f_se, _ = analysis.mean_se(per_seed)
+    assert np.all(f_se == 0)
+    x, s, _ = analysis.flow_max_density_se(rho, f, f_se, 20)
+    assert s == 0 and report._pm(x, s) == f"{x:.3g} ± 0"
+    assert report._pm(0.172, 1e-6) == "0.172 ± 1e-06" and report._pm(0.172, np.nan) == "0.172"
     assert report._pm(np.nan, 0.1) == "n/a"
 
 

@@ -14,6 +14,23 @@ import numpy as np
 BOOTSTRAP_SEED = 20160419  # fixed: the same tables give the same uncertainties
 
 
+def spread(x):
+    """Sample standard deviation (ddof = 1) over the first axis, NaNs ignored (NaN where fewer than
+    two values are finite), taken about the first finite value of each column: exactly 0 when the
+    values are all equal.  The plain formula subtracts their mean, and the mean of n equal numbers
+    is not always that number (its rounding also differs between CPUs), which left a spread of
+    ~1e-17 for identical deterministic runs; shifting by a data value is the textbook remedy and
+    changes other spreads only in their last bits.  Every uncertainty of the analysis is one."""
+    x = np.asarray(x, float)
+    if x.ndim == 0 or x.shape[0] == 0:
+        return np.full(x.shape[1:], np.nan)
+    first = np.argmax(np.isfinite(x), axis=0)
+    ref = np.take_along_axis(x, np.expand_dims(first, 0), axis=0)[0]
+    with warnings.catch_warnings(), np.errstate(invalid="ignore", divide="ignore"):
+        warnings.simplefilter("ignore", RuntimeWarning)  # columns with fewer than two finite values
+        return np.nanstd(x - np.where(np.isfinite(ref), ref, 0.0), axis=0, ddof=1)
+
+
 def mean_se(x):
     """Mean and standard error of the mean over the first axis (NaNs ignored); SE = 0 for one value."""
     x = np.asarray(x, float)
@@ -21,7 +38,7 @@ def mean_se(x):
     with warnings.catch_warnings(), np.errstate(invalid="ignore", divide="ignore"):
         warnings.simplefilter("ignore", RuntimeWarning)  # all-NaN columns (S without overtakers)
         m = np.nanmean(x, axis=0) if x.size else np.nan
-        sd = np.nanstd(x, axis=0, ddof=1) if x.shape[0] > 1 else np.zeros_like(m)
+        sd = spread(x) if x.shape[0] > 1 else np.zeros_like(m)
         se = np.where(n > 1, sd / np.sqrt(np.maximum(n, 1)), 0.0)
     return m, se, n
 
@@ -34,10 +51,7 @@ def bootstrap_values(fn, n_seeds: int, B: int, seed: int = BOOTSTRAP_SEED) -> np
 
 def bootstrap(fn, n_seeds: int, B: int, seed: int = BOOTSTRAP_SEED):
     """Standard deviation of ``fn(idx)`` over B resamples ``idx`` of the seed indices (NaNs dropped)."""
-    vals = bootstrap_values(fn, n_seeds, B, seed)
-    with warnings.catch_warnings(), np.errstate(invalid="ignore"):
-        warnings.simplefilter("ignore", RuntimeWarning)
-        return np.nanstd(vals, axis=0, ddof=1)
+    return spread(bootstrap_values(fn, n_seeds, B, seed))
 
 
 # --- relaxation time, eq. (2) -----------------------------------------------------------------
@@ -135,7 +149,7 @@ def correlation_length(G, window: int, noise_sigmas: float, min_points: int, B: 
     def maxima(idx):
         Gi = G[idx]
         m = Gi.mean(axis=0)
-        se = Gi.std(axis=0, ddof=1) / np.sqrt(len(idx)) if len(idx) > 1 else np.zeros_like(m)
+        se = spread(Gi) / np.sqrt(len(idx)) if len(idx) > 1 else np.zeros_like(m)
         r, amp = window_maxima(m, window)
         return r, amp, se[r]
 
@@ -211,9 +225,7 @@ def flow_max_density_se(rho, f, f_se, B: int, seed: int = BOOTSTRAP_SEED):
     x0 = flow_max_density(rho, f)
     rng = np.random.default_rng(seed)
     boots = np.array([flow_max_density(rho, f + rng.normal(0, 1, len(f)) * f_se) for _ in range(B)])
-    # the spread about the first value: exactly 0 when every resample gives the same vertex (the
-    # mean of n equal numbers is not always that number, and its rounding differs between CPUs)
-    return x0, float(np.std(boots - boots[0], ddof=1)), grid_step_at(rho, x0)
+    return x0, float(spread(boots)), grid_step_at(rho, x0)
 
 
 # --- measures on tables (one row per curve and density: rho, {obs}_mean, {obs}_se) ---------------
@@ -240,7 +252,7 @@ def onset_fraction_se(rho, S, S_se, frac: float, B: int, seed: int = BOOTSTRAP_S
     boots = [onset_fraction(rho, S + rng.normal(0, 1, len(S)) * S_se, frac) for _ in range(B)]
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", RuntimeWarning)
-        return onset_fraction(rho, S, frac), float(np.nanstd(boots, ddof=1))
+        return onset_fraction(rho, S, frac), float(spread(boots))
 
 
 def monotone_in(d, by: str, obs: str, sign: int = 1, sigmas: float = 0.0, net: bool = False) -> list[bool]:

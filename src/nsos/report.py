@@ -162,21 +162,13 @@ def kind_of(v: str) -> str:
     return UNRESOLVED if v.startswith(UNRESOLVED) else v
 
 
-#: an uncertainty below this fraction of its value is rounding noise of an exact value (the spread
-#: of identical deterministic runs): ``_pm`` prints it as 0
-ROUNDING_NOISE = 1e-12
-
-
 def _pm(x, s, nd=3) -> str:
-    """"x ± s".  An s below ROUNDING_NOISE·|x| is printed as 0: its digits are rounding noise (the
-    tables' SE of identical deterministic runs is ~1e-17, not 0, and the fits and sums built on it
-    round differently on different CPUs: numpy's vector kernels, OpenBLAS's LAPACK), and the
-    report must not depend on the CPU."""
+    """"x ± s" (the spread of identical deterministic runs is exactly 0: ``analysis.spread``)."""
     if not np.isfinite(x):
         return "n/a"
     if not np.isfinite(s):
         return f"{x:.{nd}g}"
-    return f"{x:.{nd}g} ± {0 if s < ROUNDING_NOISE * abs(x) else s:.2g}"
+    return f"{x:.{nd}g} ± {s:.2g}"
 
 
 def _fmax(e: pd.DataFrame, B: int):

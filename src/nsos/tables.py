@@ -90,7 +90,7 @@ def relaxation_critical(runs: pd.DataFrame, cfg: dict):
         x0, h, w = estimate(np.arange(S.shape[0]))
         boot = analysis.bootstrap_values(estimate, S.shape[0], B)
         reps[tuple(key)] = boot
-        se = np.nanstd(boot, axis=0, ddof=1)
+        se = analysis.spread(boot)
         peaks.append({"protocol": proto, **k, "rho_peak": x0, "rho_peak_se": se[0], "tau_m": h, "tau_m_se": se[1],
                       "sigma": w, "sigma_se": se[2], "n_seeds": S.shape[0], "n_rho": len(rho),
                       "grid_step": analysis.grid_step_at(rho, rho_c)})
@@ -104,9 +104,9 @@ def relaxation_critical(runs: pd.DataFrame, cfg: dict):
         e, _, e_chi2 = analysis.power_law_chi2(d["L"], d["sigma"], d["sigma_se"])
         zb = [analysis.power_law_chi2(d["L"], boot[:, b, 1], d["tau_m_se"])[0] for b in range(boot.shape[1])]
         eb = [analysis.power_law_chi2(d["L"], boot[:, b, 2], d["sigma_se"])[0] for b in range(boot.shape[1])]
-        e_se = float(np.nanstd(eb, ddof=1))
+        e_se = float(analysis.spread(eb))
         mu = -1 / e if np.isfinite(e) and e != 0 else np.nan
-        laws.append({"protocol": proto, "p": p, "q": q, "vmax": vmax, "z": z, "z_se": float(np.nanstd(zb, ddof=1)),
+        laws.append({"protocol": proto, "p": p, "q": q, "vmax": vmax, "z": z, "z_se": float(analysis.spread(zb)),
                      "z_chi2_red": z_chi2, "sigma_exponent": e, "sigma_exponent_se": e_se,
                      "sigma_chi2_red": e_chi2, "mu": mu, "mu_se": e_se / e**2 if np.isfinite(mu) else np.nan,
                      "n_L": len(d)})
