@@ -21,6 +21,7 @@ sys.path.insert(0, root)
 os.environ.setdefault("NUMBA_CACHE_DIR", "/tmp/nc_ab")
 from nsos import vector_width  # noqa: E402  (before ka/kb import numba: the production vector width)
 print(vector_width.describe())
+print(f"A = {A}\nB = {B}")
 ka = importlib.import_module("ka"); kb = importlib.import_module("kb")
 import numba; numba.set_num_threads(1)
 from nsos.simulate import stream_state, threshold

@@ -131,7 +131,7 @@ def _flags(rnd, pthr, qthr, can):
     """FLAGS of one draw: brake + 2 * overtaker (``can``: the slot may overtake).  The same byte
     either way, in the form each instruction set draws faster: compares on AVX-512, else the sign
     bits of ``stream.below``, whose overtaker bit needs no mask narrowed (paired on AVX2: NSOS
-    0.94x; docs/performance.md item 16)."""
+    0.945-0.955x; docs/performance.md item 16)."""
     if MASK_COMPARES:
         return ((rnd >> uint64(32)) < pthr) + 2 * (((rnd & LOW32) < qthr) & can)
     return np.uint8(below(rnd >> uint64(32), pthr, 1) | (below(rnd & LOW32, qthr, 2) & uint64(2 * can)))
