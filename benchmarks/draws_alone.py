@@ -18,7 +18,8 @@ from nsos import bench, vector_width  # importing nsos sets the vector width bef
 from nsos.kernels import lanes
 from nsos.params import threshold
 
-bench.pin_to_cpu(int(os.environ.get("CPU", "1")))
+if __name__ == "__main__":
+    bench.pin_to_cpu(int(os.environ.get("CPU", "1")))
 
 N, R, CALLS = 170, 112, 500
 pthr, qthr = threshold(0.25), threshold(0.25)
@@ -45,21 +46,32 @@ def vector_loops(asm):
     return out
 
 
-S0 = np.arange(1, R + 1, dtype=np.uint64) * np.uint64(0x9E3779B97F4A7C15)
-S1 = S0 ^ np.uint64(12345)
-FLAGS = np.zeros(N * R, np.uint8)
-lanes._draws(pthr, qthr, S0, S1, FLAGS, N, np.uint64(R))  # compile
-best = np.inf
-for _ in range(5):
-    t = time.perf_counter()
-    for _ in range(CALLS):
-        lanes._draws(pthr, qthr, S0, S1, FLAGS, N, np.uint64(R))
-    best = min(best, time.perf_counter() - t)
-mask = getattr(lanes, "MASK_COMPARES", "n/a (kernels before item 16)")
-print(f"{vector_width.describe()}; AVX-512 mask compares: {mask}")
-print(f"lanes._draws alone, N={N} R={R}: {best / (CALLS * N * R) * 1e9:.3f} ns per draw (fastest of 5 runs)")
-try:
-    loops = vector_loops(lanes._draws.inspect_asm(lanes._draws.signatures[0]))
-    print("vector loops (label, instructions):", loops or "none found (cached code: set NUMBA_CACHE_DIR to an empty folder)")
-except Exception as exc:  # inspection is unavailable for code loaded from numba's cache
-    print("assembly not available:", exc)
+def fastest_ns(fn, args, updates, runs=5):
+    """ns per update of ``fn(*args)`` (``updates`` each call), the fastest of ``runs`` runs of CALLS calls."""
+    fn(*args)  # compile
+    best = np.inf
+    for _ in range(runs):
+        t = time.perf_counter()
+        for _ in range(CALLS):
+            fn(*args)
+        best = min(best, time.perf_counter() - t)
+    return best / (CALLS * updates) * 1e9
+
+
+def loops_of(fn):
+    """The vector loops of fn's first compiled signature, or why they cannot be read."""
+    try:
+        return vector_loops(fn.inspect_asm(fn.signatures[0])) or "none found (cached code: set NUMBA_CACHE_DIR to an empty folder)"
+    except Exception as exc:  # inspection is unavailable for code loaded from numba's cache
+        return f"assembly not available: {exc}"
+
+
+if __name__ == "__main__":
+    S0 = np.arange(1, R + 1, dtype=np.uint64) * np.uint64(0x9E3779B97F4A7C15)
+    S1 = S0 ^ np.uint64(12345)
+    FLAGS = np.zeros(N * R, np.uint8)
+    ns = fastest_ns(lanes._draws, (pthr, qthr, S0, S1, FLAGS, N, np.uint64(R)), N * R)
+    mask = getattr(lanes, "MASK_COMPARES", "n/a (kernels before item 16)")
+    print(f"{vector_width.describe()}; AVX-512 mask compares: {mask}")
+    print(f"lanes._draws alone, N={N} R={R}: {ns:.3f} ns per draw (fastest of 5 runs)")
+    print("vector loops (label, instructions):", loops_of(lanes._draws))
