@@ -15,11 +15,12 @@ import os
 import statistics
 
 import numpy as np
-from numba import njit, uint64
 
-from draws_alone import CALLS, N, R, fastest_ns, loops_of, pthr, qthr  # noqa: E402 (sets the vector width first)
+# draws_alone imports nsos, which sets the production vector width, so it must come before numba
+from draws_alone import CALLS, N, R, fastest_ns, loops_of, pthr, qthr
 from nsos import bench
 from nsos.kernels import lanes
+from numba import njit, uint64  # noqa: E402 (after nsos: see above)
 
 U32 = np.uint32
 

@@ -38,8 +38,7 @@ def mean_se(x):
     with warnings.catch_warnings(), np.errstate(invalid="ignore", divide="ignore"):
         warnings.simplefilter("ignore", RuntimeWarning)  # all-NaN columns (S without overtakers)
         m = np.nanmean(x, axis=0) if x.size else np.nan
-        sd = spread(x) if x.shape[0] > 1 else np.zeros_like(m)
-        se = np.where(n > 1, sd / np.sqrt(np.maximum(n, 1)), 0.0)
+        se = np.where(n > 1, spread(x) / np.sqrt(np.maximum(n, 1)), 0.0)
     return m, se, n
 
 
@@ -224,7 +223,7 @@ def flow_max_density_se(rho, f, f_se, B: int, seed: int = BOOTSTRAP_SEED):
     rho, f, f_se = (np.asarray(a, float) for a in (rho, f, f_se))
     x0 = flow_max_density(rho, f)
     rng = np.random.default_rng(seed)
-    boots = np.array([flow_max_density(rho, f + rng.normal(0, 1, len(f)) * f_se) for _ in range(B)])
+    boots = [flow_max_density(rho, f + rng.normal(0, 1, len(f)) * f_se) for _ in range(B)]
     return x0, float(spread(boots)), grid_step_at(rho, x0)
 
 

@@ -166,9 +166,7 @@ def _pm(x, s, nd=3) -> str:
     """"x ± s" (the spread of identical deterministic runs is exactly 0: ``analysis.spread``)."""
     if not np.isfinite(x):
         return "n/a"
-    if not np.isfinite(s):
-        return f"{x:.{nd}g}"
-    return f"{x:.{nd}g} ± {s:.2g}"
+    return f"{x:.{nd}g} ± {s:.2g}" if np.isfinite(s) else f"{x:.{nd}g}"
 
 
 def _fmax(e: pd.DataFrame, B: int):
