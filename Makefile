@@ -6,7 +6,7 @@ SNAKEMAKE := $(VENV)/bin/snakemake
 export NUMBA_CACHE_DIR ?= $(CURDIR)/.numba_cache
 JOBS ?= 2
 
-.PHONY: venv test test-unit layers figures variants docs-variants figures-ci figures-from-tables docs-figures report lint format bench estimate calibrate clean
+.PHONY: venv test test-unit layers figures variants docs-variants followup docs-followup figures-ci figures-from-tables docs-figures report lint format bench estimate calibrate clean
 
 venv: $(VENV)/.installed
 
@@ -42,6 +42,16 @@ docs-variants: variants
 	cp results/variants.md docs/variants/variants.md
 	for d in paper_figures/variants/*/; do r=$$(basename $$d); \
 	  for f in $$d*.png; do cp $$f docs/variants/$$(basename $$f .png)_$$r.png; done; done
+
+## make followup: the follow-up study — synchronized flow, the open road (results/followup/, paper_figures/followup/)
+followup: venv
+	$(SNAKEMAKE) -j$(JOBS) followup
+
+## make docs-followup: the follow-up run, its report, JSON and figures copied under docs/followup (committed)
+docs-followup: followup
+	mkdir -p docs/followup
+	cp results/followup/followup.md results/followup/followup.json docs/followup/
+	cp paper_figures/followup/*.png docs/followup/
 
 figures-ci: venv
 	$(SNAKEMAKE) -j$(JOBS) --configfile=config/ci.yaml all

@@ -20,6 +20,22 @@ rule: headway      # for `all`; `snakemake -j2 variants` runs the others
 variants: {rules: [gap, ns-failure, twolane], figures: [3, 5, 12, 14],
            twolane: {seeds: 6, figures: [3, 4, 5, 6, 7, 8], compare: 7}}   # seeds chosen: the two-lane kernel is the slowest
 
+# --- the follow-up study (chosen; `snakemake -j2 followup`, docs/followup/; every key in the schema) ---
+followup:
+  vmax: 5
+  seeds: 8           # per point of the detector runs
+  interval: 60       # one-minute aggregates (1 step = 1 s)
+  ring: {L: 1000, steps: 21000, discard: 1000, sites: [0, 250, 500, 750], p: [0.1, 0.25], q: [0.0, 0.25, 0.5, 1.0],
+         grid: ["0.01:0.60:0.01"], series: {p: 0.25, q: [0.0, 0.5]}}
+  controls: {free: 0.1, jam: 0.5}
+  open: {L: 1000, steps: 25000, discard: 5000, sites: [250, 500, 750], p: [0.25], q: [0.0, 0.25, 0.5, 1.0],
+         points: [[0.1, 1.0], [0.3, 1.0], [1.0, 0.3], [1.0, 1.0]]}
+  phase: {L: 400, steps: 8000, discard: 3000, seeds: 3, p: 0.25, q: [0.0, 0.25, 0.5, 1.0],
+          alpha: ["0.05:1.0:0.05"], beta: ["0.05:1.0:0.05"]}
+  calibration: {L: 400, L_extrapolate: [100, 200, 400], steps: 20000, discard: 5000, seeds: 8, p: 0.25,
+                q: [0.0, 0.5], rules: [headway, ns-failure], points: [[0.1, 0.6], [0.3, 0.4], [0.6, 0.1], [0.45, 0.2], [0.8, 0.9]]}
+  criterion: {cc_max: 0.3, stopped_max: 0.05, sigmas: 4, tau_max: 30}
+
 # --- density grids (chosen): numbers and "start:stop:step" segments (stop included) ---
 grids:
   fd: ["0.01:0.30:0.01", "0.32:0.96:0.04", 0.98]     # fundamental diagrams, S(rho), m(rho)

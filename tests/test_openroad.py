@@ -7,7 +7,7 @@ import pytest
 
 from nsos import cli
 from nsos.kernels import openroad as kernel
-from nsos.openroad import open_stream_state, simulate_open, tasep_current
+from nsos.openroad import extrapolate_current, open_stream_state, simulate_open, tasep_current
 from nsos.params import ParameterError, threshold
 
 P = 0.25  # hop probability 1 - p = 0.75: alpha_c = 0.5
@@ -41,12 +41,9 @@ def test_maximal_current_phase_extrapolated_in_L(q, rule):
     over L = 100, 200, 400 gives J_inf within 4σ of the exact value (σ from the fit)."""
     Ls = np.array([100, 200, 400])
     means, ses = zip(*(_mean_se(_runs(L, q, 0.8, 0.9, rule)) for L in Ls))
-    A = np.column_stack([np.ones(3), 1 / Ls]) / np.array(ses)[:, None]
-    y = np.array(means) / np.array(ses)
-    coef, *_ = np.linalg.lstsq(A, y, rcond=None)
-    cov = np.linalg.inv(A.T @ A)
+    J_inf, se_inf, _ = extrapolate_current(Ls, means, ses)
     exact = tasep_current(0.8, 0.9, 1 - P)
-    assert abs(coef[0] - exact) < 4 * np.sqrt(cov[0, 0])
+    assert abs(J_inf - exact) < 4 * se_inf
     assert means[0] - exact > 4 * ses[0]  # at L = 100 the 1/L term itself is resolved
 
 
@@ -68,13 +65,14 @@ def test_invariants_step_by_step(vmax, q, rule):
     x, v, vnew, idx = (np.zeros(cap, np.int64) for _ in range(4))
     brk, ov, succ = (np.zeros(cap, np.uint8) for _ in range(3))
     out = np.zeros(6, np.int64)
+    lut, acc = np.full(L, -1, np.int64), np.zeros((0, 0, 2 + vmax), np.int64)
     lo = hi = cap // 2
     s0, s1 = open_stream_state(L, vmax, 0.3, q, 0.7, 0.6, 3)
     successes = 0
     for _ in range(400):
         n = hi - lo
         s0, s1, lo, hi = kernel.step(L, vmax, threshold(0.3), threshold(q), threshold(0.7), threshold(0.6), rule, x, v,
-                                     lo, hi, vnew, brk, ov, succ, idx, out, s0, s1)
+                                     lo, hi, vnew, brk, ov, succ, idx, out, s0, s1, lut, acc, -1)
         s0, s1 = np.uint64(s0), np.uint64(s1)
         xs, vs = x[lo:hi], v[lo:hi]
         assert (np.diff(xs) > 0).all() and (xs >= 0).all() and (xs < L).all()

@@ -7,6 +7,7 @@ seeds_per_job; a kill -9 mid-run loses nothing; editing one figure reruns only t
 config key reruns exactly the rules whose registry entries declare it.
 """
 
+import json
 import os
 import re
 import shutil
@@ -88,6 +89,8 @@ BAD_CONFIGS = [
     ({"vmax": 0}, "vmax"),  # out of range
     ({"discard": 5000}, "discard"),  # not below steps
     ({"seeds": 1}, "seeds"),
+    ({"followup": {"ring": {"L": 300, "sites": [0, 300]}}}, "detector site 300"),  # a detector off the ring
+    ({"followup": {"open": {"points": [[1.5, 0.5]]}}}, "followup.open.points.0.0"),  # alpha outside [0, 1]
     ({"rule": "nosuch"}, "rule"),  # not a reading of rule 2(II) (nsos.readings)
     ({"variants": {"rules": ["headway"], "figures": [3]}}, "variants.rules"),  # the default is no variant
     ({"figures": {"fig05": {"p": 1.5, "q": [0.25], "grid": "fd"}}}, "p"),
@@ -188,6 +191,26 @@ def test_variants_on_the_reduced_config(full_run):
             assert png.exists() == (rule != "twolane" or n in two["figures"])
             assert not png.exists() or png.stat().st_size > 1000
     assert (full_run / "paper_figures/variants/twolane/twolane_compare.png").stat().st_size > 1000
+    assert "Nothing to be done" in (lambda r: r.stdout + r.stderr)(smk(full_run, "-n", *CI, "all"))
+
+
+def test_followup_on_the_reduced_config(full_run):
+    """`followup` runs the study's parts (one job each) and its report: every verdict of one of the
+    four kinds, the JSON beside it, every figure; `all` stays up to date."""
+    smk(full_run, "-j2", *CI, "followup")
+    text = (full_run / "results/followup/followup.md").read_text()
+    rows = [line for line in text.splitlines() if line.startswith("| ") and "**" in line]
+    assert len(rows) >= 8
+    for line in rows:
+        assert re.search(r"\*\*(reproduced|partly|not reproduced|unresolved( at \d+ seeds)?)\*\*", line), line
+    for section in ("## Exact currents", "## Controls", "## Synchronized flow", "## Decoupled window",
+                    "## Phase boundaries"):
+        assert section in text
+    doc = json.loads((full_run / "results/followup/followup.json").read_text())
+    assert {"exact currents", "controls", "synchronized flow", "phase boundaries"} <= set(doc["sections"])
+    for png in (full_run / "paper_figures/followup").glob("*.png"):
+        assert png.stat().st_size > 1000
+    assert len(list((full_run / "paper_figures/followup").glob("*.png"))) == 6
     assert "Nothing to be done" in (lambda r: r.stdout + r.stderr)(smk(full_run, "-n", *CI, "all"))
 
 

@@ -6,7 +6,8 @@ kernel with and without g(r)):
   scalar      the production scalar kernel (kernels.run_replica), one replica
   NS / NSOS   the production structure-of-arrays kernel (kernels.run_group), LANES replicas
 then the readings of a variants job apart and together (kernels.run_readings), and the two-lane
-road (kernels.twolane, one replica after the other) paired with the NSOS SoA kernel.
+road (kernels.twolane, one replica after the other) paired with the NSOS SoA kernel, and the
+loop detectors (kernels.detectors.run_ring) paired with the scalar kernel whose state they read.
 """
 
 from __future__ import annotations
@@ -20,7 +21,7 @@ import numpy as np
 
 from . import kernels, vector_width
 from .kernels import reference as reference_kernel
-from .kernels import twolane
+from .kernels import detectors, twolane
 from .readings import DEFAULT, READINGS
 from .params import ParameterError, n_vehicles, stream_state, threshold
 
@@ -30,6 +31,7 @@ QS = (0.0, 0.25)
 LANES = 100  # the paper's 100 initial configurations per point
 G_RMAX, G_EVERY, G_TARGET = 150, 10, 1.5  # config.yaml's correlation settings; the performance issue's target
 TWOLANE_BUDGET = 2.0  # the two-lane kernel's budget: ns per vehicle-update against NSOS's (the two-lane issue)
+DETECTOR_SITES = (0, 250, 500, 750)  # the follow-up study's ring detectors (config followup.ring.sites)
 TWOLANE_REPLICAS = 4  # replicas of a two-lane timing (its cost per update does not depend on their number)
 #: the readings a variants job simulates together (every reading but the default)
 VARIANT_RULES = tuple(r for r in READINGS if r != DEFAULT)
@@ -134,6 +136,28 @@ def time_scalar(rho, q, steps, repeats=3):
     return median_time(fn, repeats) / (N * steps) * 1e9
 
 
+def detector_calls(rho, q, steps, sites=DETECTOR_SITES, interval=60):
+    """(scalar, with detectors, N): the scalar kernel's run and the same run with loop detectors."""
+    N = n_vehicles(L, rho)
+    s0, s1 = stream_state(L, N, VMAX, P_BRAKE, q, 0)
+    c = np.zeros(kernels.N_COUNTERS, np.int64)
+    g = np.zeros(1, np.int64)
+    e = np.zeros(0, np.int64)
+    lut = np.full(L, -1, np.int64)
+    lut[list(sites)] = np.arange(len(sites))
+    acc = np.zeros(((steps - steps // 2) // interval, len(sites), detectors.n_fields(VMAX)), np.int64)
+
+    def plain():
+        kernels.run_replica(L, N, VMAX, threshold(P_BRAKE), threshold(q), 0, steps, steps // 2, s0, s1, 0, 1, c, g, e, 0)
+
+    def detected():
+        acc[:] = 0
+        detectors.run_ring(L, N, VMAX, threshold(P_BRAKE), threshold(q), 0, steps, steps // 2, s0, s1, lut, interval, c,
+                           acc)
+
+    return plain, detected, N
+
+
 def time_reference(ref, rho, q, steps, repeats=3):
     N = n_vehicles(L, rho)
     return median_time(lambda: ref.run(L, N, VMAX, P_BRAKE, q, steps, steps // 2, 1), repeats) / (N * steps) * 1e9
@@ -229,6 +253,18 @@ def main(quick: bool = False, reference: bool = True, cpu: int | None = None) ->
             ratios.append(t_two / t_one)
             print(f"{q:>5.2f} {rho:>5.2f} {t_two:>9.2f} {t_one:>9.2f} {t_two / t_one:>6.2f}", flush=True)
     print(f"median two-lane / NSOS (q = 0.25): {statistics.median(ratios[len(RHOS):]):.2f}")
+    print(f"loop detectors (kernels.detectors.run_ring, {len(DETECTOR_SITES)} sites, one-minute intervals) against the "
+          "scalar kernel whose state they read, paired runs:")
+    print(f"{'q':>5} {'rho':>5} {'scalar':>8} {'detectors':>10} {'ratio':>6}")
+    ratios = []
+    for q in (0.0, 0.25):
+        for rho in RHOS:
+            plain, detected, N = detector_calls(rho, q, steps)
+            ts = paired_times([plain, detected], repeats)
+            t_plain, t_det = (statistics.median(t) * 1e9 / (N * steps) for t in ts)
+            ratios.append(statistics.median(b / a for a, b in zip(ts[0], ts[1])))
+            print(f"{q:>5.2f} {rho:>5.2f} {t_plain:>8.2f} {t_det:>10.2f} {ratios[-1]:>6.2f}", flush=True)
+    print(f"median detectors / scalar: {statistics.median(ratios):.2f}")
     print("(ns per vehicle-update; 'SoA/ref' = production / reference; targets: docs/performance.md)")
     return 0
 

@@ -1,4 +1,4 @@
-"""The ``nsos`` command line: simulate, spacetime, bench, estimate, calibrate, compare, render."""
+"""The ``nsos`` command line: simulate, spacetime, bench, estimate, calibrate, compare, followup, render."""
 
 from __future__ import annotations
 
@@ -47,6 +47,40 @@ def parse_rhos(text: str) -> list[float]:
                              "stop >= start, or a comma list of these") from None
 
 
+def parse_sites(text: str) -> list[int]:
+    """'0,250,500' -> detector sites (checked against the road by nsos.detection.check_detectors)."""
+    try:
+        return [int(t) for t in text.split(",")]
+    except ValueError:
+        raise ParameterError(f"detectors={text!r} is invalid: expected a comma list of integer cells") from None
+
+
+def _detector_args(a) -> list[int] | None:
+    """--detectors/--interval/--series-out: all or none; the sites, or None without detectors."""
+    if a.detectors is None:
+        for name, val in (("interval", a.interval), ("series_out", a.series_out)):
+            if val is not None:
+                raise ParameterError(f"--{name.replace('_', '-')} {val} needs --detectors")
+        return None
+    if a.series_out is None:
+        raise ParameterError("--detectors needs --series-out: the file for the per-interval series")
+    if a.model == TWOLANE:
+        raise ParameterError(f"--detectors does not apply to --model {TWOLANE} (detectors: NS and NSOS, ring and open road)")
+    if a.interval is None:
+        a.interval = 60
+    return parse_sites(a.detectors)
+
+
+def _write_series(frames, out: str) -> None:
+    import pandas as pd
+
+    from .io import write_csv
+
+    df = pd.concat(frames, ignore_index=True)
+    write_csv(df, out)
+    print(f"nsos: wrote {len(df)} detector rows to {out}", file=sys.stderr)
+
+
 def progress(iterable, desc: str, total: int | None = None):
     """A progress bar on stderr (tqdm) when stderr is a terminal and the work lasts over
     NSOS_PROGRESS_DELAY seconds (default 2); the plain iterable otherwise.  It only watches:
@@ -87,6 +121,7 @@ def _write_rows(df, out: str) -> int:
 def _cmd_simulate_open(a) -> int:
     import pandas as pd
 
+    from .detection import check_detectors
     from .openroad import OPEN_COLUMNS, check_open, simulate_open
 
     if a.rho is not None:
@@ -100,13 +135,22 @@ def _cmd_simulate_open(a) -> int:
     seeds = parse_seeds(a.seeds)
     discard = a.steps // 2 if a.discard is None else a.discard
     rule = a.rule or DEFAULT
+    sites = _detector_args(a)
     for s in seeds:  # every seed is checked before anything runs or is written
         check_open(a.L, a.vmax, a.p, a.q, a.alpha, a.beta, a.steps, discard, s, rule)
-    rows = []
+    if sites is not None:
+        check_detectors(sites, a.interval, a.L, a.steps - discard, boundary="open")
+    rows, series = [], []
     with progress(seeds, "nsos simulate: seeds") as it:
         for s in it:
-            rows.append(simulate_open(a.L, a.vmax, a.p, a.q, a.alpha, a.beta, a.steps, discard, s, rule).row())
+            r = simulate_open(a.L, a.vmax, a.p, a.q, a.alpha, a.beta, a.steps, discard, s, rule, sites=sites or (),
+                              interval=a.interval or 60)
+            rows.append(r.row())
+            if sites is not None:
+                series.append(r.detectors.frame())
     df = pd.DataFrame(rows)[OPEN_COLUMNS]
+    if sites is not None:
+        _write_series(series, a.series_out)
     return _write_rows(df, a.out)
 
 
@@ -127,13 +171,41 @@ def _cmd_simulate(a) -> int:
     seeds = parse_seeds(a.seeds)
     discard = a.steps // 2 if a.discard is None else a.discard
     rule = variant(a.model, a.rule or DEFAULT)
+    sites = _detector_args(a)
     # every density is checked before anything runs or is written
     for r in rhos:
         Params(a.L, r, a.vmax, a.p, a.q, a.steps, discard, 0, rule)
+    if sites is not None:
+        return _simulate_detectors(a, rhos, seeds, discard, rule, sites)
     with progress(None, "nsos simulate: densities", total=len(rhos)) as bar:
         df = curve_frame(a.L, rhos, seeds, a.vmax, a.p, a.q, a.steps, discard, threads=a.threads,
                          progress=lambda *_: bar.update(), rule=rule)
     df = df[CSV_COLUMNS + (EXTRA_COLUMNS if a.extra else []) + (TWOLANE_COLUMNS if rule == TWOLANE else [])]
+    return _write_rows(df, a.out)
+
+
+def _simulate_detectors(a, rhos, seeds, discard, rule, sites) -> int:
+    """The ring with detectors: one run per (rho, seed) (nsos.detect); the same rows as without."""
+    import pandas as pd
+
+    from .detect import detect
+    from .detection import SERIES_COLUMNS, check_detectors
+    from .simulate import CSV_COLUMNS, EXTRA_COLUMNS
+
+    for s in seeds:
+        if s < 0:
+            raise ParameterError(f"seed={s} is invalid: seeds must be integers >= 0")
+    check_detectors(sites, a.interval, a.L, a.steps - discard)
+    rows, series = [], []
+    with progress(None, "nsos simulate: runs", total=len(rhos) * len(seeds)) as bar:
+        for rho in rhos:
+            for s in seeds:
+                res, ser = detect(a.L, rho, a.vmax, a.p, a.q, a.steps, discard, s, sites, a.interval, rule)
+                rows.append(res.row())
+                series.append(ser.frame().assign(rho=rho)[["rho", *SERIES_COLUMNS]])
+                bar.update()
+    df = pd.DataFrame(rows)[CSV_COLUMNS + (EXTRA_COLUMNS if a.extra else [])]
+    _write_series(series, a.series_out)
     return _write_rows(df, a.out)
 
 
@@ -192,6 +264,34 @@ def _cmd_compare(a) -> int:
     return 0 if not (r["differ"] or r["only_a"] or r["only_b"]) else 1
 
 
+def _cmd_followup(a) -> int:
+    """The follow-up study without Snakemake: its parts' tables, then its report and figures."""
+    from pathlib import Path
+
+    from . import config as nsconfig
+    from .followup import plots, render, study
+    from .io import write_csv
+
+    cfg = nsconfig.load(a.configfile, a.base)
+    fc = cfg["followup"]
+    study.check(fc)
+    parts = list(study.PARTS) if a.part is None else [a.part]
+    out = Path(a.out)
+    for part in parts:
+        for name, df in study.run(fc, part).items():
+            write_csv(df, out / f"{name}.csv")
+            print(f"nsos followup: wrote {out / f'{name}.csv'}", file=sys.stderr)
+    if a.part is not None:
+        return 0
+    import pandas as pd
+
+    tables = {n: pd.read_csv(out / f"{n}.csv") for ts in study.PARTS.values() for n in ts}
+    figs = [Path(a.figures) / f"{n}.{ext}" for n in plots.NAMES for ext in ("pdf", "png")]
+    for p in render.write(tables, fc, None, out / "followup.md", out / "followup.json", figs):
+        print(f"nsos followup: wrote {p}", file=sys.stderr)
+    return 0
+
+
 def _cmd_render(a) -> int:
     from .render import from_tables
 
@@ -224,6 +324,13 @@ def build_parser() -> argparse.ArgumentParser:
                         "with flow (bond current) and density (bulk occupation)")
     s.add_argument("--alpha", type=float, default=None, help="open road: entry probability per step, in [0,1]")
     s.add_argument("--beta", type=float, default=None, help="open road: exit probability per step, in [0,1]")
+    s.add_argument("--detectors", default=None,
+                   help="loop detectors at these cells (a comma list; the open road: 1 .. L-1): their per-interval "
+                        "flow, speed, occupancy and local density go to --series-out (docs/model.md, \"Detectors\"); "
+                        "the main table is unchanged")
+    s.add_argument("--interval", type=int, default=None,
+                   help="detector aggregation interval in steps (default 60: one minute at 1 step = 1 s)")
+    s.add_argument("--series-out", default=None, help="CSV file for the detector series (with --detectors)")
     s.add_argument("--model", default="nsos", choices=MODELS,
                    help="nsos (default; q = 0: NS) or twolane, the road with a passing lane (docs/model.md, "
                         "\"The two-lane road\"; its columns flow_driving ... order_passing are added)")
@@ -268,6 +375,15 @@ def build_parser() -> argparse.ArgumentParser:
     k.add_argument("--published", action="store_true",
                    help="compare a's published docs/ (figures, tables, report, claims, variants) with b's run")
     k.set_defaults(func=_cmd_compare)
+
+    f = sub.add_parser("followup", help="the follow-up study (synchronized flow, the open road) without Snakemake")
+    f.add_argument("--configfile", default="config.yaml", help="the config whose followup section is run")
+    f.add_argument("--base", default=None, help=argparse.SUPPRESS)
+    f.add_argument("--part", default=None, choices=("calibration", "ring", "open", "phase"),
+                   help="only this part's tables (default: every part, then the report and figures)")
+    f.add_argument("--out", default=paths.FOLLOWUP, help="folder for the tables, followup.md and followup.json")
+    f.add_argument("--figures", default=f"{paths.FIGURES}/followup", help="folder for the figures")
+    f.set_defaults(func=_cmd_followup)
 
     r = sub.add_parser("render", help="every figure and the report from published tables, without simulating")
     r.add_argument("--from", dest="source", default=paths.DOCS_RESULTS,

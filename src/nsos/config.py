@@ -25,11 +25,14 @@ class ConfigError(ValueError):
 
 
 def schema() -> dict:
-    """The schema, with the readings of rule 2(II) (nsos.readings) as the enums of ``rule`` and
-    ``variants.rules``: they are listed in one place only."""
+    """The schema, with the readings of rule 2(II) (nsos.readings) as the enums of ``rule``,
+    ``variants.rules`` and the follow-up study's readings: they are listed in one place only."""
     s = yaml.safe_load(SCHEMA_FILE.read_text())
     s["properties"]["rule"]["enum"] = list(READINGS)
     s["properties"]["variants"]["properties"]["rules"]["items"]["enum"] = [r for r in VARIANTS if r != DEFAULT]
+    f = s["properties"]["followup"]["properties"]
+    f["rule"]["enum"] = list(READINGS)
+    f["calibration"]["properties"]["rules"]["items"]["enum"] = list(READINGS)
     return s
 
 

@@ -42,6 +42,97 @@ properties:
           compare: {type: integer, minimum: 3, maximum: 8, default: 7, description: "the figure whose stationary tables (NSOS and the two-lane road) give the comparison figure and the regimes table of variants.md; one of its figures"}
           seeds: {type: integer, minimum: 2, default: 6, description: "seeds per density of its q > 0 curves (its kernel is the slowest; a q = 0 curve is the NS model and keeps the main run's seeds)"}
           figures: {type: array, items: {type: integer, minimum: 3, maximum: 8}, minItems: 1, uniqueItems: true, default: [3, 4, 5, 6, 7, 8], description: "the figures whose curves it simulates (their claims are computed for it; g(r) and the relaxation runs of Figs. 9-14 are not)"}
+  followup:
+    type: object
+    description: "the `followup` target (not part of `all`): synchronized flow tested with loop detectors on the ring and the open road, the open road calibrated on the exact TASEP currents, and its (alpha, beta) phase diagram (docs/followup.md)"
+    default: {}
+    additionalProperties: false
+    properties:
+      vmax: {type: integer, minimum: 1, default: 5, description: "maximum velocity of the ring, open-road and phase-diagram runs"}
+      rule: {type: string, default: headway, description: "the reading of rule 2(II) of the NSOS runs (nsos.readings.READINGS)"}
+      seeds: {type: integer, minimum: 2, default: 8, description: "seeds per point of the detector runs (ring and open road)"}
+      interval: {type: integer, minimum: 1, default: 60, description: "detector aggregation interval in steps (60: one minute at 1 step = 1 s)"}
+      ring:
+        type: object
+        description: "detectors on the ring: a density sweep per (p, q)"
+        default: {}
+        additionalProperties: false
+        properties:
+          L: {type: integer, minimum: 10, default: 1000, description: "ring length"}
+          steps: {type: integer, minimum: 2, default: 21000, description: "steps per run"}
+          discard: {type: integer, minimum: 0, default: 1000, description: "unsampled first steps"}
+          sites: {type: array, items: {type: integer, minimum: 0}, minItems: 1, uniqueItems: true, default: [0, 250, 500, 750], description: "detector cells (each detector's series is correlated on its own, then averaged)"}
+          p: {type: array, items: {$ref: "#/definitions/prob"}, minItems: 1, default: [0.1, 0.25], description: "braking probabilities swept"}
+          q: {type: array, items: {$ref: "#/definitions/prob"}, minItems: 1, default: [0.0, 0.25, 0.5, 1.0], description: "overtaking probabilities swept (q = 0: the NS model, the control)"}
+          grid: {$ref: "#/definitions/grid", default: ["0.01:0.60:0.01"], description: "densities of the sweep"}
+          series:
+            type: object
+            description: "the curves whose one-minute series (seed 0, first detector) and autocorrelations are kept for the figures"
+            default: {p: 0.25, q: [0.0, 0.5]}
+            additionalProperties: false
+            properties:
+              p: {$ref: "#/definitions/prob", default: 0.25, description: "their braking probability"}
+              q: {type: array, items: {$ref: "#/definitions/prob"}, default: [0.0, 0.5], description: "their q values"}
+      controls:
+        type: object
+        description: "the known answers of the criterion: p = q = 0 rings in deterministic free flow and in a deterministic jam"
+        default: {free: 0.1, jam: 0.5}
+        additionalProperties: false
+        properties:
+          free: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.1, description: "free-flow density (below 1/(vmax+1): every vehicle at vmax, cc = +1)"}
+          jam: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.5, description: "jammed density (above 1/(vmax+1): J = 1 - rho locally, cc near -1)"}
+      open:
+        type: object
+        description: "detectors on the open road at chosen (alpha, beta)"
+        default: {}
+        additionalProperties: false
+        properties:
+          L: {type: integer, minimum: 10, default: 1000, description: "road length"}
+          steps: {type: integer, minimum: 2, default: 25000, description: "steps per run (from the empty road)"}
+          discard: {type: integer, minimum: 0, default: 5000, description: "unsampled first steps"}
+          sites: {type: array, items: {type: integer, minimum: 1}, minItems: 1, uniqueItems: true, default: [250, 500, 750], description: "detector cells (1 .. L-1)"}
+          p: {type: array, items: {$ref: "#/definitions/prob"}, minItems: 1, default: [0.25], description: "braking probabilities"}
+          q: {type: array, items: {$ref: "#/definitions/prob"}, minItems: 1, default: [0.0, 0.25, 0.5, 1.0], description: "overtaking probabilities (q = 0: NS)"}
+          points: {type: array, items: {type: array, items: {$ref: "#/definitions/prob"}, minItems: 2, maxItems: 2}, minItems: 1, default: [[0.1, 1.0], [0.3, 1.0], [1.0, 0.3], [1.0, 1.0]], description: "(alpha, beta) points"}
+      phase:
+        type: object
+        description: "the open road's (alpha, beta) phase diagram"
+        default: {}
+        additionalProperties: false
+        properties:
+          L: {type: integer, minimum: 10, default: 400, description: "road length"}
+          steps: {type: integer, minimum: 2, default: 8000, description: "steps per run"}
+          discard: {type: integer, minimum: 0, default: 3000, description: "unsampled first steps"}
+          seeds: {type: integer, minimum: 2, default: 3, description: "seeds per grid point"}
+          p: {$ref: "#/definitions/prob", default: 0.25, description: "braking probability"}
+          q: {type: array, items: {$ref: "#/definitions/prob"}, minItems: 1, default: [0.0, 0.25, 0.5, 1.0], description: "overtaking probabilities"}
+          alpha: {$ref: "#/definitions/grid", default: ["0.05:1.0:0.05"], description: "entry probabilities"}
+          beta: {$ref: "#/definitions/grid", default: ["0.05:1.0:0.05"], description: "exit probabilities"}
+      calibration:
+        type: object
+        description: "the open road at vmax = 1 against the exact parallel-update TASEP currents"
+        default: {}
+        additionalProperties: false
+        properties:
+          L: {type: integer, minimum: 10, default: 400, description: "road length of the low- and high-density points"}
+          L_extrapolate: {type: array, items: {type: integer, minimum: 10}, minItems: 2, default: [100, 200, 400], description: "lengths of the maximal-current points, extrapolated as J_inf + c/L"}
+          steps: {type: integer, minimum: 2, default: 20000, description: "steps per run"}
+          discard: {type: integer, minimum: 0, default: 5000, description: "unsampled first steps"}
+          seeds: {type: integer, minimum: 2, default: 8, description: "seeds per point"}
+          p: {$ref: "#/definitions/prob", default: 0.25, description: "braking probability (hop probability 1 - p)"}
+          q: {type: array, items: {$ref: "#/definitions/prob"}, minItems: 1, default: [0.0, 0.5], description: "overtaking probabilities"}
+          rules: {type: array, items: {type: string}, minItems: 1, default: [headway, ns-failure], description: "readings of rule 2(II) calibrated"}
+          points: {type: array, items: {type: array, items: {$ref: "#/definitions/prob"}, minItems: 2, maxItems: 2}, minItems: 1, default: [[0.1, 0.6], [0.3, 0.4], [0.6, 0.1], [0.45, 0.2], [0.8, 0.9]], description: "(alpha, beta): low density, low density, high density, high density, maximal current"}
+      criterion:
+        type: object
+        description: "the synchronized-flow criterion (nsos.synchronized; docs/model.md)"
+        default: {cc_max: 0.3, stopped_max: 0.05, sigmas: 4, tau_max: 30}
+        additionalProperties: false
+        properties:
+          cc_max: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.3, description: "|cc_{J,rho}(0)| below this: flow and density decoupled"}
+          stopped_max: {type: number, minimum: 0, maximum: 1, default: 0.05, description: "share of the steps with a standing vehicle on the detector above which the state is jammed (stop-and-go)"}
+          sigmas: {type: number, exclusiveMinimum: 0, default: 4, description: "a point is decided when its bounds are cleared by this many standard errors over seeds"}
+          tau_max: {type: integer, minimum: 1, default: 30, description: "largest lag of the autocorrelations (intervals)"}
   plan_cores: {type: integer, minimum: 1, default: 2, description: "cores the job layout is planned for: a curve whose one job would run longer than the predicted total work / plan_cores is split into runs of densities (then seeds), so that the critical path shrinks with the cores (nsos estimate --cores K); the results do not depend on it"}
   min_job_s: {type: number, minimum: 0, default: 30, description: "no layout splits a curve into jobs shorter than this on average (seconds predicted by nsos.costmodel): a shorter job spends about as long starting (interpreter, imports, numba cache; seconds more on a cluster) as it saves; the results do not depend on it"}
   threads: {type: integer, minimum: 1, default: 1, description: "numba threads of a simulation job (snakemake threads:)"}

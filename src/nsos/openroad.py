@@ -10,10 +10,12 @@ from __future__ import annotations
 
 import hashlib
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
+from typing import Sequence
 
 import numpy as np
 
+from .detection import DetectorSeries, accumulator, check_detectors, lookup
 from .kernels import openroad
 from .params import MODEL_VERSION, ParameterError, threshold
 from .readings import DEFAULT, READINGS
@@ -46,6 +48,8 @@ class OpenResult:
     outflow: float
     mean_velocity: float
     success_rate: float
+    #: the run's detector series when detector sites were given (``nsos.detection``)
+    detectors: DetectorSeries | None = field(default=None, compare=False)
 
     def row(self) -> dict:
         return {c: getattr(self, c) for c in OPEN_COLUMNS}
@@ -86,13 +90,21 @@ def open_stream_state(L, vmax, p, q, alpha, beta, seed) -> tuple[np.uint64, np.u
 
 
 def simulate_open(L: int, vmax: int, p: float, q: float, alpha: float, beta: float, steps: int, discard: int,
-                  seed: int, rule: str = DEFAULT) -> OpenResult:
-    """One replica of the open road from the empty road; the last ``steps - discard`` steps sampled."""
+                  seed: int, rule: str = DEFAULT, sites: Sequence[int] = (), interval: int = 60) -> OpenResult:
+    """One replica of the open road from the empty road; the last ``steps - discard`` steps sampled.
+    With detector ``sites`` (cells 1 .. L-1) the result carries their series, aggregated every
+    ``interval`` sampled steps; the run itself is the same bit for bit."""
     check_open(L, vmax, p, q, alpha, beta, steps, discard, seed, rule)
     s0, s1 = open_stream_state(L, vmax, p, q, alpha, beta, seed)
     c = np.zeros(openroad.N_COUNTERS, np.int64)
+    if len(sites):
+        sites = check_detectors(sites, interval, L, steps - discard, boundary="open")
+        acc = accumulator(sites, interval, steps - discard, vmax)
+    else:
+        acc, interval = accumulator((), 1, 0, vmax), 1
     openroad.run(L, vmax, threshold(p), threshold(q), threshold(alpha), threshold(beta), READINGS.index(rule),
-                 steps, discard, s0, s1, c)
+                 steps, discard, s0, s1, c, lookup(sites, L), int(interval), acc)
+    series = DetectorSeries(tuple(sites), int(interval), acc, int(seed)) if len(sites) else None
     T = steps - discard
     on = c[openroad.C_ON_ROAD]
     draws = c[openroad.C_DRAWS]
@@ -101,7 +113,7 @@ def simulate_open(L: int, vmax: int, p: float, q: float, alpha: float, beta: flo
                       density=float(c[openroad.C_BULK] / (T * ((3 * L) // 4 - L // 4))),
                       inflow=float(c[openroad.C_ENTRIES] / T), outflow=float(c[openroad.C_EXITS] / T),
                       mean_velocity=float(c[openroad.C_VSUM] / on) if on else float("nan"),
-                      success_rate=float(c[openroad.C_SUCCESS] / draws) if draws else float("nan"))
+                      success_rate=float(c[openroad.C_SUCCESS] / draws) if draws else float("nan"), detectors=series)
 
 
 def tasep_current(alpha: float, beta: float, hop: float) -> float:
@@ -119,3 +131,19 @@ def tasep_current(alpha: float, beta: float, hop: float) -> float:
     if alpha > ac and beta > ac:
         return (1 - math.sqrt(1 - hop)) / 2
     return float("nan")
+
+
+def extrapolate_current(Ls, means, ses) -> tuple[float, float, float]:
+    """The current of the infinite road from runs at several L: the weighted least-squares fit
+    J(L) = J_inf + c/L (the maximal-current phase's leading finite-size term); (J_inf, its σ from
+    the fit, chi² per degree of freedom, NaN with only two L)."""
+    Ls, means, ses = (np.asarray(a, float) for a in (Ls, means, ses))
+    if len(Ls) < 2:
+        raise ValueError(f"Ls={list(Ls)} is invalid: an extrapolation in 1/L needs two or more lengths")
+    A = np.column_stack([np.ones(len(Ls)), 1 / Ls]) / ses[:, None]
+    y = means / ses
+    coef, *_ = np.linalg.lstsq(A, y, rcond=None)
+    cov = np.linalg.inv(A.T @ A)
+    dof = len(Ls) - 2
+    chi2 = float(((A @ coef - y) ** 2).sum() / dof) if dof else float("nan")
+    return float(coef[0]), float(np.sqrt(cov[0, 0])), chi2

@@ -19,6 +19,10 @@ LOGS = "logs"
 PROVENANCE = f"{RESULTS}/tables/provenance.json"
 VARIANTS_TABLE = f"{RESULTS}/variants.md"
 NUMBA_CACHE = f"{RESULTS}/numba_cache"
+#: the follow-up study (snakemake -j2 followup): its tables, report and figures
+FOLLOWUP = f"{RESULTS}/followup"
+FOLLOWUP_REPORT = f"{FOLLOWUP}/followup.md"
+FOLLOWUP_JSON = f"{FOLLOWUP}/followup.json"
 
 #: the published copy of a run (make docs-figures, make docs-variants; nsos render reads it)
 DOCS = "docs"
@@ -27,6 +31,15 @@ DOCS_FIGURES = f"{DOCS}/figures"
 DOCS_VARIANTS = f"{DOCS}/variants"
 DOCS_REPORT = f"{DOCS}/reproduction.md"
 DOCS_CLAIMS = f"{DOCS}/claims.json"
+DOCS_FOLLOWUP = f"{DOCS}/followup"
+
+
+def followup_table(name: str) -> str:
+    return f"{FOLLOWUP}/{name}.csv"
+
+
+def followup_figure(name: str, ext: str) -> str:
+    return f"{FIGURES}/followup/{name}.{ext}"
 
 
 def variant(reading: str) -> str:

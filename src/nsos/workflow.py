@@ -17,8 +17,11 @@ from pathlib import Path
 
 from . import costmodel, kernels, paths
 from .figures import FIGURES, Figure, plot_config, table_config
+from .followup import plots as followup_plots
+from .followup import study as followup_study
 from .config import ConfigError
 from .grids import expand_grid
+from .params import ParameterError
 from .plan import Plan, build, parse_block
 from .plots import twolane as twolane_plot
 from .readings import TWOLANE, curve_suffix
@@ -43,6 +46,12 @@ CORE_SOURCES = (*(f"kernels/{n}" for n in kernels.SOURCES), *_API_SOURCES)
 TWOLANE_CORE_SOURCES = (*(f"kernels/{n}" for n in kernels.TWOLANE_SOURCES), *_API_SOURCES)
 TABLE_SOURCES = ("tables.py", "analysis.py")
 REPORT_SOURCES = (*(f"report/{n.name}" for n in sorted((PACKAGE / "report").glob("*.py"))), "analysis.py", "paper.py")
+#: the follow-up study's simulations (ring and open road with detectors) and its report and figures
+FOLLOWUP_SOURCES = ("kernels/stream.py", "kernels/rules.py", "kernels/detectors.py", "kernels/openroad.py",
+                    *_API_SOURCES, "detection.py", "detect.py", "openroad.py", "grids.py", "synchronized.py",
+                    "followup/study.py")
+FOLLOWUP_REPORT_SOURCES = ("followup/report.py", "followup/plots.py", "synchronized.py", "detection.py", "openroad.py",
+                           "report/verdicts.py", "plotting.py")
 
 
 def check_config(config: dict, figures) -> None:
@@ -108,6 +117,12 @@ class Workflow:
         self.twolane_hash = source_hash(*TWOLANE_CORE_SOURCES)
         self.table_hash = source_hash(*TABLE_SOURCES)
         self.report_hash = source_hash(*REPORT_SOURCES)
+        self.followup_hash = source_hash(*FOLLOWUP_SOURCES)
+        self.followup_report_hash = source_hash(*FOLLOWUP_REPORT_SOURCES)
+        try:
+            followup_study.check(self.config["followup"])
+        except ParameterError as e:
+            raise ConfigError(f"followup: {e}") from None
 
     # --- readings and their output prefixes ---------------------------------------------------
 
@@ -280,6 +295,19 @@ class Workflow:
     def variants_claims(self) -> dict:
         """{reading: its claims.json} for the variants table, the config's reading first."""
         return {self.reading(v): paths.claims(v) for v in ["", *self.variants]}
+
+    # --- the follow-up study (followup.smk) -----------------------------------------------------
+
+    def followup_parts(self) -> dict[str, list[str]]:
+        """{part: its tables} (nsos.followup.study.PARTS)."""
+        return {part: [paths.followup_table(t) for t in tables] for part, tables in followup_study.PARTS.items()}
+
+    def followup_figures(self) -> list[str]:
+        return [paths.followup_figure(n, ext) for n in followup_plots.NAMES for ext in ("pdf", "png")]
+
+    def followup_targets(self) -> list[str]:
+        """`followup`: its report, the report's JSON and its figures."""
+        return [paths.FOLLOWUP_REPORT, paths.FOLLOWUP_JSON, *self.followup_figures()]
 
     def variants_targets(self) -> list[str]:
         cmp = self.twolane_compared()

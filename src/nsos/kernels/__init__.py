@@ -6,7 +6,9 @@
                 call), bit-identical to rules.py per replica
   stream.py     the per-replica random stream and the random initial state, shared by all
   twolane.py    the two-lane road (a driving and a passing lane), one replica per numba task
-  openroad.py   NS and NSOS between an entrance and an exit (the open road), one replica
+  openroad.py   NS and NSOS between an entrance and an exit (the open road), one replica, with
+                its loop detectors
+  detectors.py  virtual loop detectors on the ring (rules.py's replica, its state read after each step)
   reference.py  a plain baseline implementation, only for ``nsos bench``'s speed comparison
 """
 

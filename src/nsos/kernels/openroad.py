@@ -21,6 +21,7 @@ exit beta (de Gier & Nienhuis 1999; Evans, Rajewsky & Speer 1999), whose current
 import numpy as np
 from numba import njit, uint64
 
+from .detectors import D_OCC, D_PASS, D_STOPPED
 from .rules import RULE_GAP, RULE_NS_FAILURE
 from .stream import LOW32, next_draw
 
@@ -53,10 +54,12 @@ def _recentre(x, v, lo, hi):
 
 
 @njit(cache=True)
-def step(L, vmax, pthr, qthr, athr, bthr, rule, x, v, lo, hi, vnew, brk, ov, succ, idx, out, s0, s1):
+def step(L, vmax, pthr, qthr, athr, bthr, rule, x, v, lo, hi, vnew, brk, ov, succ, idx, out, s0, s1, lut, acc, slot):
     """One step in place; returns (s0, s1, lo, hi).  ``out`` (int64[6]): bond crossings, entries,
     exits, speed sum, overtaker draws, successes of the step.  vnew, brk, ov, succ, idx: scratch of
-    the buffer's size."""
+    the buffer's size.  With slot >= 0 the detectors (``lut``, kernels.detectors) add the step to
+    interval ``slot`` of ``acc``: the vehicles crossing their bonds (the leaving one included) and, after
+    the entry, their cells' occupation."""
     use_rng = pthr != 0 or qthr != 0
     nov = 0
     front = hi - 1
@@ -129,6 +132,11 @@ def step(L, vmax, pthr, qthr, athr, bthr, rule, x, v, lo, hi, vnew, brk, ov, suc
     for j in range(lo, hi):
         xn = x[j] + vnew[j]
         cross += min(xn, L - 1) - x[j]
+        if slot >= 0:
+            for c in range(x[j] + 1, min(xn, L - 1) + 1):
+                d = lut[c]
+                if d >= 0:
+                    acc[slot, d, D_PASS + vnew[j] - 1] += 1
         x[j] = xn
         v[j] = vnew[j]
     if nsucc > 0:
@@ -158,6 +166,11 @@ def step(L, vmax, pthr, qthr, athr, bthr, rule, x, v, lo, hi, vnew, brk, ov, suc
             entries = 1
     for j in range(lo, hi):
         vs += v[j]
+        if slot >= 0:
+            d = lut[x[j]]
+            if d >= 0:
+                acc[slot, d, D_OCC] += 1
+                acc[slot, d, D_STOPPED] += v[j] == 0
     out[0] = cross
     out[1] = entries
     out[2] = exits
@@ -168,8 +181,10 @@ def step(L, vmax, pthr, qthr, athr, bthr, rule, x, v, lo, hi, vnew, brk, ov, suc
 
 
 @njit(cache=True)
-def run(L, vmax, pthr, qthr, athr, bthr, rule, steps, discard, s0, s1, counters):
-    """One replica from the empty road; ``counters`` (N_COUNTERS) summed over t > discard."""
+def run(L, vmax, pthr, qthr, athr, bthr, rule, steps, discard, s0, s1, counters, lut, interval, acc):
+    """One replica from the empty road; ``counters`` (N_COUNTERS) summed over t > discard; the
+    detectors (``lut``) fill ``acc`` (intervals, detectors, detectors.n_fields(vmax)) with the sampled steps
+    t = discard + 1 .. discard + intervals * interval (an empty ``acc``: no detectors)."""
     cap = 2 * L + 4
     x = np.zeros(cap, np.int64)
     v = np.zeros(cap, np.int64)
@@ -184,9 +199,13 @@ def run(L, vmax, pthr, qthr, athr, bthr, rule, steps, discard, s0, s1, counters)
     a, b = L // 4, (3 * L) // 4
     for c in range(N_COUNTERS):
         counters[c] = 0
+    nint = acc.shape[0]
     for t in range(1, steps + 1):
+        slot = (t - discard - 1) // interval if t > discard else -1
+        if slot >= nint:
+            slot = -1
         s0, s1, lo, hi = step(L, vmax, pthr, qthr, athr, bthr, rule, x, v, lo, hi, vnew, brk, ov, succ, idx, out,
-                              s0, s1)
+                              s0, s1, lut, acc, slot)
         if t > discard:
             counters[C_CROSSINGS] += out[0]
             counters[C_ENTRIES] += out[1]

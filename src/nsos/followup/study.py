@@ -1,0 +1,184 @@
+"""The simulations of the follow-up study (config ``followup``; docs/followup.md), one part at a time,
+each a set of tidy tables:
+
+  calibration  the open road at vmax = 1 against the exact TASEP currents (per reading, q, phase;
+               the maximal-current point at several L for the 1/L extrapolation)
+  ring         loop detectors on the ring over a density sweep per (p, q), with the controls
+               (deterministic free flow and jam: p = 0, q = 0): per seed the detector means, the
+               cross-correlation cc_{J,rho}(0) under each local-density estimate, and (for the
+               ``series`` curves) the autocorrelations and the one-minute series themselves
+  open         the same detector analysis on the open road at chosen (alpha, beta)
+  phase        current and bulk density of the open road over an (alpha, beta) grid per q
+"""
+
+from __future__ import annotations
+
+import sys
+import time
+
+import numpy as np
+import pandas as pd
+
+from ..detect import detect
+from ..detection import DENSITIES, DetectorSeries, check_detectors
+from ..grids import expand_grid
+from ..openroad import check_open, simulate_open, tasep_current
+from ..params import ParameterError, Params
+from ..synchronized import autocorrelation, cross_correlation
+
+#: the tables each part writes (results/followup/<name>.csv)
+PARTS = {"calibration": ("calibration",), "ring": ("ring", "ring_ac", "ring_series"), "open": ("open", "open_ac"),
+         "phase": ("phase",)}
+#: the series whose autocorrelations are kept: flow, speed and the local density (occupancy)
+AC_QUANTITIES = ("flow", "speed", "occupancy")
+
+
+def _log(msg: str) -> None:
+    print(f"nsos followup: {msg}", file=sys.stderr, flush=True)
+
+
+def detector_summary(series: DetectorSeries) -> dict:
+    """Per run: the detectors' means and cc_{J,rho}(0) under each density estimate (averaged over
+    the detectors, each detector's own series correlated)."""
+    J = series.flow()
+    out = {"det_flow": float(J.mean()), "det_speed": float(np.nanmean(series.speed())),
+           "det_occupancy": float(series.occupancy().mean()), "stopped": float(series.stopped().mean())}
+    for name in DENSITIES:
+        rho = getattr(series, name)()
+        cc = [cross_correlation(J[:, d], rho[:, d]) for d in range(J.shape[1])]
+        out[f"cc_{name}"] = float(np.nanmean(cc)) if np.isfinite(cc).any() else float("nan")
+    return out
+
+
+def autocorrelations(series: DetectorSeries, tau_max: int) -> list[dict]:
+    """ac(tau), tau = 0 .. tau_max intervals, of flow, speed and occupancy, averaged over the detectors."""
+    taus = range(min(tau_max, series.intervals - 3) + 1)
+    rows = []
+    for qname in AC_QUANTITIES:
+        x = getattr(series, qname)()
+        ac = np.array([autocorrelation(x[:, d], taus) for d in range(x.shape[1])])
+        with np.errstate(invalid="ignore"):
+            m = np.nanmean(ac, axis=0) if np.isfinite(ac).any() else np.full(len(taus), np.nan)
+        rows += [{"quantity": qname, "tau": t, "ac": float(a)} for t, a in zip(taus, m)]
+    return rows
+
+
+def _ring_curves(fc: dict) -> list[tuple[str, float, float, list[float]]]:
+    r = fc["ring"]
+    c = fc["controls"]
+    curves = [("control: deterministic free flow", 0.0, 0.0, [c["free"]]),
+              ("control: deterministic jam", 0.0, 0.0, [c["jam"]])]
+    grid = expand_grid(r["grid"])
+    curves += [("sweep", float(p), float(q), grid) for p in r["p"] for q in r["q"]]
+    return curves
+
+
+def run_ring(fc: dict) -> dict[str, pd.DataFrame]:
+    r, crit = fc["ring"], fc["criterion"]
+    series_of = {(float(r["series"]["p"]), float(q)) for q in r["series"]["q"]}
+    rows, acs, ser = [], [], []
+    t0 = time.perf_counter()
+    for case, p, q, rhos in _ring_curves(fc):
+        for rho in rhos:
+            for seed in range(fc["seeds"]):
+                res, s = detect(r["L"], rho, fc["vmax"], p, q, r["steps"], r["discard"], seed, r["sites"],
+                                fc["interval"], fc["rule"])
+                key = {"case": case, "L": r["L"], "vmax": fc["vmax"], "p": p, "q": q, "rho": rho, "seed": seed}
+                rows.append({**key, "flow": res.flow, **detector_summary(s)})
+                if case != "sweep" or (p, q) in series_of:
+                    acs += [{**key, **a} for a in autocorrelations(s, crit["tau_max"])]
+                    if seed == 0:
+                        f = s.frame()
+                        f = f[f["site"] == s.sites[0]].drop(columns=["seed"])
+                        ser.append(f.assign(**{k: v for k, v in key.items() if k != "seed"}))
+        _log(f"ring {case} p={p:g} q={q:g}: {len(rhos)} densities, {time.perf_counter() - t0:.0f} s")
+    return {"ring": pd.DataFrame(rows), "ring_ac": pd.DataFrame(acs), "ring_series": pd.concat(ser, ignore_index=True)}
+
+
+def run_open(fc: dict) -> dict[str, pd.DataFrame]:
+    o, crit = fc["open"], fc["criterion"]
+    rows, acs = [], []
+    for p in o["p"]:
+        for q in o["q"]:
+            for alpha, beta in o["points"]:
+                for seed in range(fc["seeds"]):
+                    res = simulate_open(o["L"], fc["vmax"], p, q, alpha, beta, o["steps"], o["discard"], seed,
+                                        fc["rule"], sites=o["sites"], interval=fc["interval"])
+                    key = {"L": o["L"], "vmax": fc["vmax"], "p": float(p), "q": float(q), "alpha": float(alpha),
+                           "beta": float(beta), "seed": seed}
+                    rows.append({**key, "flow": res.flow, "density": res.density, **detector_summary(res.detectors)})
+                    acs += [{**key, **a} for a in autocorrelations(res.detectors, crit["tau_max"])]
+            _log(f"open p={p:g} q={q:g}: {len(o['points'])} points")
+    return {"open": pd.DataFrame(rows), "open_ac": pd.DataFrame(acs)}
+
+
+def run_phase(fc: dict) -> dict[str, pd.DataFrame]:
+    ph = fc["phase"]
+    alphas, betas = expand_grid(ph["alpha"]), expand_grid(ph["beta"])
+    rows = []
+    for q in ph["q"]:
+        t0 = time.perf_counter()
+        for a in alphas:
+            for b in betas:
+                for seed in range(ph["seeds"]):
+                    res = simulate_open(ph["L"], fc["vmax"], ph["p"], q, a, b, ph["steps"], ph["discard"], seed,
+                                        fc["rule"])
+                    rows.append({"L": ph["L"], "vmax": fc["vmax"], "p": float(ph["p"]), "q": float(q), "alpha": a,
+                                 "beta": b, "seed": seed, "flow": res.flow, "density": res.density})
+        _log(f"phase q={q:g}: {len(alphas)} x {len(betas)} points, {time.perf_counter() - t0:.0f} s")
+    return {"phase": pd.DataFrame(rows)}
+
+
+def run_calibration(fc: dict) -> dict[str, pd.DataFrame]:
+    c = fc["calibration"]
+    rows = []
+    for rule in c["rules"]:
+        for q in c["q"]:
+            for alpha, beta in c["points"]:
+                exact = tasep_current(alpha, beta, 1 - c["p"])
+                Ls = c["L_extrapolate"] if alpha > 1 - np.sqrt(c["p"]) and beta > 1 - np.sqrt(c["p"]) else [c["L"]]
+                for L in Ls:
+                    for seed in range(c["seeds"]):
+                        res = simulate_open(L, 1, c["p"], q, alpha, beta, c["steps"], c["discard"], seed, rule)
+                        rows.append({"rule": rule, "L": L, "vmax": 1, "p": float(c["p"]), "q": float(q),
+                                     "alpha": float(alpha), "beta": float(beta), "seed": seed, "flow": res.flow,
+                                     "density": res.density, "exact": exact})
+            _log(f"calibration {rule} q={q:g}: {len(c['points'])} points")
+    return {"calibration": pd.DataFrame(rows)}
+
+
+def check(fc: dict) -> None:
+    """ParameterError naming the first bad setting of a follow-up config (its keys' cross-checks:
+    densities, rates and detector sites of each part, the interval against the sampled steps)."""
+    r, o, ph, c = fc["ring"], fc["open"], fc["phase"], fc["calibration"]
+    for part, d in (("ring", r), ("open", o), ("phase", ph), ("calibration", c)):
+        if d["discard"] >= d["steps"]:
+            raise ParameterError(f"{part}.discard={d['discard']} is invalid: it must be below {part}.steps={d['steps']}")
+    check_detectors(r["sites"], fc["interval"], r["L"], r["steps"] - r["discard"])
+    check_detectors(o["sites"], fc["interval"], o["L"], o["steps"] - o["discard"], boundary="open")
+    for _, p, q, rhos in _ring_curves(fc):
+        for rho in rhos:
+            Params(r["L"], rho, fc["vmax"], p, q, r["steps"], r["discard"], 0, fc["rule"])
+    for p in o["p"]:
+        for q in o["q"]:
+            for a, b in o["points"]:
+                check_open(o["L"], fc["vmax"], p, q, a, b, o["steps"], o["discard"], 0, fc["rule"])
+    for a in expand_grid(ph["alpha"]):
+        for b in expand_grid(ph["beta"]):
+            check_open(ph["L"], fc["vmax"], ph["p"], 0.0, a, b, ph["steps"], ph["discard"], 0, fc["rule"])
+    for L in [c["L"], *c["L_extrapolate"]]:
+        for a, b in c["points"]:
+            check_open(L, 1, c["p"], 0.0, a, b, c["steps"], c["discard"], 0)
+    if fc["criterion"]["tau_max"] > (r["steps"] - r["discard"]) // fc["interval"] - 3:
+        raise ParameterError(f"criterion.tau_max={fc['criterion']['tau_max']} is invalid: it must be at least 3 "
+                             "intervals below the ring's sampled intervals")
+
+
+RUNNERS = {"calibration": run_calibration, "ring": run_ring, "open": run_open, "phase": run_phase}
+
+
+def run(fc: dict, part: str) -> dict[str, pd.DataFrame]:
+    """The tables of one part (PARTS) of the follow-up study configured by ``fc`` (config ``followup``)."""
+    if part not in RUNNERS:
+        raise ValueError(f"part={part!r} is invalid: one of {', '.join(RUNNERS)}")
+    return RUNNERS[part](fc)

@@ -1,0 +1,74 @@
+"""Virtual loop detectors (docs/model.md, "Detectors"): per-interval aggregates at chosen sites.
+
+A detector at site s counts the vehicles that cross the bond (s - 1, s) in a step — old position
+< s <= new position, i.e. 0 <= new - s < v with v the step's displacement — and sums their speeds;
+by speed; it also counts the steps after which its cell is occupied, and those with a standing
+vehicle in it.  ``lut[c]`` is the detector index of cell c (-1: none), so a step costs O(N * vmax)
+whatever the number of detectors.  ``acc[k, d, field]`` holds interval k of detector d: D_OCC,
+D_STOPPED, then ``D_PASS + v - 1`` the vehicles that crossed with speed v = 1 .. vmax (their
+count, speed sum and the harmonic sum of a loop's time occupancy all follow from it exactly).
+
+``run_ring`` is ``rules.run_replica`` (without g(r) and the velocity series) with the detectors read
+after every sampled step: the same stream, the same steps, the same counters; the detectors only
+read the state.  The open road reads its detectors inside ``openroad.step``.
+"""
+
+from numba import njit
+
+from .rules import C_DRAWS, C_PAIRS, C_SUCCESS, C_VSUM, C_VSUM_TRANSIENT, N_COUNTERS, _count_pairs, _initial_state, _step
+
+D_OCC = 0  # steps after which the cell is occupied
+D_STOPPED = 1  # steps after which a standing vehicle (v = 0) occupies it
+D_PASS = 2  # D_PASS + v - 1: vehicles that crossed the detector's bond with speed v (>= 1)
+
+
+def n_fields(vmax):
+    """The last axis of a detector accumulator."""
+    return D_PASS + vmax
+
+
+@njit(inline="always")
+def record_ring(x, v, N, L, lut, acc, k):
+    """Add the configuration after a step (positions x, speeds = displacements v) to interval k."""
+    for j in range(N):
+        xj = x[j]
+        vj = v[j]
+        d = lut[xj]
+        if d >= 0:
+            acc[k, d, D_OCC] += 1
+            acc[k, d, D_STOPPED] += vj == 0
+        for c in range(vj):  # the cells xj - vj + 1 .. xj were entered in this step
+            cell = xj - c
+            if cell < 0:
+                cell += L
+            d = lut[cell]
+            if d >= 0:
+                acc[k, d, D_PASS + vj - 1] += 1
+
+
+@njit(cache=True)
+def run_ring(L, N, vmax, pthr, qthr, rule, steps, discard, s0, s1, lut, interval, counters, acc):
+    """One ring replica from the random initial state (v = 0) with detectors.
+
+    ``counters`` as ``rules.run_replica`` fills them; ``acc`` (intervals, detectors, n_fields(vmax)) the
+    aggregates of the sampled steps t = discard + 1 .. discard + intervals * interval.
+    """
+    x, v, scratch, s0, s1 = _initial_state(L, N, s0, s1)
+    for c in range(N_COUNTERS):
+        counters[c] = 0
+    nint = acc.shape[0]
+    for t in range(1, steps + 1):
+        s0, s1, vs, zeros, dr, ns = _step(L, N, vmax, pthr, qthr, rule, x, v, scratch, s0, s1)
+        if t - 1 > discard:
+            counters[C_PAIRS] += zeros
+        if t > discard:
+            counters[C_VSUM] += vs
+            counters[C_DRAWS] += dr
+            counters[C_SUCCESS] += ns
+            k = (t - discard - 1) // interval
+            if k < nint:
+                record_ring(x, v, N, L, lut, acc, k)
+        elif t < discard:
+            counters[C_VSUM_TRANSIENT] += vs
+    counters[C_PAIRS] += _count_pairs(x, N, L)
+    return s0, s1

@@ -1,0 +1,124 @@
+"""Loop detectors (nsos.detection, nsos.detect, the open road's): exact results — deterministic free
+flow, the sums over every site of a ring and of an open road — the bit-identity of a run with and
+without detectors, and bad input."""
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from nsos import cli
+from nsos.detect import detect
+from nsos.openroad import simulate_open
+from nsos.params import ParameterError
+from nsos.readings import READINGS
+from nsos.simulate import simulate
+
+
+def test_deterministic_free_flow_is_constant_and_exact():
+    """p = q = 0, rho = 0.1 < 1/(vmax+1): once relaxed every vehicle drives vmax, and with
+    vmax * interval = L every vehicle passes every detector once per interval: J = rho vmax,
+    v = vmax, occupancy = J/v = rho in every interval at every site."""
+    L, rho, vmax = 300, 0.1, 5
+    res, s = detect(L, rho, vmax, 0.0, 0.0, 3000, 1200, 4, sites=[0, 17, 150, 299], interval=60)
+    assert res.flow == rho * vmax
+    assert (s.flow() == rho * vmax).all() and (s.speed() == vmax).all()
+    assert np.allclose(s.occupancy(), rho, rtol=0, atol=1e-15) and np.allclose(s.density(), rho, rtol=0, atol=1e-15)
+    assert (s.stopped() == 0).all()
+
+
+@pytest.mark.parametrize("q,rule", [(0.0, "headway"), *((0.5, r) for r in READINGS)])
+def test_every_site_of_the_ring_sums_to_the_global_flow(q, rule):
+    """Detectors at all L sites: every vehicle moving v cells crosses v bonds, so the mean detector
+    flow is the global flow (eq. f) exactly; the cell and loop occupancies average to rho."""
+    L, rho = 200, 0.3
+    res, s = detect(L, rho, 5, 0.25, q, 1700, 500, 7, sites=range(L), interval=60)
+    assert s.intervals == 20
+    assert abs(s.flow().mean() - res.flow) < 1e-12
+    assert abs(s.cell().mean() - rho) < 1e-12 and abs(s.occupancy().mean() - rho) < 1e-12
+
+
+@pytest.mark.parametrize("q,rule", [(0.0, "headway"), *((0.5, r) for r in READINGS), (1.0, "gap")])
+def test_detectors_leave_the_ring_run_bit_identical(q, rule):
+    res, _ = detect(150, 0.25, 5, 0.3, q, 800, 300, 3, sites=[5, 70], interval=50, rule=rule)
+    np.testing.assert_equal(res.row(), simulate(150, 0.25, 5, 0.3, q, 800, 300, 3, rule=rule).row())  # NaN == NaN
+
+
+@pytest.mark.parametrize("q,rule", [(0.0, "headway"), (0.5, "headway"), (0.5, "ns-failure"), (1.0, "gap")])
+def test_open_road_detectors_sum_to_the_bond_current(q, rule):
+    """On the open road detectors at cells 1 .. L-1 see every bond crossing inside the road: their
+    mean flow is the road's current J exactly; the run is the same with and without them."""
+    L = 120
+    with_ = simulate_open(L, 5, 0.25, q, 0.6, 0.7, 3000, 600, 2, rule, sites=range(1, L), interval=60)
+    without = simulate_open(L, 5, 0.25, q, 0.6, 0.7, 3000, 600, 2, rule)
+    np.testing.assert_equal(with_.row(), without.row())
+    assert without.detectors is None
+    assert abs(with_.detectors.flow().mean() - with_.flow) < 1e-12
+
+
+def test_series_frame_has_one_row_per_site_and_interval():
+    _, s = detect(200, 0.2, 5, 0.25, 0.5, 1300, 100, 0, sites=[10, 20, 30], interval=100)
+    f = s.frame()
+    assert len(f) == 3 * 12 and set(f["site"]) == {10, 20, 30}
+    assert (f["count"] == np.round(f["flow"] * 100)).all()
+
+
+@pytest.mark.parametrize("kw,needle", [({"sites": [0, 200]}, "detector site 200"), ({"sites": [3, 3]}, "given twice"),
+                                       ({"sites": []}, "no detector site"), ({"interval": 0}, "interval=0"),
+                                       ({"interval": 1001}, "interval=1001")])
+def test_bad_detector_settings_are_named(kw, needle):
+    args = {"sites": [0], "interval": 60, **kw}
+    with pytest.raises(ParameterError, match=needle):
+        detect(200, 0.2, 5, 0.25, 0.0, 1500, 500, 0, **args)
+
+
+def test_open_road_site_0_is_refused():
+    with pytest.raises(ParameterError, match="1 .. L-1 on the open road"):
+        simulate_open(100, 5, 0.25, 0.0, 0.5, 0.5, 500, 100, 0, sites=[0])
+
+
+@pytest.mark.parametrize("argv,needle", [
+    (["--detectors", "0,400"], "detector site 400"),
+    (["--detectors", "0"], "--detectors needs --series-out"),
+    (["--interval", "60"], "--interval 60 needs --detectors"),
+    (["--detectors", "a,b"], "detectors='a,b'"),
+    (["--detectors", "0", "--interval", "5000"], "interval=5000"),
+    (["--boundary", "open", "--alpha", "0.5", "--beta", "1", "--detectors", "0"], "1 .. L-1 on the open road"),
+    (["--model", "twolane", "--detectors", "0"], "--detectors does not apply to --model twolane")])
+def test_cli_bad_detectors_exit_2_nothing_written(tmp_path, capsys, argv, needle):
+    out, ser = tmp_path / "o.csv", tmp_path / "s.csv"
+    extra = [] if "--series-out needs" in needle or "needs --series-out" in needle else ["--series-out", str(ser)]
+    if argv[0] == "--interval":
+        extra = []
+    ring = [] if "--boundary" in argv else ["--rho", "0.2"]
+    assert cli.main(["simulate", "--L", "300", *ring, "--seeds", "0", "--steps", "2000", "--out", str(out),
+                     *argv, *extra]) == 2
+    assert needle in capsys.readouterr().err
+    assert not out.exists() and not ser.exists()
+
+
+def test_cli_detectors_keep_the_table_and_write_the_series(tmp_path):
+    base = ["simulate", "--L", "300", "--rho", "0.1,0.3", "--seeds", "0-1", "--steps", "1200", "--q", "0.5"]
+    assert cli.main([*base, "--out", str(tmp_path / "plain.csv")]) == 0
+    assert cli.main([*base, "--out", str(tmp_path / "det.csv"), "--detectors", "0,150", "--interval", "60",
+                     "--series-out", str(tmp_path / "s.csv")]) == 0
+    assert (tmp_path / "plain.csv").read_bytes() == (tmp_path / "det.csv").read_bytes()
+    s = pd.read_csv(tmp_path / "s.csv")
+    assert len(s) == 2 * 2 * 2 * 10 and list(s.columns[:3]) == ["rho", "seed", "site"]
+
+
+def test_cli_followup_part_writes_its_tables(tmp_path):
+    assert cli.main(["followup", "--configfile", "config/ci.yaml", "--part", "calibration", "--out", str(tmp_path)]) == 0
+    d = pd.read_csv(tmp_path / "calibration.csv")
+    assert {"rule", "L", "q", "alpha", "beta", "seed", "flow", "exact"} <= set(d.columns)
+    assert set(d["L"]) == {50, 100}  # the maximal-current point at both lengths of its extrapolation
+
+
+def test_cli_followup_bad_config_exit_2_nothing_written(tmp_path, capsys):
+    import yaml
+
+    cfg = yaml.safe_load(open("config/ci.yaml"))
+    cfg["followup"]["ring"]["sites"] = [0, 300]  # L = 300
+    (tmp_path / "bad.yaml").write_text(yaml.safe_dump(cfg))
+    out = tmp_path / "out"
+    assert cli.main(["followup", "--configfile", str(tmp_path / "bad.yaml"), "--out", str(out)]) == 2
+    assert "detector site 300" in capsys.readouterr().err and not out.exists()
