@@ -147,3 +147,11 @@ def test_progress_bar_only_on_a_terminal_and_same_results():
     os.close(master)
     assert tty.returncode == 0 and tty.stdout == plain.stdout
     assert b"nsos simulate: densities" in shown
+
+
+def test_published_followup_files_map_to_the_run():
+    from nsos import paths
+
+    assert paths.run_path("docs/followup/cc.png") == "paper_figures/followup/cc.png"
+    assert paths.run_path("docs/followup/followup.md") == "results/followup/followup.md"
+    assert paths.run_path("docs/followup/followup.json") == "results/followup/followup.json"

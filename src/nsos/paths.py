@@ -23,6 +23,7 @@ NUMBA_CACHE = f"{RESULTS}/numba_cache"
 FOLLOWUP = f"{RESULTS}/followup"
 FOLLOWUP_REPORT = f"{FOLLOWUP}/followup.md"
 FOLLOWUP_JSON = f"{FOLLOWUP}/followup.json"
+FOLLOWUP_PROVENANCE = f"{FOLLOWUP}/provenance.json"
 
 #: the published copy of a run (make docs-figures, make docs-variants; nsos render reads it)
 DOCS = "docs"
@@ -107,7 +108,7 @@ def benchmark(kind: str, name: str) -> str:
 
 def warm_flag(code_hash: str, kind: str = "") -> str:
     """The flag that says the numba cache holds the kernels of ``code_hash``; ``kind``: "" (the ring's
-    one-reading kernels), "readings" (several readings in one group) or "twolane"."""
+    one-reading kernels), "readings" (several readings in one group), "twolane" or "followup"."""
     return f"{NUMBA_CACHE}/warm-{kind + '-' if kind else ''}{code_hash}.flag"
 
 
@@ -122,7 +123,7 @@ def published(path: str, root: str = DOCS_RESULTS) -> str:
 
 def run_path(published_path: str) -> str | None:
     """The file of a run that a file of the published tree docs/ is a copy of (``make
-    docs-figures``, ``make docs-variants``), or None for a published file that no run writes."""
+    docs-figures``, ``make docs-variants``, ``make docs-followup``), or None for a published file that no run writes."""
     p = PurePosixPath(published_path)
     if p.parent.as_posix() == DOCS_FIGURES:
         return figure(p.stem, p.suffix[1:])
@@ -138,4 +139,9 @@ def run_path(published_path: str) -> str | None:
         for r in VARIANTS:
             if p.stem.endswith("_" + r):
                 return figure(p.stem[: -len(r) - 1], p.suffix[1:], variant(r))
+    if p.parent.as_posix() == DOCS_FOLLOWUP:
+        if p.suffix == ".png":
+            return followup_figure(p.stem, "png")
+        if p.name in (PurePosixPath(FOLLOWUP_REPORT).name, PurePosixPath(FOLLOWUP_JSON).name):
+            return f"{FOLLOWUP}/{p.name}"
     return None

@@ -3,11 +3,45 @@
 # on the exact TASEP currents and its (alpha, beta) phase diagram.  Its logic is nsos.followup's:
 # one job per part of the study writes that part's tables, one job the report and the figures.
 
+
+# the study's own provenance record: made again when its simulations or its config change
+rule followup_provenance:
+    output:
+        paths.FOLLOWUP_PROVENANCE,
+    log:
+        paths.log("followup", "provenance"),
+    localrule: True
+    conda:
+        "../envs/nsos.yaml"
+    params:
+        study=WF.config["followup"],
+        code=WF.followup_hash,
+    script:
+        "../scripts/provenance.py"
+
+
+rule warm_numba_followup:
+    output:
+        touch(paths.warm_flag(WF.followup_hash, "followup")),
+    log:
+        paths.log("followup", "warm_numba"),
+    localrule: True
+    conda:
+        "../envs/nsos.yaml"
+    params:
+        code=WF.followup_hash,
+        followup=True,
+    script:
+        "../scripts/warm_numba.py"
+
+
 for _part, _tables in WF.followup_parts().items():
 
     rule:
         name:
             f"followup_{_part}"
+        input:
+            paths.warm_flag(WF.followup_hash, "followup"),
         output:
             _tables,
         log:
@@ -25,7 +59,7 @@ for _part, _tables in WF.followup_parts().items():
 rule followup_report:
     input:
         tables=[t for ts in WF.followup_parts().values() for t in ts],
-        provenance=paths.PROVENANCE,
+        provenance=paths.FOLLOWUP_PROVENANCE,
     output:
         report=paths.FOLLOWUP_REPORT,
         json=paths.FOLLOWUP_JSON,

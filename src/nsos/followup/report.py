@@ -18,6 +18,7 @@ import pandas as pd
 
 from ..detection import DENSITIES
 from ..openroad import extrapolate_current
+from ..provenance import REPORT_PREFIX
 from ..report.verdicts import NOT, OK, PARTLY, UNRESOLVED, kind_of, pm, verdict
 from ..synchronized import (FREE, JAM, SYNC, classify, decide_sync, decoupled_width_se, density_jump,
                             saturation)
@@ -165,12 +166,17 @@ def sync_verdicts(ring: pd.DataFrame, open_: pd.DataFrame, crit: dict, density: 
                 else:
                     at = ", ".join(f"({a:g}, {b:g})" for a, b in zip(sure["alpha"], sure["beta"])) or "none"
                     ns_at = ", ".join(f"({a:g}, {b:g})" for a, b in zip(ns_sync["alpha"], ns_sync["beta"])) or "none"
+                ns_open = ns[ns["decision"].isna()]
                 if len(ns_sync):
                     v, reason = (UNRESOLVED,
                                  "the criterion fails its NS control at this p (NS is classed synchronized), so it "
                                  "cannot tell NSOS's synchronized flow from NS's crossover")
+                elif len(ns_open):
+                    v, reason = (f"{UNRESOLVED} at {seeds} seeds",
+                                 "the NS control is undecided at this p (NS points within the σ band of the "
+                                 "thresholds), so the criterion is not yet shown to separate the two")
                 elif len(sure):
-                    v, reason = OK, "NSOS has synchronized points and NS (the control) none"
+                    v, reason = OK, "NSOS has synchronized points and NS (the control) none, nor undecided ones"
                 elif len(undecided):
                     v, reason = f"{UNRESOLVED} at {seeds} seeds", "points within the σ band of the thresholds"
                 else:
@@ -329,5 +335,5 @@ def markdown(doc: dict, figures: list[str] = ()) -> str:
         lines += ["## Figures", "", *[f"![{f}]({f})" for f in figures], ""]
     prov = doc.get("provenance") or {}
     if prov:
-        lines += [f"Provenance: {prov['stamp']}.", ""]
+        lines += [f"{REPORT_PREFIX}{prov['stamp']}", ""]
     return "\n".join(lines)
