@@ -6,8 +6,8 @@
   scatter      one-minute (occupancy, flow) points beside the global fundamental diagram
   cc           cc_{J,rho}(0) against the density per q, one panel per p, with the criterion's band
                and the controls
-  autocorr     autocorrelations of flow, speed and occupancy in free flow, in NSOS's decoupled
-               window and in jams
+  autocorr     autocorrelations of flow, speed and occupancy and the cross-correlation
+               cc_{J,rho}(tau) in free flow, in NSOS's decoupled window and in jams (σ over seeds)
   phase        current and bulk density of the open road over (alpha, beta) per q, with the
                low-/high-density line beta*(alpha)
 """
@@ -117,22 +117,24 @@ def cc(points: pd.DataFrame, cc_max: float):
 
 
 def autocorr(ac: pd.DataFrame, rhos=(0.06, 0.2, 0.5)):
-    """ac(tau) of flow, speed and occupancy for the series curves at three densities (mean over seeds)."""
+    """ac(tau) of flow, speed and occupancy and cc_{J,rho}(tau) for the series curves at three
+    densities: mean over seeds with its standard error."""
     d = ac[ac["case"] == "sweep"]
-    quantities = ("flow", "speed", "occupancy")
-    fig, axes = plt.subplots(1, 3, figsize=(15, 3.8), sharey=True)
+    quantities = ("flow", "speed", "occupancy", "cc")
+    fig, axes = plt.subplots(1, 4, figsize=(19, 3.8), sharey=True)
     curves = [(p, q, d["rho"].iloc[(d["rho"] - r).abs().argsort().iloc[0]]) for p, q in
               sorted(set(zip(d["p"], d["q"]))) for r in rhos]
     colors = palette(len(curves))
-    for ax, qn, k in zip(axes, quantities, "abc"):
+    for ax, qn, k in zip(axes, quantities, "abcd"):
         for (p, q, r), c in zip(curves, colors):
             g = d[(d["p"] == p) & (d["q"] == q) & (d["rho"] == r) & (d["quantity"] == qn)]
-            m = g.groupby("tau")["ac"].mean()
-            ax.plot(m.index, m.values, color=c, ls="-" if q == 0 else "--", marker=".",
-                    label=f"q={fmt(q)}, ρ={fmt(r)}")
+            m = _mean_se(g, ["tau"], "ac")
+            band(ax, m["tau"], m["mean"], m["se"], color=c, ls="-" if q == 0 else "--", marker=".",
+                 label=f"q={fmt(q)}, ρ={fmt(r)}")
         ax.set_xlabel(r"$\tau$ (minutes)")
-        subtitle(ax, k, f"autocorrelation of the {qn}")
-    axes[0].set_ylabel("ac(τ)")
+        subtitle(ax, k, r"cross-correlation $cc_{J,\rho}(\tau)$ (occupancy)" if qn == "cc" else
+                 f"autocorrelation of the {qn}")
+    axes[0].set_ylabel("correlation")
     axes[0].legend(fontsize="small", ncol=2)
     fig.tight_layout()
     return fig

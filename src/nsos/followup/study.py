@@ -29,7 +29,8 @@ from ..synchronized import autocorrelation, cross_correlation
 #: the tables each part writes (results/followup/<name>.csv)
 PARTS = {"calibration": ("calibration",), "ring": ("ring", "ring_ac", "ring_series"), "open": ("open", "open_ac"),
          "phase": ("phase",)}
-#: the series whose autocorrelations are kept: flow, speed and the local density (occupancy)
+#: the series whose autocorrelations are kept: flow, speed and the local density (occupancy); beside
+#: them the cross-correlation of flow and occupancy at the same lags
 AC_QUANTITIES = ("flow", "speed", "occupancy")
 
 
@@ -51,14 +52,19 @@ def detector_summary(series: DetectorSeries) -> dict:
 
 
 def autocorrelations(series: DetectorSeries, tau_max: int) -> list[dict]:
-    """ac(tau), tau = 0 .. tau_max intervals, of flow, speed and occupancy, averaged over the detectors."""
+    """ac(tau), tau = 0 .. tau_max intervals, of flow, speed and occupancy, and the cross-correlation
+    cc_{J,rho}(tau) of flow and occupancy (quantity "cc"), each averaged over the detectors."""
     taus = range(min(tau_max, series.intervals - 3) + 1)
+    J, rho = series.flow(), series.occupancy()
     rows = []
-    for qname in AC_QUANTITIES:
-        x = getattr(series, qname)()
-        ac = np.array([autocorrelation(x[:, d], taus) for d in range(x.shape[1])])
+    for qname in (*AC_QUANTITIES, "cc"):
+        if qname == "cc":
+            c = np.array([[cross_correlation(J[:, d], rho[:, d], t) for t in taus] for d in range(J.shape[1])])
+        else:
+            x = getattr(series, qname)()
+            c = np.array([autocorrelation(x[:, d], taus) for d in range(x.shape[1])])
         with np.errstate(invalid="ignore"):
-            m = np.nanmean(ac, axis=0) if np.isfinite(ac).any() else np.full(len(taus), np.nan)
+            m = np.nanmean(c, axis=0) if np.isfinite(c).any() else np.full(len(taus), np.nan)
         rows += [{"quantity": qname, "tau": t, "ac": float(a)} for t, a in zip(taus, m)]
     return rows
 
