@@ -140,3 +140,16 @@ def test_estimate_merges_the_configfile_into_config_yaml(tmp_path):
     bad = subprocess.run([sys.executable, "-m", "nsos", "estimate", "--configfile", str(tmp_path / "list.yaml"),
                           "--ns-per-update", "2"], capture_output=True, text=True, cwd=root)
     assert bad.returncode == 2 and "list.yaml" in bad.stderr and "mapping" in bad.stderr
+
+
+def test_outputs_are_as_readable_as_any_new_file(tmp_path):
+    """atomic_path's temporary file (0600 from mkstemp) gets the mode a plain open() would give."""
+    import os
+    import stat
+
+    import pandas as pd
+
+    from nsos.io import UMASK, write_csv
+
+    write_csv(pd.DataFrame({"a": [1]}), tmp_path / "t.csv")
+    assert stat.S_IMODE(os.stat(tmp_path / "t.csv").st_mode) == 0o666 & ~UMASK

@@ -195,7 +195,7 @@ def main(quick: bool = False, reference: bool = True, cpu: int | None = None) ->
             t_sc = time_scalar(rho, q, steps, repeats)
             t_soa = time_group(rho, q, steps, lanes, repeats)
             name = "NS" if q == 0 else "NSOS"
-            target = 0.6 if q == 0 else 1.2
+            target = 0.5 if q == 0 else 1.2  # the performance issue's targets
             rows.append((name, rho, t_ref, t_sc, t_soa))
             print(f"{name:<5} {rho:>5.2f} {t_ref:>10.2f} {t_sc:>8.2f} {t_soa:>8.2f} {t_soa / t_ref:>8.3f} {target:>7.1f}",
                   flush=True)
