@@ -286,9 +286,12 @@ def _cmd_followup(a) -> int:
     import pandas as pd
 
     tables = {n: pd.read_csv(out / f"{n}.csv") for ts in study.PARTS.values() for n in ts}
-    figs = [Path(a.figures) / f"{n}.{ext}" for n in plots.NAMES for ext in ("pdf", "png")]
-    for p in render.write(tables, fc, None, out / "followup.md", out / "followup.json", figs):
-        print(f"nsos followup: wrote {p}", file=sys.stderr)
+    doc = render.write_report(tables, fc, None, out / "followup.md", out / "followup.json")
+    print(f"nsos followup: wrote {out / 'followup.md'} and {out / 'followup.json'}", file=sys.stderr)
+    for name in plots.NAMES:
+        pdf, png = (Path(a.figures) / f"{name}.{ext}" for ext in ("pdf", "png"))
+        render.write_figure(name, tables, doc, fc, None, pdf, png)
+        print(f"nsos followup: wrote {png}", file=sys.stderr)
     return 0
 
 

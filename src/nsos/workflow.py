@@ -50,8 +50,9 @@ REPORT_SOURCES = (*(f"report/{n.name}" for n in sorted((PACKAGE / "report").glob
 FOLLOWUP_SOURCES = ("kernels/stream.py", "kernels/rules.py", "kernels/detectors.py", "kernels/openroad.py",
                     *_API_SOURCES, "detection.py", "detect.py", "openroad.py", "grids.py", "synchronized.py",
                     "followup/study.py")
-FOLLOWUP_REPORT_SOURCES = ("followup/report.py", "followup/plots.py", "synchronized.py", "detection.py", "openroad.py",
-                           "report/verdicts.py", "plotting.py")
+FOLLOWUP_REPORT_SOURCES = ("followup/report.py", "followup/render.py", "synchronized.py", "detection.py",
+                           "openroad.py", "report/verdicts.py", "provenance.py")
+FOLLOWUP_PLOT_SOURCES = ("followup/plots.py", "followup/render.py", "plotting.py", "openroad.py")
 
 
 def check_config(config: dict, figures) -> None:
@@ -119,6 +120,7 @@ class Workflow:
         self.report_hash = source_hash(*REPORT_SOURCES)
         self.followup_hash = source_hash(*FOLLOWUP_SOURCES)
         self.followup_report_hash = source_hash(*FOLLOWUP_REPORT_SOURCES)
+        self.followup_plot_hash = source_hash(*FOLLOWUP_PLOT_SOURCES)
         try:
             followup_study.check(self.config["followup"])
         except ParameterError as e:
@@ -304,6 +306,13 @@ class Workflow:
 
     def followup_figures(self) -> list[str]:
         return [paths.followup_figure(n, ext) for n in followup_plots.NAMES for ext in ("pdf", "png")]
+
+    def followup_figure_names(self) -> tuple:
+        return followup_plots.NAMES
+
+    def followup_figure_tables(self, name: str) -> list[str]:
+        """The study tables one figure of nsos.followup.plots.FIGURES reads (beside followup.json)."""
+        return [paths.followup_table(t) for t in followup_plots.figure(name).tables]
 
     def followup_targets(self) -> list[str]:
         """`followup`: its report, the report's JSON and its figures."""

@@ -1,7 +1,8 @@
 # Not part of `all`: the follow-up study (config followup; docs/followup.md) — loop detectors on the
 # ring and the open road, the synchronized-flow criterion with its controls, the open road calibrated
 # on the exact TASEP currents and its (alpha, beta) phase diagram.  Its logic is nsos.followup's:
-# one job per part of the study writes that part's tables, one job the report and the figures.
+# one job per part of the study writes that part's tables, one job the report (followup.md and
+# followup.json), one job per figure of its registry.
 
 
 # the study's own provenance record: made again when its simulations or its config change
@@ -63,7 +64,6 @@ rule followup_report:
     output:
         report=paths.FOLLOWUP_REPORT,
         json=paths.FOLLOWUP_JSON,
-        figures=WF.followup_figures(),
     log:
         paths.log("followup", "report"),
     localrule: True
@@ -74,6 +74,32 @@ rule followup_report:
         code=WF.followup_report_hash,
     script:
         "../scripts/followup_report.py"
+
+
+# one rule per figure of the study's registry (nsos.followup.plots.FIGURES)
+for _name in WF.followup_figure_names():
+
+    rule:
+        name:
+            f"followup_figure_{_name}"
+        input:
+            tables=WF.followup_figure_tables(_name),
+            json=paths.FOLLOWUP_JSON,
+            provenance=paths.FOLLOWUP_PROVENANCE,
+        output:
+            pdf=paths.followup_figure(_name, "pdf"),
+            png=paths.followup_figure(_name, "png"),
+        log:
+            paths.log("followup", f"figure_{_name}"),
+        localrule: True
+        conda:
+            "../envs/nsos.yaml"
+        params:
+            name=_name,
+            study=WF.config["followup"],
+            code=WF.followup_plot_hash,
+        script:
+            "../scripts/followup_figure.py"
 
 
 rule followup:

@@ -14,6 +14,9 @@
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+from typing import Callable
+
 import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
@@ -21,7 +24,8 @@ import pandas as pd
 from ..openroad import tasep_current
 from ..plotting import SYMBOL, band, fmt, palette, subtitle
 
-NAMES = ("calibration", "series", "scatter", "cc", "autocorr", "phase")
+#: the density of the series figure: inside NSOS's decoupled window at p = 0.25, q = 0.5, where NS jams
+SERIES_RHO = 0.2
 
 
 def _mean_se(d: pd.DataFrame, keys, col):
@@ -161,3 +165,39 @@ def phase(ph: pd.DataFrame, bounds: pd.DataFrame):
             subtitle(ax, "abcdefgh"[i * len(qs) + j], f"{'current J' if col == 'flow' else 'bulk density'}, q={fmt(q)}")
     fig.tight_layout()
     return fig
+
+
+@dataclass(frozen=True)
+class StudyFigure:
+    """One figure of the follow-up study: its file stem, what it shows, the study tables it reads
+    (nsos.followup.study.PARTS) besides the report's JSON, and ``draw(tables, doc, fc)``."""
+
+    name: str
+    caption: str
+    tables: tuple
+    draw: Callable
+
+
+#: the study's figures, each declared once (the workflow generates one rule per entry)
+FIGURES = (
+    StudyFigure("calibration", "the open road at vmax = 1 against the exact TASEP current, and z", (),
+                lambda t, doc, fc: calibration(doc["calibration"])),
+    StudyFigure("series", "one-minute detector series of NS and NSOS at one density", ("ring_series",),
+                lambda t, doc, fc: series(t["ring_series"][t["ring_series"]["case"] == "sweep"], SERIES_RHO)),
+    StudyFigure("scatter", "one-minute (occupancy, flow) beside the global fundamental diagram",
+                ("ring_series", "ring"), lambda t, doc, fc: scatter(t["ring_series"], t["ring"])),
+    StudyFigure("cc", "cc_{J,rho}(0) against the density per q, with the criterion's band and the controls", (),
+                lambda t, doc, fc: cc(pd.DataFrame(doc["ring_points"]), fc["criterion"]["cc_max"])),
+    StudyFigure("autocorr", "autocorrelations of flow, speed, occupancy and cc_{J,rho}(tau)", ("ring_ac",),
+                lambda t, doc, fc: autocorr(t["ring_ac"])),
+    StudyFigure("phase", "current and bulk density over (alpha, beta) per q, with the line beta*(alpha)", ("phase",),
+                lambda t, doc, fc: phase(t["phase"], pd.DataFrame(doc["boundaries"]))),
+)
+NAMES = tuple(f.name for f in FIGURES)
+
+
+def figure(name: str) -> StudyFigure:
+    for f in FIGURES:
+        if f.name == name:
+            return f
+    raise ValueError(f"figure={name!r} is invalid: one of {', '.join(NAMES)}")

@@ -6,7 +6,8 @@ number, σ and a verdict of the main report's four kinds, from the study's table
      a deterministic jam and the plain NS model (which has free flow and jams, no synchronized state);
   3. "synchronized flow occurs in NSOS and not in NS", per (p, q, boundary), under the primary
      local density (a loop's occupancy) and, as the open choice, the other two estimates;
-  4. how q moves the open road's phase boundaries.
+  4. the criterion against its own control: NSOS's decoupled density window against NS's;
+  5. how q moves the open road's phase boundaries.
 """
 
 from __future__ import annotations
@@ -19,10 +20,8 @@ import pandas as pd
 from ..detection import DENSITIES
 from ..openroad import extrapolate_current
 from ..provenance import REPORT_PREFIX
-from ..report.verdicts import NOT, OK, PARTLY, UNRESOLVED, kind_of, pm, verdict
-from ..synchronized import (FREE, JAM, SYNC, classify, decide_sync, decoupled_width_se, density_jump,
-                            saturation)
-from ..report.verdicts import directional
+from ..report.verdicts import NOT, OK, UNRESOLVED, directional, kind_of, pm, verdict
+from ..synchronized import FREE, JAM, SYNC, classify, decide_sync, decoupled_width_se, density_jump, saturation
 
 #: the primary local density of the criterion (nsos.detection.DENSITIES: the others are its open choice)
 PRIMARY = "occupancy"
