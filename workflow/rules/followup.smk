@@ -18,7 +18,7 @@ rule followup_provenance:
         study=WF.config["followup"],
         code=WF.followup_hash,
     script:
-        "../scripts/provenance.py"
+        "../scripts/followup_provenance.py"
 
 
 rule warm_numba_followup:
@@ -31,9 +31,8 @@ rule warm_numba_followup:
         "../envs/nsos.yaml"
     params:
         code=WF.followup_hash,
-        followup=True,
     script:
-        "../scripts/warm_numba.py"
+        "../scripts/followup_warm.py"
 
 
 for _part, _tables in WF.followup_parts().items():

@@ -1,10 +1,8 @@
-"""results/tables/provenance.json (and the follow-up study's results/followup/provenance.json): the
-commit, versions and effective config of the simulation run.
+"""results/tables/provenance.json: the commit, versions and effective config of the simulation run.
 
 It reads the whole config through ``snakemake.config`` on purpose: only the simulations' signature
-(the study's: its config and source hash) is a param, so the record is made again when the
-simulations change, not when an analysis or plot key does (those rerun their own rules,
-nsos.figures)."""
+is a param, so the record is made again when the simulations change, not when an analysis or
+plot key does (those rerun their own rules, nsos.figures)."""
 
 from nsos import provenance
 

@@ -1,8 +1,7 @@
 """Compile every numba kernel once into NUMBA_CACHE_DIR before the simulation fan-out, so that
 parallel jobs load the cache instead of compiling (and racing to write it) at the same time.
 With params.readings: the kernels of several readings in one group (rule simulate_readings, the
-`variants` target only), after the others; with params.twolane: the two-lane road's kernels; with
-params.followup: the detectors' and the open road's (the `followup` target)."""
+`variants` target only), after the others; with params.twolane: the two-lane road's kernels."""
 
 import time
 
@@ -10,15 +9,7 @@ import nsos
 
 t = time.perf_counter()
 with open(snakemake.log[0], "w") as log:  # noqa: F821 (snakemake injects it)
-    if snakemake.params.get("followup"):  # noqa: F821
-        from nsos.detect import detect
-        from nsos.openroad import simulate_open
-
-        for q in (0.0, 0.25):
-            detect(60, 0.3, 5, 0.25, q, 40, 10, 0, [0, 30], 10)
-            simulate_open(60, 5, 0.25, q, 0.5, 0.5, 40, 10, 0, sites=[10, 30], interval=10)
-            simulate_open(60, 5, 0.25, q, 0.5, 0.5, 40, 10, 0)
-    elif snakemake.params.get("twolane"):  # noqa: F821
+    if snakemake.params.get("twolane"):  # noqa: F821
         nsos.simulate_batch(60, [0.2, 1.3], range(3), 5, 0.25, 0.25, 20, 10, threads=1, model="twolane")
     elif snakemake.params.get("readings"):  # noqa: F821
         nsos.simulate_readings(60, [0.2, 0.3], range(3), 5, 0.25, 0.25, 20, 10, rmax=5, threads=1,
