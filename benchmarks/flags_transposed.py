@@ -20,7 +20,6 @@ block's words transposed where they were drawn (no copy).  Then the flag rates a
 import os
 import statistics
 import sys
-import time
 
 import numpy as np
 
@@ -28,7 +27,9 @@ from nsos import vector_width  # noqa: F401  (before numba: the production vecto
 from nsos.bench import pin_to_cpu
 from nsos.kernels import lanes
 from nsos.kernels.stream import next_draw
-from nsos.params import stream_state, threshold
+from nsos.params import threshold
+
+from flags_bitsliced import _group, _slice_replica, _timed  # noqa: E402  (benchmarks/ is on sys.path)
 
 from numba import njit, uint64  # noqa: E402
 
@@ -53,18 +54,28 @@ def _rounds(thr, S0, S1, U, M, valid, D):
 
 
 @njit(cache=False)
-def _finish(thr, s0, s1, m, u):
-    """The open slots of one replica, bit by bit below the fixed rounds, from its own stream."""
-    b = 31 - K_FIXED
-    while u != uint64(0) and b >= 0:
-        w, s0, s1 = next_draw(s0, s1)
-        if (thr >> uint64(b)) & uint64(1):
-            m |= u & ~w
-            u &= w
-        else:
-            u &= ~w
-        b -= 1
-    return m, s0, s1
+def _block_flags(thr, f, j0, N, S0, S1, U, M):
+    """M[r] = the flags f (0 brake, 1 overtaker) of replica r in slots j0 .. j0 + n - 1 (bit i: slot
+    j0 + i), from the fixed rounds and, for a replica with slots still open, its own finish
+    (flags_bitsliced._slice_replica); the first and the last vehicle never overtake.  Returns n."""
+    D = S0.shape[0]
+    n = min(64, N - j0)
+    valid = ALL if n == 64 else (uint64(1) << uint64(n)) - uint64(1)
+    if thr >= uint64(1) << uint64(32) or thr == uint64(0):
+        for r in range(D):
+            M[r] = valid if thr > uint64(0) else uint64(0)
+    else:
+        _rounds(thr, S0, S1, U, M, valid, D)
+        for r in range(D):
+            if U[r] != uint64(0):
+                M[r], S0[r], S1[r] = _slice_replica(thr, S0[r], S1[r], M[r], U[r], 31 - K_FIXED)
+    if f == 1:
+        for r in range(D):
+            if j0 == 0:
+                M[r] &= ~uint64(1)
+            if j0 + n == N:
+                M[r] &= ~(uint64(1) << uint64(n - 1))
+    return n
 
 
 @njit(cache=False, **lanes._ROW)
@@ -125,25 +136,8 @@ def batched_draws(pthr, qthr, S0, S1, TT, N, U, M):
     nblk = (N + 63) // 64
     B = nblk * 2 * RB
     for blk in range(nblk):
-        j0 = 64 * blk
-        n = min(64, N - j0)
-        valid = ALL if n == 64 else (uint64(1) << uint64(n)) - uint64(1)
         for f in range(2):
-            thr = pthr if f == 0 else qthr
-            if thr >= uint64(1) << uint64(32) or thr == uint64(0):
-                for r in range(D):
-                    M[r] = valid if thr > uint64(0) else uint64(0)
-            else:
-                _rounds(thr, S0, S1, U, M, valid, D)
-                for r in range(D):
-                    if U[r] != uint64(0):
-                        M[r], S0[r], S1[r] = _finish(thr, S0[r], S1[r], M[r], U[r])
-            if f == 1:  # the first and the last vehicle are ordinary
-                for r in range(D):
-                    if j0 == 0:
-                        M[r] &= ~uint64(1)
-                    if j0 + n == N:
-                        M[r] &= ~(uint64(1) << uint64(n - 1))
+            _block_flags(pthr if f == 0 else qthr, f, 64 * blk, N, S0, S1, U, M)
             c = (blk * 2 + f) * RB
             for r in range(D):
                 TT[(r & 63) * B + c + (r >> 6)] = M[r]
@@ -157,26 +151,9 @@ def inplace_draws(pthr, qthr, S0, S1, MM, N, U):
     D = S0.shape[0]
     RB = D // 64
     for blk in range((N + 63) // 64):
-        j0 = 64 * blk
-        n = min(64, N - j0)
-        valid = ALL if n == 64 else (uint64(1) << uint64(n)) - uint64(1)
         for f in range(2):
-            thr = pthr if f == 0 else qthr
             M = MM[(blk * 2 + f) * D:(blk * 2 + f + 1) * D]
-            if thr >= uint64(1) << uint64(32) or thr == uint64(0):
-                for r in range(D):
-                    M[r] = valid if thr > uint64(0) else uint64(0)
-            else:
-                _rounds(thr, S0, S1, U, M, valid, D)
-                for r in range(D):
-                    if U[r] != uint64(0):
-                        M[r], S0[r], S1[r] = _finish(thr, S0[r], S1[r], M[r], U[r])
-            if f == 1:  # the first and the last vehicle are ordinary
-                for r in range(D):
-                    if j0 == 0:
-                        M[r] &= ~uint64(1)
-                    if j0 + n == N:
-                        M[r] &= ~(uint64(1) << uint64(n - 1))
+            _block_flags(pthr if f == 0 else qthr, f, 64 * blk, N, S0, S1, U, M)
             for rb in range(RB):
                 transpose64(M, 64 * rb)
 
@@ -188,24 +165,8 @@ def transposed_draws(pthr, qthr, S0, S1, BITS, N, U, M):
     D = S0.shape[0]
     RB = D // 64
     for j0 in range(0, N, 64):
-        n = min(64, N - j0)
-        valid = ALL if n == 64 else (uint64(1) << uint64(n)) - uint64(1)
         for f in range(2):
-            thr = pthr if f == 0 else qthr
-            if thr >= uint64(1) << uint64(32) or thr == uint64(0):
-                for r in range(D):
-                    M[r] = valid if thr > uint64(0) else uint64(0)
-            else:
-                _rounds(thr, S0, S1, U, M, valid, D)
-                for r in range(D):
-                    if U[r] != uint64(0):
-                        M[r], S0[r], S1[r] = _finish(thr, S0[r], S1[r], M[r], U[r])
-            if f == 1:  # the first and the last vehicle are ordinary
-                for r in range(D):
-                    if j0 == 0:
-                        M[r] &= ~uint64(1)
-                    if j0 + n == N:
-                        M[r] &= ~(uint64(1) << uint64(n - 1))
+            n = _block_flags(pthr if f == 0 else qthr, f, j0, N, S0, S1, U, M)
             for rb in range(RB):
                 transpose64(M, 64 * rb)
                 for i in range(n):
@@ -246,17 +207,6 @@ def batched_to_bytes(pthr, qthr, S0, S1, TT, FLAGS, N, U, M):
             w0 = TT[i * B + (blk * 2) * RB + rb]
             w1 = TT[i * B + (blk * 2 + 1) * RB + rb]
             FLAGS[j * D + r] = np.uint8(((w0 >> k) & uint64(1)) | (((w1 >> k) & uint64(1)) << uint64(1)))
-
-
-def _group(N, R, seed0=0):
-    st = [stream_state(1000, N, 5, 0.25, 0.25, seed0 + s) for s in range(R)]
-    return np.array([a for a, _ in st], np.uint64), np.array([b for _, b in st], np.uint64)
-
-
-def _timed(fn):
-    t = time.perf_counter()
-    fn()
-    return time.perf_counter() - t
 
 
 def _check_transpose():
@@ -308,7 +258,7 @@ def main(steps=2000):
     for _ in range(9):  # paired: the five in turn, every round
         for name, fn in (("today", today), ("words", words), ("bytes", to_bytes), ("batched", batched),
                          ("inplace", inplace)):
-            t[name].append(_timed(fn))
+            t[name].append(_timed(fn, 1))
     upd = N * R * steps
     print(vector_width.describe())
     print(f"CPU {cpu}, N = {N} slots, R = {R} replicas, {steps} steps, p = q = 0.25, 9 paired rounds, "

@@ -20,6 +20,7 @@ import time
 import numpy as np
 
 from . import kernels, vector_width
+from .detection import MINUTE, accumulator, lookup
 from .kernels import reference as reference_kernel
 from .kernels import detectors, twolane
 from .readings import DEFAULT, READINGS
@@ -136,16 +137,15 @@ def time_scalar(rho, q, steps, repeats=3):
     return median_time(fn, repeats) / (N * steps) * 1e9
 
 
-def detector_calls(rho, q, steps, sites=DETECTOR_SITES, interval=60):
+def detector_calls(rho, q, steps, sites=DETECTOR_SITES, interval=MINUTE):
     """(scalar, with detectors, N): the scalar kernel's run and the same run with loop detectors."""
     N = n_vehicles(L, rho)
     s0, s1 = stream_state(L, N, VMAX, P_BRAKE, q, 0)
     c = np.zeros(kernels.N_COUNTERS, np.int64)
     g = np.zeros(1, np.int64)
     e = np.zeros(0, np.int64)
-    lut = np.full(L, -1, np.int64)
-    lut[list(sites)] = np.arange(len(sites))
-    acc = np.zeros(((steps - steps // 2) // interval, len(sites), detectors.n_fields(VMAX)), np.int64)
+    lut = lookup(sites, L)
+    acc = accumulator(sites, interval, steps - steps // 2, VMAX)
 
     def plain():
         kernels.run_replica(L, N, VMAX, threshold(P_BRAKE), threshold(q), 0, steps, steps // 2, s0, s1, 0, 1, c, g, e, 0)

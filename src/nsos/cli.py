@@ -8,6 +8,7 @@ import re
 import sys
 
 from . import paths
+from .detection import MINUTE
 from .params import ParameterError, Params, variant
 from .readings import DEFAULT, MODELS, READINGS, TWOLANE
 
@@ -67,7 +68,7 @@ def _detector_args(a) -> list[int] | None:
     if a.model == TWOLANE:
         raise ParameterError(f"--detectors does not apply to --model {TWOLANE} (detectors: NS and NSOS, ring and open road)")
     if a.interval is None:
-        a.interval = 60
+        a.interval = MINUTE
     return parse_sites(a.detectors)
 
 
@@ -143,8 +144,8 @@ def _cmd_simulate_open(a) -> int:
     rows, series = [], []
     with progress(seeds, "nsos simulate: seeds") as it:
         for s in it:
-            r = simulate_open(a.L, a.vmax, a.p, a.q, a.alpha, a.beta, a.steps, discard, s, rule, sites=sites or (),
-                              interval=a.interval or 60)
+            r = simulate_open(a.L, a.vmax, a.p, a.q, a.alpha, a.beta, a.steps, discard, s, rule,
+                              **({"sites": sites, "interval": a.interval} if sites is not None else {}))
             rows.append(r.row())
             if sites is not None:
                 series.append(r.detectors.frame())
@@ -192,9 +193,6 @@ def _simulate_detectors(a, rhos, seeds, discard, rule, sites) -> int:
     from .detection import SERIES_COLUMNS, check_detectors
     from .simulate import CSV_COLUMNS, EXTRA_COLUMNS
 
-    for s in seeds:
-        if s < 0:
-            raise ParameterError(f"seed={s} is invalid: seeds must be integers >= 0")
     check_detectors(sites, a.interval, a.L, a.steps - discard)
     rows, series = [], []
     with progress(None, "nsos simulate: runs", total=len(rhos) * len(seeds)) as bar:
@@ -332,7 +330,7 @@ def build_parser() -> argparse.ArgumentParser:
                         "flow, speed, occupancy and local density go to --series-out (docs/model.md, \"Detectors\"); "
                         "the main table is unchanged")
     s.add_argument("--interval", type=int, default=None,
-                   help="detector aggregation interval in steps (default 60: one minute at 1 step = 1 s)")
+                   help=f"detector aggregation interval in steps (default {MINUTE}: one minute at 1 step = 1 s)")
     s.add_argument("--series-out", default=None, help="CSV file for the detector series (with --detectors)")
     s.add_argument("--model", default="nsos", choices=MODELS,
                    help="nsos (default; q = 0: NS) or twolane, the road with a passing lane (docs/model.md, "

@@ -9,7 +9,7 @@ from typing import Sequence
 import numpy as np
 
 from . import kernels
-from .detection import DetectorSeries, accumulator, check_detectors, lookup
+from .detection import MINUTE, DetectorSeries, accumulator, check_detectors, lookup
 from .kernels import detectors
 from .params import Params, stream_state, threshold, variant
 from .readings import DEFAULT
@@ -17,7 +17,7 @@ from .simulate import Result, _result
 
 
 def detect(L: int, rho: float, vmax: int, p: float, q: float, steps: int, discard: int, seed: int,
-           sites: Sequence[int], interval: int = 60, rule: str = DEFAULT) -> tuple[Result, DetectorSeries]:
+           sites: Sequence[int], interval: int = MINUTE, rule: str = DEFAULT) -> tuple[Result, DetectorSeries]:
     """One ring replica with loop detectors at ``sites`` aggregating every ``interval`` sampled steps
     (``nsos.detection``).  The run is :func:`nsos.simulate.simulate`'s, bit for bit (same stream, same
     steps; the detectors only read the state): its Result equals ``simulate(L, rho, vmax, p, q, steps,

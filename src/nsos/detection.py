@@ -36,7 +36,7 @@ from .params import ParameterError
 SERIES_COLUMNS = ["seed", "site", "interval", "count", "flow", "speed", "occupancy", "density", "cell", "stopped"]
 #: the local-density estimates a study can correlate with the flow (DetectorSeries methods)
 DENSITIES = ("occupancy", "density", "cell")
-#: one minute in steps (1 step = 1 s)
+#: one minute in steps (1 step = 1 s): the default detector interval
 MINUTE = 60
 
 
@@ -100,17 +100,19 @@ class DetectorSeries:
         """J_k: vehicles per step through each detector's bond, (intervals, detectors)."""
         return self.count() / self.interval
 
+    def _speeds(self) -> np.ndarray:
+        """v = 1 .. vmax, the speeds of passed()'s last axis."""
+        return np.arange(1, self.passed().shape[2] + 1)
+
     def speed(self) -> np.ndarray:
         """Mean speed of the vehicles that passed in the interval (NaN where none did)."""
         n = self.count()
-        v = np.arange(1, self.passed().shape[2] + 1)
         with np.errstate(invalid="ignore", divide="ignore"):
-            return np.where(n > 0, (self.passed() * v).sum(axis=2) / np.maximum(n, 1), np.nan)
+            return np.where(n > 0, (self.passed() * self._speeds()).sum(axis=2) / np.maximum(n, 1), np.nan)
 
     def occupancy(self) -> np.ndarray:
         """A loop's time occupancy: (sum over passing vehicles of 1/v + standing steps) / T."""
-        v = np.arange(1, self.passed().shape[2] + 1)
-        return ((self.passed() / v).sum(axis=2) + self.counts[:, :, D_STOPPED]) / self.interval
+        return ((self.passed() / self._speeds()).sum(axis=2) + self.counts[:, :, D_STOPPED]) / self.interval
 
     def cell(self) -> np.ndarray:
         """The share of the interval's steps after which the detector cell is occupied."""

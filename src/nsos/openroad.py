@@ -15,7 +15,7 @@ from typing import Sequence
 
 import numpy as np
 
-from .detection import DetectorSeries, accumulator, check_detectors, lookup
+from .detection import MINUTE, DetectorSeries, accumulator, check_detectors, lookup
 from .kernels import openroad
 from .params import MODEL_VERSION, ParameterError, threshold
 from .readings import DEFAULT, READINGS
@@ -90,7 +90,7 @@ def open_stream_state(L, vmax, p, q, alpha, beta, seed) -> tuple[np.uint64, np.u
 
 
 def simulate_open(L: int, vmax: int, p: float, q: float, alpha: float, beta: float, steps: int, discard: int,
-                  seed: int, rule: str = DEFAULT, sites: Sequence[int] = (), interval: int = 60) -> OpenResult:
+                  seed: int, rule: str = DEFAULT, sites: Sequence[int] = (), interval: int = MINUTE) -> OpenResult:
     """One replica of the open road from the empty road; the last ``steps - discard`` steps sampled.
     With detector ``sites`` (cells 1 .. L-1) the result carries their series, aggregated every
     ``interval`` sampled steps; the run itself is the same bit for bit."""

@@ -99,11 +99,6 @@ def point_states(d: pd.DataFrame, keys: list[str], crit: dict, density: str = PR
     return pd.DataFrame(rows)
 
 
-def _expected_state(row, crit) -> bool | None:
-    return decide_sync(row["cc"], row["cc_se"], row["stopped"], row["stopped_se"], crit["cc_max"],
-                       crit["stopped_max"], crit["sigmas"])
-
-
 def _rhos(s: pd.DataFrame, col="rho") -> str:
     r = s[col].to_numpy()
     return "none" if not len(r) else (f"{r.min():g}" if len(r) == 1 else f"{r.min():g} – {r.max():g} ({len(r)} points)")
