@@ -17,6 +17,7 @@ import json
 import numpy as np
 import pandas as pd
 
+from .. import analysis
 from ..detection import DENSITIES
 from ..openroad import extrapolate_current
 from ..provenance import REPORT_PREFIX
@@ -29,15 +30,12 @@ Z_EXACT = 4.0
 
 
 def _se(x) -> float:
-    x = np.asarray(x, float)
-    x = x[np.isfinite(x)]
-    return float(x.std(ddof=1) / np.sqrt(len(x))) if len(x) > 1 else float("nan")
+    """The standard error over seeds (analysis.mean_se: NaNs ignored, exactly 0 for identical runs)."""
+    return float(analysis.mean_se(x)[1])
 
 
 def _mean(x) -> float:
-    x = np.asarray(x, float)
-    x = x[np.isfinite(x)]
-    return float(x.mean()) if len(x) else float("nan")
+    return float(analysis.mean_se(x)[0])
 
 
 # --- 1. exact currents ------------------------------------------------------------------------
