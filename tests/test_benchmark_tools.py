@@ -24,8 +24,8 @@ def test_cell_rows_match_the_two_lane_kernel(args):
 def _tree(root, flow, se=0.01, claims="partly"):
     os.makedirs(os.path.join(root, "tables"))
     pd.DataFrame({"L": [100, 100], "rho": [0.1, 0.2], "flow_mean": flow, "flow_se": [se, se]}).to_csv(
-        os.path.join(root, "tables", "fig03_fundamental_q.csv"), index=False)
-    pd.DataFrame({"t": [1], "x": [3]}).to_csv(os.path.join(root, "tables", "fig02_spacetime.csv"), index=False)
+        os.path.join(root, "tables", "t_flows.csv"), index=False)
+    pd.DataFrame({"t": [1], "x": [3]}).to_csv(os.path.join(root, "tables", "t_events.csv"), index=False)
     with open(os.path.join(root, "claims.json"), "w") as fh:
         fh.write('{"summary": "s", "claims": [{"id": 3, "verdict": "%s"}]}' % claims)
 
@@ -39,9 +39,9 @@ def test_ztable_reports_z_and_verdicts(tmp_path):
     _tree(tmp_path / "new", [0.11, 0.20], claims="reproduced")
     r = _ztable(str(tmp_path / "old"), str(tmp_path / "new"))
     assert r.returncode == 0, r.stderr
-    row = next(line for line in r.stdout.splitlines() if line.startswith("| fig03_fundamental_q"))
+    row = next(line for line in r.stdout.splitlines() if line.startswith("| t_flows"))
     assert row.split("|")[2].strip() == "2" and "0.71" in row  # max |z| = 0.01 / (0.01 sqrt 2)
-    assert "fig02" not in r.stdout and "claim 3: partly -> reproduced" in r.stdout
+    assert "t_events" not in r.stdout and "claim 3: partly -> reproduced" in r.stdout
 
 
 def test_ztable_fails_on_a_differing_exact_point_or_a_missing_table(tmp_path):
@@ -49,7 +49,7 @@ def test_ztable_fails_on_a_differing_exact_point_or_a_missing_table(tmp_path):
     _tree(tmp_path / "new", [0.10, 0.25], se=0.0)
     r = _ztable(str(tmp_path / "old"), str(tmp_path / "new"))
     assert r.returncode == 1 and "| 0 | 1 | 1 |" in r.stdout
-    os.remove(tmp_path / "new" / "tables" / "fig03_fundamental_q.csv")
+    os.remove(tmp_path / "new" / "tables" / "t_flows.csv")
     r = _ztable(str(tmp_path / "old"), str(tmp_path / "new"))
     assert r.returncode == 1 and "missing from" in r.stdout
 
