@@ -116,12 +116,12 @@ def run(words, L, N, vmax, pthr, steps, S0in, S1in, vsum):
         if 2 * t >= steps:
             for r in range(D):
                 vsum[r] += vs[r]
-        # unwrapped int16 positions: rebase when the leader nears the type's end, as lanes.py does
-        if X[0] > 2 * L:
-            for k in range(N * D):
-                X[k] -= L
-            for r in range(D):
-                x0[r] -= L
+        # unwrapped int16 positions: a replica whose slot 0 has passed L moves back by one ring, as
+        # lanes.py's run loop does
+        for r in range(D):
+            if X[r] >= L:
+                for j in range(N):
+                    X[j * D + r] -= L
 
 
 def main(steps=2000, repeats=5):

@@ -40,7 +40,7 @@ empty lane's, as twolane.py counts it), so the capped comparisons are those of t
 import os
 
 import numpy as np
-from numba import njit, prange, uint64
+from numba import njit, uint64
 
 from nsos import vector_width  # noqa: F401  (before numba: the production vector width)
 from nsos import bench

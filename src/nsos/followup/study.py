@@ -51,22 +51,24 @@ def detector_summary(series: DetectorSeries) -> dict:
     return out
 
 
+def _over_detectors(c: np.ndarray, n: int) -> np.ndarray:
+    """The mean over detectors (rows) of per-detector curves of length n, NaN where none is finite."""
+    with np.errstate(invalid="ignore"):
+        return np.nanmean(c, axis=0) if np.isfinite(c).any() else np.full(n, np.nan)
+
+
 def autocorrelations(series: DetectorSeries, tau_max: int) -> list[dict]:
     """ac(tau), tau = 0 .. tau_max intervals, of flow, speed and occupancy, and the cross-correlation
     cc_{J,rho}(tau) of flow and occupancy (quantity "cc"), each averaged over the detectors."""
     taus = range(min(tau_max, series.intervals - 3) + 1)
+    curves = {}
+    for qname in AC_QUANTITIES:
+        x = getattr(series, qname)()
+        curves[qname] = [autocorrelation(x[:, d], taus) for d in range(x.shape[1])]
     J, rho = series.flow(), series.occupancy()
-    rows = []
-    for qname in (*AC_QUANTITIES, "cc"):
-        if qname == "cc":
-            c = np.array([[cross_correlation(J[:, d], rho[:, d], t) for t in taus] for d in range(J.shape[1])])
-        else:
-            x = getattr(series, qname)()
-            c = np.array([autocorrelation(x[:, d], taus) for d in range(x.shape[1])])
-        with np.errstate(invalid="ignore"):
-            m = np.nanmean(c, axis=0) if np.isfinite(c).any() else np.full(len(taus), np.nan)
-        rows += [{"quantity": qname, "tau": t, "ac": float(a)} for t, a in zip(taus, m)]
-    return rows
+    curves["cc"] = [[cross_correlation(J[:, d], rho[:, d], t) for t in taus] for d in range(J.shape[1])]
+    return [{"quantity": qname, "tau": t, "ac": float(a)}
+            for qname, c in curves.items() for t, a in zip(taus, _over_detectors(np.array(c), len(taus)))]
 
 
 def _ring_curves(fc: dict) -> list[tuple[str, float, float, list[float]]]:
