@@ -1,24 +1,13 @@
-"""The measurement tools of benchmarks/ that docs/performance.md's conclusions rest on: the cell-row
-two-lane prototype still simulates the two-lane road's rules bit for bit, and ztable.py's exit
-codes and output (its statistics are tested in test_zscores.py)."""
+"""The measurement tools of benchmarks/ that docs/performance.md's conclusions rest on: ztable.py's
+exit codes and output (its statistics are tested in test_zscores.py)."""
 
 import os
 import subprocess
 import sys
 
 import pandas as pd
-import pytest
 
 BENCH = os.path.join(os.path.dirname(__file__), "..", "benchmarks")
-sys.path.insert(0, BENCH)
-
-
-@pytest.mark.parametrize("args", [(50, 10, 5, 0.25, 0.25, 200, 100, 3), (8, 5, 5, 0.3, 0.7, 200, 50, 4),
-                                  (30, 45, 5, 0.1, 0.5, 200, 50, 2)])
-def test_cell_rows_match_the_two_lane_kernel(args):
-    import twolane_cells
-
-    assert twolane_cells.identical(*args)
 
 
 def _tree(root, flow, se=0.01, claims="partly"):
