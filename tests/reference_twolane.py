@@ -26,13 +26,13 @@ def initial_state(L, N, rng):
     else:
         cars = [(x, 0) for x in range(L)] + [(x, 1) for x in initial_positions(L, N - L, rng)]
     return {"x": [c[0] for c in cars], "lane": [c[1] for c in cars], "v": [0] * N,
-            "X": [c[0] for c in cars], "target": list(range(N))}
+            "target": list(range(N)), "ahead": [0] * N}
 
 
 def step(L, vmax, pthr, qthr, s, rng):
     """One step in place; returns the number of passes completed."""
     N = len(s["x"])
-    x, lane, v, X, target = s["x"], s["lane"], s["v"], s["X"], s["target"]
+    x, lane, v, target, ahead = s["x"], s["lane"], s["v"], s["target"], s["ahead"]
     brake, flag = [False] * N, [False] * N
     if pthr != 0 or qthr != 0:
         for i in range(N):
@@ -52,11 +52,13 @@ def step(L, vmax, pthr, qthr, s, rng):
         if ln == 0:
             move[i] = flag[i] and g < min(v[i] + 1, vmax) and free and go > g and gb >= vmax
             if move[i]:
-                ahead = occ[0][(x[i] + g + 1) % L]
-                target[i] = i if ahead is None else ahead
+                # the pass opens on the vehicle g + 1 cells ahead (itself when alone in the lane);
+                # ahead[i] follows how far it is ahead, step by step, whatever lane it drives in
+                target[i] = occ[0][(x[i] + g + 1) % L]
+                ahead[i] = g + 1
         else:
             move[i] = free and go >= v[i] + 1 and gb >= vmax
-    passes = sum(1 for i in range(N) if move[i] and lane[i] == 1 and X[i] > X[target[i]])
+    passes = sum(1 for i in range(N) if move[i] and lane[i] == 1 and ahead[i] < 0)
     for i in range(N):
         if move[i]:
             lane[i] = 1 - lane[i]
@@ -70,9 +72,10 @@ def step(L, vmax, pthr, qthr, s, rng):
             w = max(w - 1, 0)
         new_v.append(w)
     for i in range(N):
+        ahead[i] += new_v[target[i]] - new_v[i]
+    for i in range(N):
         v[i] = new_v[i]
         x[i] = (x[i] + new_v[i]) % L
-        X[i] += new_v[i]
     return passes
 
 

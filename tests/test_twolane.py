@@ -8,6 +8,7 @@ from hypothesis import strategies as st
 
 import reference_twolane
 from nsos import cli
+from nsos.kernels import twolane
 from nsos.params import ParameterError, stream_state, threshold
 from nsos.simulate import record_twolane, simulate, simulate_batch
 
@@ -135,3 +136,94 @@ def test_cli_writes_the_two_lane_columns(tmp_path):
     df = pd.read_csv(out)
     assert len(df) == 4 and {"flow_driving", "flow_passing", "passing_share", "change_rate"} <= set(df.columns)
     assert df["N"].tolist() == [200, 200, 1200, 1200]
+
+
+# --- the pass: a lap-corrected distance along the ring (docs/model.md, "The two-lane road") ---------
+
+def _kernel_state(L, cars):
+    """The kernel's arrays of one replica from ``cars`` = [(x, v)] in the driving lane, ascending x;
+    unwrapped positions start at the cells, as twolane.initial_state sets them."""
+    N = len(cars)
+    pos, vid = np.zeros((2, N), np.int64), np.zeros((2, N), np.int64)
+    for k, (x, _) in enumerate(cars):
+        pos[0, k], vid[0, k] = x, k
+    cnt = np.array([N, 0], np.int64)
+    v = np.array([c[1] for c in cars], np.int64)
+    X = np.array([c[0] for c in cars], np.int64)
+    scratch = [np.zeros((2, N), np.int64), np.zeros((2, N), np.int64), np.zeros(2, np.int64)]
+    return pos, vid, cnt, scratch, v, X, np.arange(N, dtype=np.int64), np.zeros(N, np.int64)
+
+
+def _kernel_passes(L, vmax, cars, steps):
+    """Completed passes per step of the kernel from a constructed state at p = 0, q = 1 (every
+    vehicle flagged, none braking: the dynamics are deterministic), and the lanes at the end."""
+    pos, vid, cnt, (npos, nvid, ncnt), v, X, target, lap = _kernel_state(L, cars)
+    N = len(cars)
+    brake, flag, move, out = (np.zeros(N, np.uint8), np.zeros(N, np.uint8), np.zeros(N, np.uint8),
+                              np.zeros(8, np.int64))
+    s0, s1 = np.uint64(1), np.uint64(2)
+    passes = []
+    for _ in range(steps):
+        s0, s1 = twolane.step(L, N, vmax, threshold(0.0), threshold(1.0), pos, vid, cnt, npos, nvid, ncnt, v,
+                              X, target, lap, brake, flag, move, out, s0, s1)
+        s0, s1 = np.uint64(s0), np.uint64(s1)  # numba returns Python ints, which it would type as int64
+        passes.append(int(out[5]))
+    return passes, cnt.tolist()
+
+
+def _reference_passes(L, vmax, cars, steps):
+    """The same with the independent reference (its own distance bookkeeping)."""
+    N = len(cars)
+    s = {"x": [c[0] for c in cars], "lane": [0] * N, "v": [c[1] for c in cars], "target": list(range(N)),
+         "ahead": [0] * N}
+
+    class NoDraws:  # p = 0, q = 1: every flag set, no brake, whatever the numbers
+        def next(self):
+            return 0
+
+    passes = [reference_twolane.step(L, vmax, int(threshold(0.0)), int(threshold(1.0)), s, NoDraws())
+              for _ in range(steps)]
+    return passes, [s["lane"].count(0), s["lane"].count(1)]
+
+
+@pytest.mark.parametrize("impl", [_kernel_passes, _reference_passes])
+@pytest.mark.parametrize("xa,xb", [(10, 11), (49, 0), (48, 49)])
+def test_a_constructed_pass_counts_once(impl, xa, xb):
+    """A at vmax = 5 right behind B standing (x_B = x_A + 1, across the ring's seam in two of the
+    cases): A moves up at t = 1, drives 5, 10 cells past B's start while B accelerates 1, 2, and
+    returns at t = 3 with B 6 cells behind it: exactly one pass, then both drive freely in the
+    driving lane (L = 50 leaves both gaps >= vmax)."""
+    passes, lanes = impl(50, 5, sorted([(xa, 5), (xb, 0)]), 200)
+    assert sum(passes) == 1 and passes[2] == 1
+    assert lanes == [2, 0]
+
+
+@pytest.mark.parametrize("impl", [_kernel_passes, _reference_passes])
+def test_no_pass_when_the_ring_is_full(impl):
+    """L = 3 at rho = 1, vmax = 1: nobody can move; every vehicle moves up and back for ever without
+    gaining a cell on the one ahead of it, so no pass is ever complete."""
+    passes, _ = impl(3, 1, [(0, 0), (1, 0), (2, 0)], 100)
+    assert sum(passes) == 0
+
+
+def test_no_pass_when_the_ring_is_full_cli(tmp_path):
+    out = tmp_path / "o.csv"
+    assert cli.main(["simulate", "--model", "twolane", "--L", "3", "--rho", "1", "--vmax", "1", "--p", "0",
+                     "--q", "1", "--steps", "100", "--discard", "10", "--seeds", "0", "--out", str(out)]) == 0
+    import pandas as pd
+
+    row = pd.read_csv(out).iloc[0]
+    assert row["flow"] == 0 and row["success_rate"] == 0 and row["change_rate"] == 0.5
+
+
+def test_success_rate_is_stationary():
+    """rho = 0.3, vmax = 5, p = 0.25, q = 0.5, L = 300: the rate over steps 500-1500 and over
+    29000-30000 (disjoint windows, disjoint seeds) agree within 4 sigma of their seed-to-seed errors.
+    Judged on unwrapped positions without laps, the rate fell from 0.57 to 0.52 between them."""
+    def rates(steps, discard, seeds):
+        return np.array([simulate(300, 0.3, 5, 0.25, 0.5, steps, discard, s, model="twolane").success_rate
+                         for s in seeds])
+
+    early, late = rates(1500, 500, range(0, 32)), rates(30000, 29000, range(32, 64))
+    se = np.hypot(early.std(ddof=1) / np.sqrt(early.size), late.std(ddof=1) / np.sqrt(late.size))
+    assert abs(early.mean() - late.mean()) < 4 * se, (early.mean(), late.mean(), se)

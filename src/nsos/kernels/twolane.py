@@ -4,7 +4,9 @@ in each lane and an asymmetric lane change before them (docs/model.md, "The two-
 State of one replica: per lane the positions ``pos[lane, :cnt[lane]]`` in ascending order with the
 ids ``vid`` of the vehicles there; per vehicle id its speed ``v``, unwrapped position ``X`` (cells
 driven plus the start cell), the id ``target`` of the vehicle that hindered its last move to the
-passing lane, and its random flags of the step.
+passing lane with the lap offset ``lap`` that makes ``X[target] - X[i] + lap[i]`` the distance that
+vehicle is ahead of it along the ring (a multiple of L: both positions count whole laps), and its
+random flags of the step.
 
 One step, every decision taken from the configuration at t:
 
@@ -37,6 +39,7 @@ C_PAIRS_PASSING = N_COUNTERS + 2  # the passing lane's share of C_PAIRS
 C_RETURNS = N_COUNTERS + 3  # moves back to the driving lane in the sampled steps
 N_COUNTERS_TWOLANE = N_COUNTERS + 4
 
+
 @njit(inline="always")
 def _ahead(pos, lane, k, n, L):
     """Position of the vehicle ahead of index k in its lane (unwrapped past the ring's end)."""
@@ -44,7 +47,7 @@ def _ahead(pos, lane, k, n, L):
 
 
 @njit(cache=True)
-def initial_state(L, N, s0, s1, pos, vid, cnt, v, X, target):
+def initial_state(L, N, s0, s1, pos, vid, cnt, v, X, target, lap):
     """Every vehicle in the driving lane where it fits (N <= L: the NS model's random cells), the
     rest (N > L) in the passing lane on random cells; v = 0.  Returns the advanced stream."""
     n0 = min(N, L)
@@ -68,7 +71,8 @@ def initial_state(L, N, s0, s1, pos, vid, cnt, v, X, target):
     for i in range(N):
         v[i] = 0
         X[i] = 0
-        target[i] = i
+        target[i] = i  # no open pass: X[i] - X[i] + 0 is never < 0
+        lap[i] = 0
     for ln in range(2):
         for k in range(cnt[ln]):
             X[vid[ln, k]] = pos[ln, k]
@@ -87,9 +91,10 @@ def _beside(pos, o, m, x, a, L):
 
 
 @njit(inline="always")
-def _decide_up(L, vmax, pos, vid, cnt, v, flag, move, target):
+def _decide_up(L, vmax, pos, vid, cnt, v, X, flag, move, target, lap):
     """Step 2 for the driving lane: (its zero gaps at t, moves to the passing lane).  Only a flagged,
-    hindered vehicle looks at the passing lane (a binary search), the others stay."""
+    hindered vehicle looks at the passing lane (a binary search), the others stay.  A mover opens a
+    pass on the vehicle ahead of it, g + 1 cells ahead along the ring (itself when alone)."""
     n = cnt[0]
     m = cnt[1]
     zeros = 0
@@ -106,7 +111,9 @@ def _decide_up(L, vmax, pos, vid, cnt, v, flag, move, target):
             free, go, gb = _beside(pos, 1, m, x, a, L)
             mv = free and go > g and gb >= vmax
             if mv:
-                target[i] = vid[0, k + 1] if k + 1 < n else vid[0, 0]
+                j = vid[0, k + 1] if k + 1 < n else vid[0, 0]
+                target[i] = j
+                lap[i] = g + 1 - (X[j] - X[i])
         move[i] = mv
         moves += mv
     return zeros, moves
@@ -199,8 +206,8 @@ def _drive(L, vmax, npos, nvid, n, v, X, brake, pos, vid, ln):
 
 
 @njit(cache=True)
-def step(L, N, vmax, pthr, qthr, pos, vid, cnt, npos, nvid, ncnt, v, X, target, brake, flag, move, out,
-         s0, s1):
+def step(L, N, vmax, pthr, qthr, pos, vid, cnt, npos, nvid, ncnt, v, X, target, lap, brake, flag, move,
+         out, s0, s1):
     """One step of the two-lane road in place.  ``out`` (int64[8]) receives: sum of new v, its
     passing-lane part, zero gaps at t (both lanes), their passing-lane part, moves to the passing
     lane, completed passes, moves back, vehicles on the passing lane at t+1.  Returns the stream."""
@@ -213,14 +220,15 @@ def step(L, N, vmax, pthr, qthr, pos, vid, cnt, npos, nvid, ncnt, v, X, target, 
         else:
             brake[i] = 0
             flag[i] = 0
-    z0, up = _decide_up(L, vmax, pos, vid, cnt, v, flag, move, target)
+    z0, up = _decide_up(L, vmax, pos, vid, cnt, v, X, flag, move, target, lap)
     z1, down = _decide_down(L, vmax, pos, vid, cnt, v, move)
     passes = 0
     if down > 0:
-        # a pass is complete when the vehicle returns ahead of the one that hindered it
+        # a pass is complete when the vehicle returns ahead of the one that hindered it, judged on
+        # their lap-corrected distance along the ring (whichever lane that vehicle is in now)
         for k in range(cnt[1]):
             i = vid[1, k]
-            if move[i] != 0 and X[i] > X[target[i]]:
+            if move[i] != 0 and X[target[i]] - X[i] + lap[i] < 0:
                 passes += 1
     if up + down > 0:
         _merge(pos, vid, cnt, move, npos, nvid, ncnt, 0)
@@ -261,7 +269,7 @@ def _state(L, N):
     cap = max(N, 1)
     return (np.zeros((2, cap), np.int64), np.zeros((2, cap), np.int64), np.zeros(2, np.int64),
             np.zeros((2, cap), np.int64), np.zeros((2, cap), np.int64), np.zeros(2, np.int64),
-            np.zeros(N, np.int64), np.zeros(N, np.int64), np.zeros(N, np.int64),
+            np.zeros(N, np.int64), np.zeros(N, np.int64), np.zeros(N, np.int64), np.zeros(N, np.int64),
             np.zeros(N, np.uint8), np.zeros(N, np.uint8), np.zeros(N, np.uint8), np.zeros(8, np.int64))
 
 
@@ -270,15 +278,15 @@ def run_replica(L, N, vmax, pthr, qthr, steps, discard, s0, s1, counters, series
     """One replica for ``steps`` steps from the initial state: ``counters`` (N_COUNTERS_TWOLANE)
     accumulated over the sampled steps as rules.run_replica does, and the decimated series of the
     summed speeds when ``series_every > 0``."""
-    pos, vid, cnt, npos, nvid, ncnt, v, X, target, brake, flag, move, out = _state(L, N)
-    s0, s1 = initial_state(L, N, s0, s1, pos, vid, cnt, v, X, target)
+    pos, vid, cnt, npos, nvid, ncnt, v, X, target, lap, brake, flag, move, out = _state(L, N)
+    s0, s1 = initial_state(L, N, s0, s1, pos, vid, cnt, v, X, target, lap)
     for c in range(N_COUNTERS_TWOLANE):
         counters[c] = 0
     if series_every > 0 and series.shape[0] > 0:
         series[0] = 0
     for t in range(1, steps + 1):
-        s0, s1 = step(L, N, vmax, pthr, qthr, pos, vid, cnt, npos, nvid, ncnt, v, X, target, brake, flag,
-                      move, out, s0, s1)
+        s0, s1 = step(L, N, vmax, pthr, qthr, pos, vid, cnt, npos, nvid, ncnt, v, X, target, lap, brake,
+                      flag, move, out, s0, s1)
         if t - 1 > discard:
             counters[C_PAIRS] += out[2]
             counters[C_PAIRS_PASSING] += out[3]
@@ -315,12 +323,12 @@ def run_batch(L, Ns, vmax, pthr, qthr, steps, discard, S0, S1, counters):
 def run_record(L, N, vmax, pthr, qthr, steps, s0, s1, xs, vs, lanes, passes):
     """Every step of one replica, by vehicle id: position, speed and lane (row 0: the initial
     state), and the completed passes of each step (``passes[t]``)."""
-    pos, vid, cnt, npos, nvid, ncnt, v, X, target, brake, flag, move, out = _state(L, N)
-    s0, s1 = initial_state(L, N, s0, s1, pos, vid, cnt, v, X, target)
+    pos, vid, cnt, npos, nvid, ncnt, v, X, target, lap, brake, flag, move, out = _state(L, N)
+    s0, s1 = initial_state(L, N, s0, s1, pos, vid, cnt, v, X, target, lap)
     for t in range(steps + 1):
         if t > 0:
-            s0, s1 = step(L, N, vmax, pthr, qthr, pos, vid, cnt, npos, nvid, ncnt, v, X, target, brake,
-                          flag, move, out, s0, s1)
+            s0, s1 = step(L, N, vmax, pthr, qthr, pos, vid, cnt, npos, nvid, ncnt, v, X, target, lap,
+                          brake, flag, move, out, s0, s1)
             passes[t] = out[5]
         for ln in range(2):
             for k in range(cnt[ln]):
