@@ -1,24 +1,26 @@
 """Paired A/B timing of two versions of the SoA kernels in one process, robust to the VM's drift.
 
-    mkdir -p /tmp/old && git archive REV src/nsos/kernels | tar -x -C /tmp/old
-    CPU=1 STEPS=2000 python benchmarks/ab_kernels.py /tmp/old/src/nsos/kernels src/nsos/kernels [NAME q p]
+    old=$(mktemp -d) && git archive REV src/nsos/kernels | tar -x -C "$old"
+    CPU=1 STEPS=2000 python benchmarks/ab_kernels.py "$old"/src/nsos/kernels src/nsos/kernels [NAME q p]
 
-Both folders are copied as packages `ka` and `kb`; run_group of each is called alternately, 15
+Both folders are copied as packages `ka` and `kb` into a temporary folder of this run (removed at
+the end, as is its numba cache unless NUMBA_CACHE_DIR is set); run_group of each is called alternately, 15
 times per point (L = 1000, vmax = 5, 100 lanes, rho = 0.1, 0.17, 0.5), and the median of the
 paired time ratios B/A is printed with both minima and whether the counters agree bit for bit.
 RMAX=150 (G_EVERY=10 by default) times the runs with g(r), as the workflow samples it.
 READINGS=1,2 times run_readings instead, the readings (indices into nsos.readings.READINGS) of a variants
 job in one group.
 """
-import sys, os, time, shutil, importlib, statistics
+import sys, os, time, shutil, importlib, statistics, tempfile, atexit
 import numpy as np
 os.sched_setaffinity(0, {int(os.environ.get("CPU", "1"))})
 A, B = sys.argv[1], sys.argv[2]
-root = "/tmp/ab_pkgs"; shutil.rmtree(root, ignore_errors=True); os.makedirs(root)
+root = tempfile.mkdtemp(prefix="nsos_ab_")  # a folder of this run: two runs never share one
+atexit.register(shutil.rmtree, root, ignore_errors=True)
 for name, src in (("ka", A), ("kb", B)):
     shutil.copytree(src, f"{root}/{name}", ignore=shutil.ignore_patterns("__pycache__"))
 sys.path.insert(0, root)
-os.environ.setdefault("NUMBA_CACHE_DIR", "/tmp/nc_ab")
+os.environ.setdefault("NUMBA_CACHE_DIR", os.path.join(root, "numba_cache"))
 from nsos import vector_width  # noqa: E402  (before ka/kb import numba: the production vector width)
 print(vector_width.describe())
 print(f"A = {A}\nB = {B}")
