@@ -26,7 +26,7 @@ print(vector_width.describe())
 print(f"A = {A}\nB = {B}")
 ka = importlib.import_module("ka"); kb = importlib.import_module("kb")
 import numba; numba.set_num_threads(1)
-from nsos.simulate import stream_state, threshold
+from nsos.params import stream_state, threshold
 from nsos.params import n_vehicles
 steps = int(os.environ.get("STEPS", "1000")); L = 1000; lanes = 100
 readings = np.array([int(k) for k in os.environ["READINGS"].split(",")], np.int64) if os.environ.get("READINGS") else None

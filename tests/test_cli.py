@@ -6,7 +6,7 @@ import sys
 
 import pytest
 
-from nsos import figures
+from nsos import cli, figures
 from nsos.simulate import CSV_COLUMNS
 
 
@@ -153,3 +153,21 @@ def test_outputs_are_as_readable_as_any_new_file(tmp_path):
 
     write_csv(pd.DataFrame({"a": [1]}), tmp_path / "t.csv")
     assert stat.S_IMODE(os.stat(tmp_path / "t.csv").st_mode) == 0o666 & ~UMASK
+
+
+def test_every_point_field_has_its_flag_and_its_meaning():
+    """nsos.params.FIELD_HELP says what each field of Params means, and nsos simulate takes each field
+    as a flag of that name with that help (but the ones the workflow sets, NOT_FLAGS)."""
+    from dataclasses import fields
+
+    from nsos.params import FIELD_HELP, NOT_FLAGS, Params
+
+    names = [f.name for f in fields(Params)]
+    assert set(FIELD_HELP) == set(names)
+    sim = next(a for a in cli.build_parser()._subparsers._group_actions[0].choices.items() if a[0] == "simulate")[1]
+    flags = {a.dest: a for a in sim._actions}
+    for n in names:
+        if n in NOT_FLAGS:
+            assert n not in flags
+        else:
+            assert flags[n].help == FIELD_HELP[n], n

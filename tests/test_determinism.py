@@ -126,11 +126,12 @@ def test_vector_bytes_follow_the_cpu_features(monkeypatch, features, nbytes):
 
 @pytest.mark.parametrize("mask_compares", [True, False])
 def test_both_forms_of_the_draw_flags_are_brake_plus_twice_overtaker(monkeypatch, mask_compares):
-    # kernels.lanes._flags compiles one of two forms, by the CPU (AVX-512 or not); the CI machine runs
-    # only one of them, so both are checked here in Python, at the thresholds' edges 0 and 2**32
-    from nsos.kernels import lanes
+    # kernels.decisions.flag_byte compiles one of two forms, by the CPU (AVX-512 or not); the CI machine
+    # runs only one of them, so both are checked here in Python, at the thresholds' edges 0 and 2**32;
+    # and the byte's two bits read back as the brake and the overtaker flag
+    from nsos.kernels import decisions
 
-    monkeypatch.setattr(lanes, "MASK_COMPARES", mask_compares)
+    monkeypatch.setattr(decisions, "MASK_COMPARES", mask_compares)
     rng = np.random.default_rng(7)
     words = [int(w) for w in rng.integers(0, 2**63, 200, dtype=np.int64)] + [0, 2**64 - 1, 2**32 - 1, 2**32]
     edges = [0, 1, 2**31, 2**32 - 1, 2**32]
@@ -139,8 +140,10 @@ def test_both_forms_of_the_draw_flags_are_brake_plus_twice_overtaker(monkeypatch
         for pthr in edges + [hi, hi + 1]:
             for qthr in edges + [lo, lo + 1]:
                 for can in (False, True):
-                    got = lanes._flags.py_func(np.uint64(w), np.uint64(pthr), np.uint64(qthr), can)
+                    got = decisions.flag_byte.py_func(np.uint64(w), np.uint64(pthr), np.uint64(qthr), can)
                     assert int(got) == (hi < pthr) + 2 * ((lo < qthr) and can), (w, pthr, qthr, can)
+                    assert decisions.brake_bit.py_func(got) == (hi < pthr)
+                    assert decisions.is_overtaker.py_func(got) == ((lo < qthr) and can)
 
 
 @pytest.mark.parametrize("L,rmax", [(40, 39), (64, 17), (300, 150)])
@@ -156,7 +159,7 @@ def test_g_of_r_of_the_lanes_equals_the_scalar_walk(L, rmax):
 def _det_group(L, N, vmax, steps, discard, seeds, rmax=0):
     """kernels.run_group for p = q = 0: (counters, steps simulated)."""
     from nsos import kernels
-    from nsos.simulate import stream_state
+    from nsos.params import stream_state
 
     st = [stream_state(L, N, vmax, 0.0, 0.0, s) for s in seeds]
     s0 = np.array([a for a, _ in st], np.uint64)
@@ -168,7 +171,7 @@ def _det_group(L, N, vmax, steps, discard, seeds, rmax=0):
 
 def _scalar_counters(L, N, vmax, steps, discard, seed):
     from nsos import kernels
-    from nsos.simulate import stream_state
+    from nsos.params import stream_state
 
     s0, s1 = stream_state(L, N, vmax, 0.0, 0.0, seed)
     c = np.zeros(kernels.N_COUNTERS, np.int64)

@@ -92,7 +92,7 @@ BAD_CONFIGS = [
     ({"followup": {"ring": {"L": 300, "sites": [0, 300]}}}, "detector site 300"),  # a detector off the ring
     ({"followup": {"open": {"points": [[1.5, 0.5]]}}}, "followup.open.points.0.0"),  # alpha outside [0, 1]
     ({"rule": "nosuch"}, "rule"),  # not a reading of rule 2(II) (nsos.readings)
-    ({"variants": {"rules": ["headway"], "figures": [3]}}, "variants.rules"),  # the default is no variant
+    ({"variants": {"names": ["headway"], "figures": [3]}}, "variants.names"),  # the default is no variant
     ({"figures": {"fig05": {"p": 1.5, "q": [0.25], "grid": "fd"}}}, "p"),
     ({"grids": {"fd": ["0.02:0.30"]}}, "fd"),
     ({"figures": {"fig08": {"p": 0.25, "q": 0.25, "grid": "nosuchgrid"}}}, "fig08"),
@@ -186,7 +186,7 @@ def test_variants_on_the_reduced_config(full_run):
     assert "| headway | gap | ns-failure | twolane |" in text and "## The flow at the largest q" in text
     assert "## The one-lane abstraction against the two-lane road" in text
     for n in cfg["variants"]["figures"]:
-        for rule in cfg["variants"]["rules"]:
+        for rule in cfg["variants"]["names"]:
             png = full_run / f"paper_figures/variants/{rule}/{figures.figure(n).name}.png"
             assert png.exists() == (rule != "twolane" or n in two["figures"])
             assert not png.exists() or png.stat().st_size > 1000

@@ -3,6 +3,7 @@ each job's files and params, the layout check, signatures, priorities, targets; 
 floor (nsos.plan never splits a curve into jobs below the config's min_job_s on average)."""
 
 import re
+from pathlib import Path
 
 import pytest
 
@@ -79,9 +80,38 @@ def test_the_signature_follows_the_physics_not_the_layout():
     assert Workflow(_cfg(figures={"fig02": fig02})).simulations_signature() != base
 
 
+def _kernel_closure(*entry: str) -> set[str]:
+    """The files of src/nsos/kernels that the modules ``entry`` import, themselves included (their
+    relative imports, followed: what a model's simulations execute)."""
+    import ast
+
+    root = Path(kernels.__file__).parent
+    seen, todo = set(), list(entry)
+    while todo:
+        name = todo.pop()
+        if name in seen:
+            continue
+        seen.add(name)
+        for node in ast.walk(ast.parse((root / name).read_text())):
+            if isinstance(node, ast.ImportFrom) and node.level == 1 and node.module:
+                todo.append(node.module + ".py")
+    return seen
+
+
+def test_each_models_sources_are_the_kernels_it_executes():
+    """A model's source hash covers exactly the kernel files its entry modules import, so an edit of
+    any other kernel file reruns none of its simulations (nsos.variants.Model.sources)."""
+    from nsos.variants import MODELS
+
+    assert set(MODELS["nsos"].sources) == _kernel_closure("lanes.py", "rules.py")
+    assert set(MODELS["twolane"].sources) == _kernel_closure("twolane.py")
+
+
 def test_the_hashes_cover_the_sources_that_define_the_results(wf):
-    assert {f"kernels/{n}" for n in kernels.SOURCES} <= set(CORE_SOURCES)
-    assert {"readings.py", "params.py", "simulate.py", "observables.py"} <= set(CORE_SOURCES)
+    from nsos.variants import MODELS
+
+    assert {f"kernels/{n}" for n in MODELS["nsos"].sources} <= set(CORE_SOURCES)
+    assert {"readings.py", "variants.py", "params.py", "simulate.py", "observables.py"} <= set(CORE_SOURCES)
     assert len({wf.core_hash, wf.table_hash, wf.report_hash, wf.plot_hash(figure(3))}) == 4
     assert wf.plot_hash(figure(3)) != wf.plot_hash(figure(4))
 
@@ -166,8 +196,9 @@ def test_the_two_lane_road_simulates_its_figures_alone_at_its_seeds(wf):
     assert "twolane" not in wf.fused
     for i, c in two.curves.items():
         if c.q > 0:
-            assert i.endswith("_twolane") and c.rule == "twolane" and c.seeds == cfg["seeds"]
-            assert wf.point(i, two.block_names(i)[0])["rule"] == "twolane"
+            assert i.endswith("_twolane") and c.variant == "twolane" and c.seeds == cfg["seeds"]
+            pt = wf.point(i, two.block_names(i)[0])
+            assert pt["model"] == "twolane" and pt["rule"] == "headway"
         else:
             assert i in main.curves and main.curves[i].seeds == c.seeds
     assert wf.report_claims("variants/twolane/") == [1, 3, 4, 5, 6, 7, 8]
@@ -185,14 +216,26 @@ def test_twolane_compare_must_be_one_of_its_figures():
         Workflow(cfg).variants_targets()
 
 
-def test_each_model_reruns_on_its_own_kernel(wf):
-    """The two-lane kernel is in the two-lane road's source hash only, NSOS's kernels in the ring's
-    only: an edit of one reruns only that model's simulations (and the warm-up that compiles it)."""
-    from nsos.workflow import CORE_SOURCES, TWOLANE_CORE_SOURCES
+def test_each_model_reruns_on_its_own_kernel(wf, monkeypatch):
+    """An edit of the ring's kernels (rules.py, lanes.py) changes the ring's source hash and not the
+    two-lane road's, an edit of twolane.py the reverse: each reruns only that model's simulations
+    (and the warm-up that compiles it)."""
+    from nsos import workflow as wmod
 
-    assert "kernels/twolane.py" in TWOLANE_CORE_SOURCES and "kernels/twolane.py" not in CORE_SOURCES
-    assert "kernels/lanes.py" in CORE_SOURCES and "kernels/lanes.py" not in TWOLANE_CORE_SOURCES
     two = next(i for i, c in wf.plans["variants/twolane/"].curves.items() if c.q > 0)
     ring = next(iter(wf.plans[""].curves))
-    assert wf.code_hash(two) == wf.twolane_hash != wf.code_hash(ring) == wf.core_hash
+    assert wf.code_hash(two) == wf.model_hashes["twolane"] != wf.code_hash(ring) == wf.core_hash
     assert wf.warm_flag(two) != wf.warm_flag(ring) and "twolane" in wf.warm_flag(two)
+    real = wmod.source_hash
+
+    def edited(name):
+        def h(*names):
+            return real(*names) + ("*" if f"kernels/{name}" in names else "")
+        return h
+
+    for name, moved, kept in (("lanes.py", "nsos", "twolane"), ("rules.py", "nsos", "twolane"),
+                              ("twolane.py", "twolane", "nsos")):
+        monkeypatch.setattr(wmod, "source_hash", edited(name))
+        after = Workflow(wf.config)
+        assert after.model_hashes[moved] != wf.model_hashes[moved], name
+        assert after.model_hashes[kept] == wf.model_hashes[kept], name

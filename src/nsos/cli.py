@@ -9,8 +9,9 @@ import sys
 
 from . import paths
 from .detection import MINUTE
-from .params import ParameterError, Params, variant
-from .readings import DEFAULT, MODELS, READINGS, TWOLANE
+from .params import FIELD_HELP, ParameterError, Params
+from .readings import DEFAULT, READINGS
+from .variants import DEFAULT_MODEL, MODELS
 
 
 class _Parser(argparse.ArgumentParser):
@@ -65,8 +66,8 @@ def _detector_args(a) -> list[int] | None:
         return None
     if a.series_out is None:
         raise ParameterError("--detectors needs --series-out: the file for the per-interval series")
-    if a.model == TWOLANE:
-        raise ParameterError(f"--detectors does not apply to --model {TWOLANE} (detectors: NS and NSOS, ring and open road)")
+    if a.model != DEFAULT_MODEL:
+        raise ParameterError(f"--detectors does not apply to --model {a.model} (detectors: NS and NSOS, ring and open road)")
     if a.interval is None:
         a.interval = MINUTE
     return parse_sites(a.detectors)
@@ -94,17 +95,15 @@ def progress(iterable, desc: str, total: int | None = None):
 
 
 def _add_point_args(p, defaults):
-    p.add_argument("--L", type=int, default=defaults.get("L", 1000), help="ring length (cells)")
-    p.add_argument("--rho", type=str, default=None if "rho" not in defaults else defaults["rho"],
-                   help="density in (0,1] (two-lane road: vehicles per road length in (0,2)): a number, a comma "
-                        "list, or start:stop:step (default 0.3; not with --boundary open)")
-    p.add_argument("--vmax", type=int, default=5, help="maximum velocity (>= 1)")
-    p.add_argument("--p", type=float, default=0.25, help="random braking probability in [0,1]")
-    p.add_argument("--q", type=float, default=0.0,
-                   help="overtaking probability in [0,1] (two-lane road: the lane-change probability; 0: NS model)")
-    p.add_argument("--steps", type=int, default=defaults.get("steps", 20000), help="time steps per run")
-    p.add_argument("--rule", default=None, choices=READINGS,
-                   help="reading of rule 2(II)'s failure branch (docs/model.md; default headway)")
+    """The flags of a point's fields (nsos.params.FIELD_HELP says what each means)."""
+    h = FIELD_HELP
+    p.add_argument("--L", type=int, default=defaults.get("L", 1000), help=h["L"])
+    p.add_argument("--rho", type=str, default=None if "rho" not in defaults else defaults["rho"], help=h["rho"])
+    p.add_argument("--vmax", type=int, default=5, help=h["vmax"])
+    p.add_argument("--p", type=float, default=0.25, help=h["p"])
+    p.add_argument("--q", type=float, default=0.0, help=h["q"])
+    p.add_argument("--steps", type=int, default=defaults.get("steps", 20000), help=h["steps"])
+    p.add_argument("--rule", default=None, choices=READINGS, help=h["rule"])
 
 
 def _write_rows(df, out: str) -> int:
@@ -128,7 +127,7 @@ def _cmd_simulate_open(a) -> int:
     if a.rho is not None:
         raise ParameterError(f"--rho {a.rho} does not apply to --boundary open: the road starts empty and its "
                              "density follows from --alpha and --beta")
-    if a.model != "nsos":
+    if a.model != DEFAULT_MODEL:
         raise ParameterError(f"--model {a.model} does not apply to --boundary open (the open road runs NS and NSOS)")
     for name in ("alpha", "beta"):
         if getattr(a, name) is None:
@@ -156,7 +155,7 @@ def _cmd_simulate_open(a) -> int:
 
 
 def _cmd_simulate(a) -> int:
-    from .simulate import CSV_COLUMNS, EXTRA_COLUMNS, TWOLANE_COLUMNS, curve_frame
+    from .simulate import curve_frame, table_columns
 
     if a.boundary == "open":
         return _cmd_simulate_open(a)
@@ -165,24 +164,23 @@ def _cmd_simulate(a) -> int:
             raise ParameterError(f"--{name} {getattr(a, name)} applies only to --boundary open")
     a.rho = "0.3" if a.rho is None else a.rho
 
-    if a.model == TWOLANE and a.rule is not None:
-        raise ParameterError(f"--rule {a.rule} does not apply to --model {TWOLANE}: rule 2(II) is the one-lane "
+    if a.rule is not None and not MODELS[a.model].readings:
+        raise ParameterError(f"--rule {a.rule} does not apply to --model {a.model}: rule 2(II) is the one-lane "
                              "overtaking rule")
     rhos = parse_rhos(a.rho)
     seeds = parse_seeds(a.seeds)
     discard = a.steps // 2 if a.discard is None else a.discard
-    rule = variant(a.model, a.rule or DEFAULT)
+    rule = a.rule or DEFAULT
     sites = _detector_args(a)
     # every density is checked before anything runs or is written
     for r in rhos:
-        Params(a.L, r, a.vmax, a.p, a.q, a.steps, discard, 0, rule)
+        Params(a.L, r, a.vmax, a.p, a.q, a.steps, discard, 0, rule, a.model)
     if sites is not None:
         return _simulate_detectors(a, rhos, seeds, discard, rule, sites)
     with progress(None, "nsos simulate: densities", total=len(rhos)) as bar:
         df = curve_frame(a.L, rhos, seeds, a.vmax, a.p, a.q, a.steps, discard, threads=a.threads,
-                         progress=lambda *_: bar.update(), rule=rule)
-    df = df[CSV_COLUMNS + (EXTRA_COLUMNS if a.extra else []) + (TWOLANE_COLUMNS if rule == TWOLANE else [])]
-    return _write_rows(df, a.out)
+                         progress=lambda *_: bar.update(), rule=rule, model=a.model)
+    return _write_rows(df[table_columns(a.model, extra=a.extra)], a.out)
 
 
 def _simulate_detectors(a, rhos, seeds, discard, rule, sites) -> int:
@@ -314,7 +312,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     s = sub.add_parser("simulate", help="run seeds of a parameter point (or a rho sweep); one CSV row per (rho, seed)")
     _add_point_args(s, {})
-    s.add_argument("--discard", type=int, default=None, help="unsampled first steps (default steps/2)")
+    s.add_argument("--discard", type=int, default=None, help=FIELD_HELP["discard"])
     s.add_argument("--seeds", type=str, default="0-9", help="seeds: N, N-M or a comma list (default 0-9)")
     s.add_argument("--out", type=str, required=True, help="CSV file to write, '-' for stdout")
     s.add_argument("--threads", type=int, default=None, help="numba threads (default: all cores)")
@@ -332,9 +330,7 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--interval", type=int, default=None,
                    help=f"detector aggregation interval in steps (default {MINUTE}: one minute at 1 step = 1 s)")
     s.add_argument("--series-out", default=None, help="CSV file for the detector series (with --detectors)")
-    s.add_argument("--model", default="nsos", choices=MODELS,
-                   help="nsos (default; q = 0: NS) or twolane, the road with a passing lane (docs/model.md, "
-                        "\"The two-lane road\"; its columns flow_driving ... order_passing are added)")
+    s.add_argument("--model", default=DEFAULT_MODEL, choices=list(MODELS), help=FIELD_HELP["model"])
     s.set_defaults(func=_cmd_simulate)
 
     t = sub.add_parser("spacetime", help="print the Fig. 2 space-time diagram of a small ring")

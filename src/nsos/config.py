@@ -13,7 +13,8 @@ from pathlib import Path
 
 import yaml
 
-from .readings import DEFAULT, READINGS, VARIANTS
+from .readings import DEFAULT, READINGS
+from .variants import VARIANTS
 
 SCHEMA_FILE = Path(__file__).with_name("config.schema.yaml")
 #: the Snakefile's own ``configfile:``, which a workflow ``--configfile`` merges into
@@ -26,10 +27,11 @@ class ConfigError(ValueError):
 
 def schema() -> dict:
     """The schema, with the readings of rule 2(II) (nsos.readings) as the enums of ``rule``,
-    ``variants.rules`` and the follow-up study's readings: they are listed in one place only."""
+    the follow-up study's readings, and the variants (nsos.variants) as the enum of ``variants.names``:
+    they are listed in one place only."""
     s = yaml.safe_load(SCHEMA_FILE.read_text())
     s["properties"]["rule"]["enum"] = list(READINGS)
-    s["properties"]["variants"]["properties"]["rules"]["items"]["enum"] = [r for r in VARIANTS if r != DEFAULT]
+    s["properties"]["variants"]["properties"]["names"]["items"]["enum"] = [r for r in VARIANTS if r != DEFAULT]
     f = s["properties"]["followup"]["properties"]
     f["rule"]["enum"] = list(READINGS)
     f["calibration"]["properties"]["rules"]["items"]["enum"] = list(READINGS)

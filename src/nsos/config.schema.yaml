@@ -27,11 +27,11 @@ properties:
   variants:
     type: object
     description: "the `variants` target: the claims under the other readings of rule 2(II) and on the two-lane road"
-    default: {rules: [gap, ns-failure, twolane], figures: [3, 5, 12, 14], twolane: {seeds: 6, figures: [3, 4, 5, 6, 7, 8], compare: 7}}
+    default: {names: [gap, ns-failure, twolane], figures: [3, 5, 12, 14], twolane: {seeds: 6, figures: [3, 4, 5, 6, 7, 8], compare: 7}}
     additionalProperties: false
-    required: [rules, figures]
+    required: [names, figures]
     properties:
-      rules: {type: array, items: {type: string}, minItems: 1, uniqueItems: true, default: [gap, ns-failure, twolane], description: "the variants simulated: readings of rule 2(II) other than the default and twolane, the two-lane road (nsos.readings.VARIANTS, which nsos.config adds to this schema as the enum)"}
+      names: {type: array, items: {type: string}, minItems: 1, uniqueItems: true, default: [gap, ns-failure, twolane], description: "the variants simulated beside the main run (nsos.variants.VARIANTS, which nsos.config adds to this schema as the enum): readings of rule 2(II) other than the default, and twolane, the two-lane road"}
       figures: {type: array, items: {type: integer, minimum: 3, maximum: 14}, minItems: 1, uniqueItems: true, default: [3, 5, 12, 14], description: "figures drawn per variant (paper_figures/variants/<variant>/), where the variant simulates them"}
       twolane:
         type: object

@@ -17,10 +17,15 @@ from pathlib import Path
 
 import numpy as np
 
-from .params import n_vehicles
+from .kernels.decisions import draws_nothing
+from .params import n_vehicles, threshold
+from .variants import DEFAULT_MODEL, MODELS
 
 CONSTANTS_FILE = Path(__file__).with_name("costmodel.json")
-KINDS = ("det", "ns", "nsos", "twolane")
+#: the kernel kinds: deterministic and NS (q = 0, every model), and each model's q > 0 kind
+KINDS = ("det", "ns", *dict.fromkeys(m.cost_kind for m in MODELS.values()))
+#: kinds whose runtime limit is three times their predicted speed rather than a flat 10 ns per update
+SLOW_KINDS = ("twolane",)
 
 
 def load(path=CONSTANTS_FILE) -> dict:
@@ -46,8 +51,8 @@ def kind(c) -> str:
     """Which kernel path a curve runs: deterministic (p = q = 0), NS (q = 0), NSOS or the two-lane
     road (q > 0; at q = 0 it is the NS model and runs as one)."""
     if c.q > 0:
-        return "twolane" if getattr(c, "rule", "") == "twolane" else "nsos"
-    return "det" if c.p == 0 else "ns"
+        return MODELS[getattr(c, "model", DEFAULT_MODEL)].cost_kind
+    return "det" if draws_nothing.py_func(threshold(c.p), threshold(c.q)) else "ns"
 
 
 def block_updates(c, b) -> int:
@@ -74,7 +79,7 @@ def job_runtime_min(c, b) -> int:
     """Minutes a simulation job may take (for cluster executors): its vehicle-updates at a
     pessimistic 10 ns per update (three times the predicted speed for the slower two-lane kernel),
     at least 5 minutes."""
-    per = 3 * ns_per_update(c) * 1e-9 if kind(c) == "twolane" else 10e-9
+    per = 3 * ns_per_update(c) * 1e-9 if kind(c) in SLOW_KINDS else 10e-9
     return max(5, int(block_updates(c, b) * per / 60) + 1)
 
 

@@ -11,7 +11,7 @@ import numpy as np
 from . import kernels
 from .detection import MINUTE, DetectorSeries, accumulator, check_detectors, lookup
 from .kernels import detectors
-from .params import Params, stream_state, threshold, variant
+from .params import Params, threshold
 from .readings import DEFAULT
 from .simulate import Result, _result
 
@@ -22,9 +22,9 @@ def detect(L: int, rho: float, vmax: int, p: float, q: float, steps: int, discar
     (``nsos.detection``).  The run is :func:`nsos.simulate.simulate`'s, bit for bit (same stream, same
     steps; the detectors only read the state): its Result equals ``simulate(L, rho, vmax, p, q, steps,
     discard, seed, rule=rule)``.  NS (q = 0) and NSOS under every reading of rule 2(II)."""
-    P = Params(L, rho, vmax, p, q, steps, discard, 0, variant("nsos", rule))
+    P = Params(L, rho, vmax, p, q, steps, discard, 0, rule)
     sites = check_detectors(sites, interval, L, steps - discard)
-    s0, s1 = stream_state(L, P.N, vmax, p, q, seed)
+    s0, s1 = P.stream(seed)
     counters = np.zeros(kernels.N_COUNTERS, np.int64)
     acc = accumulator(sites, interval, steps - discard, vmax)
     detectors.run_ring(L, P.N, vmax, threshold(p), threshold(q), P.rule_code, steps, discard, s0, s1,

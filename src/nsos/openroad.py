@@ -8,7 +8,6 @@ stream is keyed by the physics parameters, the boundary rates and the seed, like
 
 from __future__ import annotations
 
-import hashlib
 import math
 from dataclasses import dataclass, field
 from typing import Sequence
@@ -17,7 +16,7 @@ import numpy as np
 
 from .detection import MINUTE, DetectorSeries, accumulator, check_detectors, lookup
 from .kernels import openroad
-from .params import MODEL_VERSION, ParameterError, threshold
+from .params import MODEL_VERSION, ParameterError, state_of, threshold
 from .readings import DEFAULT, READINGS
 
 #: columns of ``nsos simulate --boundary open``, one row per seed
@@ -84,9 +83,7 @@ def open_stream_state(L, vmax, p, q, alpha, beta, seed) -> tuple[np.uint64, np.u
     """The xoroshiro128+ state of an open-road replica: a hash of its parameters and the seed."""
     key = (f"{MODEL_VERSION}|open|L={L}|vmax={vmax}|p={float(p).hex()}|q={float(q).hex()}|"
            f"alpha={float(alpha).hex()}|beta={float(beta).hex()}|seed={int(seed)}")
-    d = hashlib.blake2b(key.encode(), digest_size=16).digest()
-    s0, s1 = int.from_bytes(d[:8], "little"), int.from_bytes(d[8:], "little")
-    return np.uint64(s0), np.uint64(s1 or (1 if s0 == 0 else 0))
+    return state_of(key)
 
 
 def simulate_open(L: int, vmax: int, p: float, q: float, alpha: float, beta: float, steps: int, discard: int,

@@ -1,4 +1,5 @@
-"""Parameter points of the NS/NSOS models and their validation."""
+"""Parameter points of the NS/NSOS models and their validation: one :class:`Params` value holds
+everything a simulation of the ring depends on (docs/extending.md)."""
 
 from __future__ import annotations
 
@@ -8,7 +9,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .readings import DEFAULT, MODELS, READINGS, TWOLANE, VARIANTS, model_of, unknown
+from .readings import DEFAULT, READINGS
+from .variants import DEFAULT_MODEL, MODELS, Variant, of
 
 #: Bumped whenever the dynamics or the random stream change: part of every stream key and of the
 #: workflow's rerun trigger, so old tables are never mixed with new ones.
@@ -18,6 +20,30 @@ MODEL_VERSION = "nsos-1"
 #: Upper bounds that keep the kernels' int32 state and per-step sums (at most L * vmax) exact.
 L_MAX = 2_000_000
 VMAX_MAX = 1000
+
+#: The point's columns of every simulation table, in order (``Params.columns``; then the seed and
+#: the observables, nsos.simulate.CSV_COLUMNS)
+POINT_COLUMNS = ("L", "N", "rho", "vmax", "p", "q", "steps", "discard")
+
+
+#: What each field of :class:`Params` means, as ``nsos simulate --help`` says it (its flags are these
+#: fields; tests/test_cli.py checks that every field has a flag or is listed in NOT_FLAGS)
+FIELD_HELP = {
+    "L": "ring length (cells)",
+    "rho": "density in (0,1] (two-lane road: vehicles per road length in (0,2)): a number, a comma list, or "
+           "start:stop:step (default 0.3; not with --boundary open)",
+    "vmax": "maximum velocity (>= 1)",
+    "p": "random braking probability in [0,1]",
+    "q": "overtaking probability in [0,1] (two-lane road: the lane-change probability; 0: NS model)",
+    "steps": "time steps per run",
+    "discard": "unsampled first steps (default steps/2)",
+    "rmax": "g(r) for r = 0..rmax (eq. 3; the workflow's correlation figures)",
+    "rule": "reading of rule 2(II)'s failure branch (docs/model.md; default headway)",
+    "model": "nsos (default; q = 0: NS) or twolane, the road with a passing lane (docs/model.md, \"The two-lane "
+             "road\"; its columns flow_driving ... order_passing are added)",
+}
+#: fields that ``nsos simulate`` does not take as flags (the workflow sets them)
+NOT_FLAGS = ("rmax",)
 
 
 class ParameterError(ValueError):
@@ -32,9 +58,10 @@ def n_vehicles(L: int, rho: float) -> int:
 @dataclass(frozen=True)
 class Params:
     """One parameter point: ring length ``L``, density ``rho``, ``vmax``, braking ``p``, overtaking ``q``,
-    ``steps`` time steps of which the last ``steps - discard`` are sampled, ``rmax`` for g(r), and the
-    variant ``rule``: a reading of rule 2(II) (``nsos.readings.READINGS``, docs/model.md) or "twolane",
-    the two-lane road (then rho = N/L < 2 vehicles per road length and no g(r))."""
+    ``steps`` time steps of which the last ``steps - discard`` are sampled, ``rmax`` for g(r), the
+    reading ``rule`` of rule 2(II) (``nsos.readings.READINGS``, docs/model.md) and the ``model``
+    (``nsos.variants.MODELS``: "nsos", or "twolane", the two-lane road, where rho = N/L < 2 vehicles
+    per road length, no reading applies and there is no g(r)).  Validated on construction."""
 
     L: int
     rho: float
@@ -45,14 +72,16 @@ class Params:
     discard: int
     rmax: int = 0
     rule: str = DEFAULT
+    model: str = DEFAULT_MODEL
 
     def __post_init__(self):
-        check_rule(self.rule)
         check_params(self.L, self.rho, self.vmax, self.p, self.q, self.steps, self.discard, self.rmax, self.model)
+        check_rule(self.rule, self.model)
 
     @property
-    def model(self) -> str:
-        return model_of(self.rule)
+    def variant(self) -> Variant:
+        """The registry entry of its (model, reading): nsos.variants."""
+        return of(self.model, self.rule)
 
     @property
     def rule_code(self) -> int:
@@ -67,22 +96,31 @@ class Params:
     def T(self) -> int:
         return self.steps - self.discard
 
+    def columns(self) -> dict:
+        """The point's part of a table row (POINT_COLUMNS)."""
+        return {c: getattr(self, c) for c in POINT_COLUMNS}
+
+    def stream(self, seed: int) -> tuple[np.uint64, np.uint64]:
+        """The xoroshiro128+ state of replica (point, seed) (:func:`stream_key`)."""
+        return stream_state(self.L, self.N, self.vmax, self.p, self.q, seed)
+
 
 def _is_int(x) -> bool:
     return isinstance(x, (int, np.integer)) and not isinstance(x, bool)
 
 
-def check_params(L, rho, vmax, p, q, steps, discard, rmax=0, model="nsos"):
-    """Raise ParameterError for the first parameter outside its range (``model``: nsos.readings.MODELS)."""
+def check_params(L, rho, vmax, p, q, steps, discard, rmax=0, model=DEFAULT_MODEL):
+    """Raise ParameterError for the first parameter outside its range (``model``: nsos.variants.MODELS)."""
     if model not in MODELS:
         raise ParameterError(f"model={model!r} is invalid: model must be one of {', '.join(MODELS)}")
+    M = MODELS[model]
     if not _is_int(L) or not (2 <= L <= L_MAX):
         raise ParameterError(f"L={L!r} is invalid: L must be an integer in [2, {L_MAX}]")
-    twolane = model == TWOLANE
-    if not isinstance(rho, (int, float, np.floating)) or math.isnan(rho) or not (0 < rho < 2 if twolane else 0 < rho <= 1):
+    top = M.rho_max
+    if (not isinstance(rho, (int, float, np.floating)) or math.isnan(rho)
+            or not (0 < rho < top if M.rho_open else 0 < rho <= top)):
         raise ParameterError(f"rho={rho!r} is invalid: rho must lie in "
-                             + ("(0, 2) for the two-lane road (N/L vehicles per road length, two cells per site)"
-                                if twolane else "(0, 1]"))
+                             + (f"(0, {top:g}) for the {M.name} model ({M.doc})" if M.rho_open else f"(0, {top:g}]"))
     if n_vehicles(L, rho) < 1:
         raise ParameterError(f"rho={rho!r} is invalid: rho*L rounds to 0 vehicles for L={L}; need rho >= {0.5 / L:g}")
     if not _is_int(vmax) or not (1 <= vmax <= VMAX_MAX):
@@ -96,31 +134,19 @@ def check_params(L, rho, vmax, p, q, steps, discard, rmax=0, model="nsos"):
         raise ParameterError(f"discard={discard!r} is invalid: discard must be an integer in [0, steps-1] = [0, {steps - 1}]")
     if not _is_int(rmax) or rmax < 0 or rmax >= L:
         raise ParameterError(f"rmax={rmax!r} is invalid: rmax must be an integer in [0, L-1] = [0, {L - 1}]")
-    if twolane and rmax:
-        raise ParameterError(f"rmax={rmax!r} is invalid for the two-lane road: g(r) (eq. 3) is defined for one "
+    if rmax and not M.correlation:
+        raise ParameterError(f"rmax={rmax!r} is invalid for the {M.name} model: g(r) (eq. 3) is defined for one "
                              "lane; use rmax = 0")
 
 
-def check_rule(rule) -> None:
-    """ParameterError unless ``rule`` is a variant (nsos.readings.VARIANTS)."""
-    if unknown(rule):
-        raise ParameterError(f"rule={rule!r} is invalid: rule must be one of {', '.join(VARIANTS)}")
-
-
-def variant(model: str, rule: str) -> str:
-    """The variant of ``model`` (nsos.readings.MODELS) and ``rule``: the reading for "nsos", "twolane"
-    for the two-lane road, where no reading of rule II applies (anything but the default is an error).
-    ``rule="twolane"``, the variant's own name (the workflow's variant axis), selects the two-lane road
-    under either model argument."""
-    if model not in MODELS:
-        raise ParameterError(f"model={model!r} is invalid: model must be one of {', '.join(MODELS)}")
-    if model == TWOLANE:
-        if rule not in (DEFAULT, TWOLANE):
-            raise ParameterError(f"rule={rule!r} does not apply to the two-lane road (model={TWOLANE!r}): rule 2(II) "
-                                 "is the one-lane overtaking rule; leave rule at its default")
-        return TWOLANE
-    check_rule(rule)
-    return rule
+def check_rule(rule, model: str = DEFAULT_MODEL) -> None:
+    """ParameterError unless ``rule`` is a reading of rule 2(II) (nsos.readings.READINGS) that applies to
+    ``model`` (a model without readings takes only the default)."""
+    if rule not in READINGS:
+        raise ParameterError(f"rule={rule!r} is invalid: rule must be one of {', '.join(READINGS)}")
+    if rule != DEFAULT and model in MODELS and not MODELS[model].readings:
+        raise ParameterError(f"rule={rule!r} does not apply to the {model} model (model={model!r}): rule 2(II) "
+                             "is the one-lane overtaking rule; leave rule at its default")
 
 
 def threshold(prob: float) -> np.uint64:
@@ -128,15 +154,23 @@ def threshold(prob: float) -> np.uint64:
     return np.uint64(int(round(prob * 2**32)))
 
 
-def stream_state(L: int, N: int, vmax: int, p: float, q: float, seed: int) -> tuple[np.uint64, np.uint64]:
-    """The xoroshiro128+ state of replica (point, seed): a hash of the physics parameters and the seed.
-
-    Independent of steps/discard/rmax, so a longer run extends a shorter one, and of how runs are
-    batched, so every (point, seed) has one stream wherever and however it is run.
-    """
+def stream_key(L: int, N: int, vmax: int, p: float, q: float, seed: int) -> str:
+    """What the random stream of replica (point, seed) is hashed from: the physics parameters and the
+    seed, not steps/discard/rmax (a longer run extends a shorter one), nor the reading of rule 2(II)
+    or the model (the readings and the two-lane road at q = 0 share the NS model's numbers)."""
     if not _is_int(seed) or seed < 0:
         raise ParameterError(f"seed={seed!r} is invalid: seeds must be integers >= 0")
-    key = f"{MODEL_VERSION}|L={L}|N={N}|vmax={vmax}|p={float(p).hex()}|q={float(q).hex()}|seed={int(seed)}"
+    return f"{MODEL_VERSION}|L={L}|N={N}|vmax={vmax}|p={float(p).hex()}|q={float(q).hex()}|seed={int(seed)}"
+
+
+def stream_state(L: int, N: int, vmax: int, p: float, q: float, seed: int) -> tuple[np.uint64, np.uint64]:
+    """The xoroshiro128+ state of replica (point, seed), from :func:`stream_key`: the same for every
+    (point, seed) wherever and however it is run."""
+    return state_of(stream_key(L, N, vmax, p, q, seed))
+
+
+def state_of(key: str) -> tuple[np.uint64, np.uint64]:
+    """A xoroshiro128+ state hashed from ``key`` (blake2b; never the forbidden all-zero state)."""
     d = hashlib.blake2b(key.encode(), digest_size=16).digest()
     s0 = int.from_bytes(d[:8], "little")
     s1 = int.from_bytes(d[8:], "little")

@@ -11,7 +11,8 @@ from __future__ import annotations
 
 from pathlib import PurePosixPath
 
-from .readings import DEFAULT, VARIANTS
+from .readings import DEFAULT
+from .variants import VARIANTS
 
 RESULTS = "results"
 FIGURES = "paper_figures"

@@ -2,7 +2,7 @@
 and a figure registry (passed in: ``build(config, figures)``), and how they are cut into jobs.
 
 A *curve* is one rho sweep at fixed (L, vmax, p, q, steps, discard, rmax, g_every) under one
-reading of rule 2(II).  Its id keys the simulation outputs by physics, not by figure, so a curve
+variant (``nsos.variants``: a reading of rule 2(II) or another model).  Its id keys the simulation outputs by physics, not by figure, so a curve
 shared by several figures (e.g. p = q = 0.25, vmax = 5 in Figs. 3, 4 and 7) is simulated once.
 What a job costs is ``nsos.costmodel``'s; ``nsos.workflow`` and ``nsos estimate`` use both.
 """
@@ -10,12 +10,13 @@ What a job costs is ``nsos.costmodel``'s; ``nsos.workflow`` and ``nsos estimate`
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field, fields, replace
 
 from .costmodel import curve_cost_s, job_cost_s, kind
 from .grids import expand_grid, label
-from .params import n_vehicles
-from .readings import DEFAULT, curve_suffix
+from .params import Params, n_vehicles
+from .readings import DEFAULT
+from .variants import VARIANTS
 
 
 @dataclass(frozen=True)
@@ -31,11 +32,26 @@ class Curve:
     rmax: int = 0
     g_every: int = 1
     seeds: int = 0  # seeds simulated per density (0: the figure's ``seeds``); not part of the id
-    rule: str = DEFAULT  # the reading of rule 2(II) (nsos.readings); irrelevant, so the default, at q = 0
+    #: the variant (nsos.variants.VARIANTS); irrelevant, so the default, at q = 0
+    variant: str = DEFAULT
 
     def __post_init__(self):
-        if self.q == 0 and self.rule != DEFAULT:  # q = 0 is the NS model under every reading: one curve
-            object.__setattr__(self, "rule", DEFAULT)
+        if self.q == 0 and self.variant != DEFAULT:  # q = 0 is the NS model under every variant: one curve
+            object.__setattr__(self, "variant", DEFAULT)
+
+    @property
+    def model(self) -> str:
+        return VARIANTS[self.variant].model
+
+    @property
+    def rule(self) -> str:
+        """The reading of rule 2(II) it runs."""
+        return VARIANTS[self.variant].rule
+
+    def point(self) -> dict:
+        """Its simulation point: every field of nsos.params.Params but rho (a curve sweeps it), and
+        ``g_every``; what a simulation job receives (nsos.workflow.Workflow.point)."""
+        return {**{f.name: getattr(self, f.name) for f in fields(Params) if f.name != "rho"}, "g_every": self.g_every}
 
     @property
     def id(self) -> str:
@@ -43,7 +59,7 @@ class Curve:
         if self.rmax:
             s += f"_r{self.rmax}g{self.g_every}"
         s += f"_{self.grid}"
-        return s + curve_suffix(self.rule)
+        return s + VARIANTS[self.variant].suffix
 
     def simulated_steps(self) -> int:
         """Steps one run is predicted to simulate: all, except that a p = q = 0 run without g(r)
@@ -232,8 +248,8 @@ class CurveMaker:
 def build(config: dict, figures, rule: str | None = None, cap_s: float | None = None,
           seeds_q: int | None = None) -> Plan:
     """All simulated curves of the registry entries ``figures`` for a validated config
-    (``nsos.config``), under the variant ``rule`` (a reading of rule 2(II) or the two-lane road;
-    None: the config's ``rule``).  ``cap_s`` fixes the layout's longest job (another plan's, so that
+    (``nsos.config``), under the variant ``rule`` (nsos.variants: a reading of rule 2(II) or the
+    two-lane road; None: the config's ``rule``).  ``cap_s`` fixes the layout's longest job (another plan's, so that
     shared curves split alike); ``seeds_q`` sets the seeds of the curves with q > 0 (a q = 0 curve is
     the NS model under every variant and keeps its figure's seeds, so that it stays shared)."""
     rule = config["rule"] if rule is None else rule
@@ -246,7 +262,7 @@ def build(config: dict, figures, rule: str | None = None, cap_s: float | None = 
             seeds = int(spec.get("seeds", config["seeds"]))
             for curve in fig.curves(spec, make):
                 n = seeds_q if seeds_q is not None and curve.q > 0 else (curve.seeds or seeds)
-                plan.add(fig.number, replace(curve, seeds=n, rule=rule))
+                plan.add(fig.number, replace(curve, seeds=n, variant=rule))
     return plan
 
 

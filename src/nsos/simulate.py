@@ -2,26 +2,29 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Iterable, Sequence
 
 import numpy as np
 
 from . import kernels, observables
 from .kernels import twolane
-from .readings import DEFAULT, READINGS, TWOLANE
-from .params import ParameterError, Params, check_rule, stream_state, threshold, variant
+from .params import POINT_COLUMNS, ParameterError, Params, check_rule, threshold
+from .readings import DEFAULT, READINGS
+from .variants import DEFAULT_MODEL, MODELS
 
 #: The columns of one CSV row per (rho, seed); ``nsos simulate`` writes exactly these.
-CSV_COLUMNS = ["L", "N", "rho", "vmax", "p", "q", "steps", "discard", "seed",
-               "flow", "mean_velocity", "success_rate", "order_parameter"]
+CSV_COLUMNS = [*POINT_COLUMNS, "seed", "flow", "mean_velocity", "success_rate", "order_parameter"]
 #: Most replicas advanced together by one structure-of-arrays group (kernels.run_group).
 LANES_MAX = 128
 #: Extra per-seed scalars the workflow keeps (relaxation, eq. 2; raw counts behind S).
 EXTRA_COLUMNS = ["transient_velocity_sum", "draws", "successes"]
-#: Further columns of the two-lane road (``observables.twolane``; docs/model.md, "The two-lane road").
-TWOLANE_COLUMNS = ["flow_driving", "flow_passing", "passing_share", "change_rate", "return_rate",
-                   "order_driving", "order_passing"]
+
+
+def table_columns(model: str = DEFAULT_MODEL, extra: bool = True) -> list[str]:
+    """The columns of a simulation table of ``model``: CSV_COLUMNS, EXTRA_COLUMNS (``extra``) and the
+    model's own (nsos.variants.Model.columns, e.g. the two-lane road's per-lane flows)."""
+    return CSV_COLUMNS + (EXTRA_COLUMNS if extra else []) + list(MODELS[model].columns)
 
 
 @dataclass
@@ -40,7 +43,7 @@ class Result:
     g: np.ndarray = field(default_factory=lambda: np.zeros(0))
     series: np.ndarray = field(default_factory=lambda: np.zeros(0))
     series_every: int = 0
-    #: the two-lane road's further observables (TWOLANE_COLUMNS); empty for NSOS
+    #: the model's further observables (nsos.variants.Model.columns); empty for NSOS
     lanes: dict = field(default_factory=dict)
 
     @property
@@ -48,9 +51,7 @@ class Result:
         return self.params.N
 
     def row(self) -> dict:
-        P = self.params
-        return {"L": P.L, "N": P.N, "rho": P.rho, "vmax": P.vmax, "p": P.p, "q": P.q, "steps": P.steps,
-                "discard": P.discard, "seed": self.seed, "flow": self.flow, "mean_velocity": self.mean_velocity,
+        return {**self.params.columns(), "seed": self.seed, "flow": self.flow, "mean_velocity": self.mean_velocity,
                 "success_rate": self.success_rate, "order_parameter": self.order_parameter,
                 "transient_velocity_sum": self.transient_velocity_sum, "draws": self.draws,
                 "successes": self.successes, **self.lanes}
@@ -64,7 +65,8 @@ class Result:
 def _result(P: Params, seed: int, counters, gcount, series=None, series_every=0) -> Result:
     N, T = P.N, P.T
     g = observables.correlation(gcount, N, P.L) if P.rmax > 0 else np.zeros(0)
-    lanes = ({k: float(x) for k, x in observables.twolane(counters, P.L, N, T).items()} if P.model == TWOLANE else {})
+    further = MODELS[P.model].observables
+    lanes = ({k: float(x) for k, x in getattr(observables, further)(counters, P.L, N, T).items()} if further else {})
     return Result(params=P, seed=int(seed), flow=float(observables.flow(counters, P.L, T)),
                   mean_velocity=float(observables.mean_velocity(counters, N, T)),
                   success_rate=float(observables.success_rate(counters)),
@@ -80,41 +82,54 @@ def _check_every(name, val):
         raise ParameterError(f"{name}={val!r} is invalid: {name} must be an integer >= 0")
 
 
+def run(P: Params, seed: int, *, series_every: int = 0, g_every: int = 1) -> Result:
+    """One replica of the point ``P`` (its model, reading and all) from its random start with v = 0.
+
+    ``P.rmax > 0`` accumulates g(r) for r = 0..rmax (eq. 3) every ``g_every``-th sampled step;
+    ``series_every > 0`` also records the decimated mean-velocity series v̄(t) (``Result.vbar``)."""
+    _check_every("series_every", series_every)
+    _check_every("g_every", g_every)
+    s0, s1 = P.stream(seed)
+    nser = P.steps // series_every + 1 if series_every > 0 else 0
+    series = np.zeros(nser, np.int64)
+    counters, gcount = _REPLICA[P.model](P, max(1, int(g_every)), s0, s1, series, series_every)
+    return _result(P, seed, counters, gcount, series, series_every)
+
+
+def _ring_replica(P, g_every, s0, s1, series, series_every):
+    counters = np.zeros(kernels.N_COUNTERS, np.int64)
+    gcount = np.zeros(P.rmax + 1, np.int64)
+    kernels.run_replica(P.L, P.N, P.vmax, threshold(P.p), threshold(P.q), P.rule_code, P.steps, P.discard, s0, s1,
+                        P.rmax, g_every, counters, gcount, series, series_every)
+    return counters, gcount
+
+
+def _twolane_replica(P, g_every, s0, s1, series, series_every):
+    counters = np.zeros(twolane.N_COUNTERS_TWOLANE, np.int64)
+    twolane.run_replica(P.L, P.N, P.vmax, threshold(P.p), threshold(P.q), P.steps, P.discard, s0, s1, counters,
+                        series, series_every)
+    return counters, np.zeros(1, np.int64)
+
+
 def simulate(L: int, rho: float, vmax: int, p: float, q: float, steps: int, discard: int, seed: int,
-             rmax: int = 0, series_every: int = 0, g_every: int = 1, rule: str = DEFAULT, model: str = "nsos") -> Result:
-    """Run one replica of the NSOS model (q = 0: the NS model) from a random start with v = 0.
+             rmax: int = 0, series_every: int = 0, g_every: int = 1, rule: str = DEFAULT,
+             model: str = DEFAULT_MODEL) -> Result:
+    """Run one replica of the NSOS model (q = 0: the NS model) from a random start with v = 0: :func:`run`
+    of ``Params(L, rho, vmax, p, q, steps, discard, rmax, rule, model)``.
 
     ``rule`` is the reading of rule 2(II) (``nsos.readings.READINGS``: "headway", the default, "gap" or
     "ns-failure"; docs/model.md).  The random stream of a (point, seed) is the same for every rule.
     ``model="twolane"`` runs the two-lane road instead (``nsos.kernels.twolane``; q is its lane-change
     probability, rho = N/L < 2, no rule and no g(r)); at q = 0 it is the NS model bit for bit.
-
-    ``rmax > 0`` accumulates g(r) for r = 0..rmax (eq. 3) every ``g_every``-th sampled step;
-    ``series_every > 0`` also records the decimated mean-velocity series v̄(t) (``Result.vbar``).
     """
-    P = Params(L, rho, vmax, p, q, steps, discard, rmax, variant(model, rule))
-    _check_every("series_every", series_every)
-    _check_every("g_every", g_every)
-    g_every = max(1, int(g_every))
-    s0, s1 = stream_state(L, P.N, vmax, p, q, seed)
-    gcount = np.zeros(rmax + 1, np.int64)
-    nser = steps // series_every + 1 if series_every > 0 else 0
-    series = np.zeros(nser, np.int64)
-    if P.model == TWOLANE:
-        counters = np.zeros(twolane.N_COUNTERS_TWOLANE, np.int64)
-        twolane.run_replica(L, P.N, vmax, threshold(p), threshold(q), steps, discard, s0, s1, counters, series,
-                            series_every)
-    else:
-        counters = np.zeros(kernels.N_COUNTERS, np.int64)
-        kernels.run_replica(L, P.N, vmax, threshold(p), threshold(q), P.rule_code, steps, discard, s0, s1, rmax,
-                            g_every, counters, gcount, series, series_every)
-    return _result(P, seed, counters, gcount, series, series_every)
+    return run(Params(L, rho, vmax, p, q, steps, discard, rmax, rule, model), seed, series_every=series_every,
+               g_every=g_every)
 
 
 def simulate_batch(L: int, rhos: Iterable[float], seeds: Iterable[int], vmax: int, p: float, q: float,
                    steps: int, discard: int, rmax: int = 0, g_every: int = 1, threads: int | None = None,
-                   lanes: int = LANES_MAX, rule: str = DEFAULT, model: str = "nsos") -> list[Result]:
-    """Every (rho, seed) pair (rho-major order) in one numba call.
+                   lanes: int = LANES_MAX, rule: str = DEFAULT, model: str = DEFAULT_MODEL) -> list[Result]:
+    """Every (rho, seed) pair (rho-major order) in one numba call (:func:`run_points`).
 
     The seeds of one density advance together in structure-of-arrays groups of at most ``lanes``
     replicas (``kernels.run_group``), the groups spread over ``threads`` numba threads.  Each
@@ -122,34 +137,56 @@ def simulate_batch(L: int, rhos: Iterable[float], seeds: Iterable[int], vmax: in
     for each pair, for any ``threads`` and ``lanes``.  ``model="twolane"``: the two-lane road, one
     replica per numba task (``kernels.twolane.run_batch``), equally bit-identical to :func:`simulate`.
     """
-    v = variant(model, rule)
-    return simulate_readings(L, rhos, seeds, vmax, p, q, steps, discard, rmax, g_every, threads, lanes, (v,))[v]
+    return simulate_readings(L, rhos, seeds, vmax, p, q, steps, discard, rmax, g_every, threads, lanes, (rule,),
+                             model)[rule]
 
 
 def simulate_readings(L: int, rhos: Iterable[float], seeds: Iterable[int], vmax: int, p: float, q: float,
                       steps: int, discard: int, rmax: int = 0, g_every: int = 1, threads: int | None = None,
-                      lanes: int = LANES_MAX, rules: Sequence[str] = (DEFAULT,)) -> dict[str, list[Result]]:
+                      lanes: int = LANES_MAX, rules: Sequence[str] = (DEFAULT,),
+                      model: str = DEFAULT_MODEL) -> dict[str, list[Result]]:
     """:func:`simulate_batch` under each reading of ``rules`` (``nsos.readings.READINGS``) at once:
-    {rule: results}.  The readings of a group's seeds advance together in one structure-of-arrays
-    group (``kernels.run_readings``: the random numbers are drawn once, the rows are wider), and
-    every result is bit-identical to :func:`simulate_batch` with that ``rule``.  ``rules=("twolane",)``
-    runs the two-lane road (alone: it shares no kernel with the readings)."""
-    rules = list(rules)
-    if not rules or len(set(rules)) != len(rules):
-        raise ParameterError(f"rules={rules!r} is invalid: need one or more distinct readings")
-    if TWOLANE in rules and len(rules) > 1:
-        raise ParameterError(f"rules={rules!r} is invalid: the two-lane road is simulated on its own")
+    {rule: results} (:func:`run_points`)."""
+    rules = _check_rules(rules)
     rhos = list(rhos)
     seeds = list(seeds)
     if not rhos or not seeds:
         raise ParameterError("rho/seeds are invalid: need at least one density and one seed")
     _check_every("g_every", g_every)
-    g_every = max(1, int(g_every))
+    for r in rules:
+        check_rule(r, model)
+    points = [Params(L, r, vmax, p, q, steps, discard, rmax, rules[0], model) for r in rhos]
+    return run_points(points, seeds, g_every=g_every, threads=threads, lanes=lanes, rules=rules)
+
+
+def _check_rules(rules) -> list[str]:
+    rules = list(rules)
+    if not rules or len(set(rules)) != len(rules):
+        raise ParameterError(f"rules={rules!r} is invalid: need one or more distinct readings")
+    return rules
+
+
+def run_points(points: Sequence[Params], seeds: Sequence[int], *, g_every: int = 1, threads: int | None = None,
+               lanes: int = LANES_MAX, rules: Sequence[str] | None = None) -> dict[str, list[Result]]:
+    """Every (point, seed) pair (point-major order) in one numba call, the points a density sweep (equal
+    but for rho), under each reading of ``rules`` (default: the points' own): {rule: results}.
+
+    The readings of a group's seeds advance together in one structure-of-arrays group
+    (``kernels.run_readings``: the random numbers are drawn once, the rows are wider), and every
+    result is bit-identical to :func:`run` of its point under that reading; the two-lane road runs
+    one replica per numba task (``kernels.twolane.run_batch``)."""
+    points, seeds = list(points), list(seeds)
+    if not points or not seeds:
+        raise ParameterError("rho/seeds are invalid: need at least one density and one seed")
+    P0 = points[0]
+    if any(replace(P, rho=P0.rho) != P0 for P in points):
+        raise ParameterError("points are invalid: a batch is one density sweep (the points differ only in rho)")
+    rules = _check_rules([P0.rule] if rules is None else rules)
+    for r in rules:
+        check_rule(r, P0.model)
+    _check_every("g_every", g_every)
     if not isinstance(lanes, (int, np.integer)) or lanes < 1:
         raise ParameterError(f"lanes={lanes!r} is invalid: lanes must be an integer >= 1")
-    for r in rules:
-        check_rule(r)
-    params = [Params(L, r, vmax, p, q, steps, discard, rmax, rules[0]) for r in rhos]
     import numba
 
     if threads is not None:
@@ -158,48 +195,58 @@ def simulate_readings(L: int, rhos: Iterable[float], seeds: Iterable[int], vmax:
         numba.set_num_threads(min(int(threads), numba.config.NUMBA_NUM_THREADS))
     nthreads = numba.get_num_threads()
     # enough groups to keep every thread busy, each as wide as possible (wider = faster)
-    per_rho = -(-nthreads // len(params))
+    per_rho = -(-nthreads // len(points))
     width = max(1, min(lanes, -(-len(seeds) // per_rho)))
     pairs, Ns, starts = [], [], [0]
-    for P in params:
+    for P in points:
         for a in range(0, len(seeds), width):
             chunk = seeds[a:a + width]
             pairs += [(P, s) for s in chunk]
             Ns.append(P.N)
             starts.append(starts[-1] + len(chunk))
-    states = [stream_state(L, P.N, vmax, p, q, s) for P, s in pairs]
+    states = [P.stream(s) for P, s in pairs]
     s0s = np.array([a for a, _ in states], np.uint64)
     s1s = np.array([b for _, b in states], np.uint64)
-    if rules == [TWOLANE]:
-        counters = np.zeros((len(pairs), twolane.N_COUNTERS_TWOLANE), np.int64)
-        twolane.run_batch(L, np.array([P.N for P, _ in pairs], np.int64), vmax, threshold(p), threshold(q), steps,
-                          discard, s0s, s1s, counters)
-        return {TWOLANE: [_result(P, s, counters[i], None) for i, (P, s) in enumerate(pairs)]}
+    return _BATCH[P0.model](P0, pairs, Ns, starts, s0s, s1s, rules, max(1, int(g_every)))
+
+
+def _ring_batch(P0, pairs, Ns, starts, s0s, s1s, rules, g_every):
     # one reading as an integer: the kernels' code for it is compiled apart from that for several
     codes = np.int64(READINGS.index(rules[0])) if len(rules) == 1 else np.array([READINGS.index(r) for r in rules], np.int64)
-    counters, gcount = kernels.run_batch(L, np.array(Ns, np.int64), np.array(starts, np.int64), vmax,
-                                         threshold(p), threshold(q), codes, steps, discard, s0s, s1s, rmax, g_every)
-    out = {}
-    for k, rule in enumerate(rules):
-        out[rule] = [_result(Params(L, P.rho, vmax, p, q, steps, discard, rmax, rule), s, counters[k, i], gcount[k, i])
-                     for i, (P, s) in enumerate(pairs)]
-    return out
+    counters, gcount = kernels.run_batch(P0.L, np.array(Ns, np.int64), np.array(starts, np.int64), P0.vmax,
+                                         threshold(P0.p), threshold(P0.q), codes, P0.steps, P0.discard, s0s, s1s,
+                                         P0.rmax, g_every)
+    return {rule: [_result(replace(P, rule=rule), s, counters[k, i], gcount[k, i]) for i, (P, s) in enumerate(pairs)]
+            for k, rule in enumerate(rules)}
+
+
+def _twolane_batch(P0, pairs, Ns, starts, s0s, s1s, rules, g_every):
+    counters = np.zeros((len(pairs), twolane.N_COUNTERS_TWOLANE), np.int64)
+    twolane.run_batch(P0.L, np.array([P.N for P, _ in pairs], np.int64), P0.vmax, threshold(P0.p), threshold(P0.q),
+                      P0.steps, P0.discard, s0s, s1s, counters)
+    return {rules[0]: [_result(P, s, counters[i], None) for i, (P, s) in enumerate(pairs)]}
+
+
+#: each model's runners (one replica; a density sweep in one numba call), by nsos.variants.MODELS' name
+_REPLICA = {"nsos": _ring_replica, "twolane": _twolane_replica}
+_BATCH = {"nsos": _ring_batch, "twolane": _twolane_batch}
+assert set(_REPLICA) == set(_BATCH) == set(MODELS), "every model of nsos.variants needs its runners here"
 
 
 def curve_frame(L: int, rhos: Sequence[float], seeds: Sequence[int], vmax: int, p: float, q: float, steps: int,
                 discard: int, rmax: int = 0, g_every: int = 1, threads: int | None = None, progress=None,
-                rule: str = DEFAULT, model: str = "nsos"):
-    """One tidy table of a density sweep: a row per (rho, seed) with CSV_COLUMNS + EXTRA_COLUMNS, plus
-    g0..g<rmax> when ``rmax > 0`` (the workflow's simulation output) and TWOLANE_COLUMNS for the
-    two-lane road.  The densities run one after the other; ``progress(i, rho, seconds)`` is called
-    after each."""
-    v = variant(model, rule)
-    return curve_frames(L, rhos, seeds, vmax, p, q, steps, discard, rmax, g_every, threads, progress, (v,))[v]
+                rule: str = DEFAULT, model: str = DEFAULT_MODEL):
+    """One tidy table of a density sweep: a row per (rho, seed) with :func:`table_columns` of the
+    model (CSV_COLUMNS + EXTRA_COLUMNS and the model's own), plus g0..g<rmax> when ``rmax > 0`` (the
+    workflow's simulation output).  The densities run one after the other; ``progress(i, rho,
+    seconds)`` is called after each."""
+    return curve_frames(L, rhos, seeds, vmax, p, q, steps, discard, rmax, g_every, threads, progress, (rule,),
+                        model)[rule]
 
 
 def curve_frames(L: int, rhos: Sequence[float], seeds: Sequence[int], vmax: int, p: float, q: float, steps: int,
                  discard: int, rmax: int = 0, g_every: int = 1, threads: int | None = None, progress=None,
-                 rules: Sequence[str] = (DEFAULT,)):
+                 rules: Sequence[str] = (DEFAULT,), model: str = DEFAULT_MODEL):
     """:func:`curve_frame` under each reading of ``rules``, simulated together
     (:func:`simulate_readings`): {rule: table}."""
     import time
@@ -207,13 +254,13 @@ def curve_frames(L: int, rhos: Sequence[float], seeds: Sequence[int], vmax: int,
     import pandas as pd
 
     frames = {r: [] for r in rules}
+    columns = table_columns(model)
     for i, rho in enumerate(rhos):
         t = time.perf_counter()
         out = simulate_readings(L, [rho], seeds, vmax, p, q, steps, discard, rmax=rmax, g_every=g_every,
-                                threads=threads, rules=rules)
+                                threads=threads, rules=rules, model=model)
         for rule, res in out.items():
-            df = pd.DataFrame([r.row() for r in res])[CSV_COLUMNS + EXTRA_COLUMNS
-                                                       + (TWOLANE_COLUMNS if rule == TWOLANE else [])]
+            df = pd.DataFrame([r.row() for r in res])[columns]
             if rmax:
                 g = pd.DataFrame([r.g for r in res], columns=[f"g{k}" for k in range(rmax + 1)])
                 df = pd.concat([df, g], axis=1)
@@ -241,7 +288,7 @@ def record(L: int, rho: float, vmax: int, p: float, q: float, steps: int, seed: 
     """Space-time record of one replica (Fig. 2).  Same dynamics and stream as :func:`simulate`."""
     P = Params(L, rho, vmax, p, q, steps, 0, 0, rule)
     N = P.N
-    s0, s1 = stream_state(L, N, vmax, p, q, seed)
+    s0, s1 = P.stream(seed)
     xs = np.zeros((steps + 1, N), np.int64)
     vs = np.zeros((steps + 1, N), np.int64)
     ovs = np.zeros((steps + 1, N), np.uint8)
@@ -277,9 +324,9 @@ class TwoLaneRecord:
 def record_twolane(L: int, rho: float, vmax: int, p: float, q: float, steps: int, seed: int) -> TwoLaneRecord:
     """Space-time record of one replica of the two-lane road; same dynamics and stream as
     :func:`simulate` with ``model="twolane"``."""
-    P = Params(L, rho, vmax, p, q, steps, 0, 0, TWOLANE)
+    P = Params(L, rho, vmax, p, q, steps, 0, 0, model="twolane")
     N = P.N
-    s0, s1 = stream_state(L, N, vmax, p, q, seed)
+    s0, s1 = P.stream(seed)
     xs = np.zeros((steps + 1, N), np.int64)
     vs = np.zeros((steps + 1, N), np.int64)
     lanes = np.zeros((steps + 1, N), np.int64)

@@ -13,7 +13,7 @@ import numpy as np
 import pandas as pd
 
 from . import analysis
-from .simulate import TWOLANE_COLUMNS
+from .variants import MODELS
 
 KEY = ["L", "vmax", "p", "q", "steps", "discard"]
 OBS = ["flow", "mean_velocity", "success_rate", "order_parameter"]
@@ -29,9 +29,9 @@ def g_columns(runs: pd.DataFrame) -> list[str]:
 
 def stationary(runs: pd.DataFrame) -> pd.DataFrame:
     """One row per (curve, rho): n_seeds and {obs}_mean, {obs}_se for f, f/rho, S, m (and the two-lane
-    road's own observables, nsos.simulate.TWOLANE_COLUMNS, where the runs have them)."""
+    road's own observables, nsos.variants.Model.columns, where the runs have them)."""
     rows = []
-    obs = OBS + [c for c in TWOLANE_COLUMNS if c in runs.columns]
+    obs = OBS + [c for m in MODELS.values() for c in m.columns if c in runs.columns]
     for key, d in _sorted(runs).groupby(KEY + ["rho", "N"], sort=True):
         row = dict(zip(KEY + ["rho", "N"], key))
         row["n_seeds"] = len(d)

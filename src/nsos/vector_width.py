@@ -60,7 +60,7 @@ def vector_bytes() -> int:
 
 def has_avx512() -> bool:
     """True where numba compiles for AVX-512 (``NUMBA_CPU_FEATURES`` or the host): the kernels pick
-    the form of the draw flags by it (``kernels.lanes._flags``); only the speed depends on it."""
+    the form of the draw flags by it (``kernels.decisions.flag_byte``); only the speed depends on it."""
     return "+avx512f" in (_compile_features() or set())
 
 

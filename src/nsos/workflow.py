@@ -3,11 +3,13 @@ every simulation job with its params, files, runtime and priority, the plans of 
 rule 2(II) merged into one set of curves, the source hashes that trigger reruns, the simulations'
 signature, and the targets.  ``workflow/rules/common.smk`` only delegates to a :class:`Workflow`.
 
-The readings: the config's ``rule`` writes under the output prefix "" (``nsos.paths``) and each of
-``variants.rules`` under ``variants/<reading>/``.  A q = 0 curve is the NS model under every
-reading, so it is simulated once; the q > 0 curves of the other readings are simulated together,
+The variants (``nsos.variants``): the config's ``rule`` writes under the output prefix "" (``nsos.paths``)
+and each of ``variants.names`` under ``variants/<name>/``.  A q = 0 curve is the NS model under every
+variant, so it is simulated once; the q > 0 curves of the other readings are simulated together,
 one job per (curve, block) for all of them (shared random numbers, ``simulate_readings``), which
-needs their job layouts to agree: :meth:`Workflow.check_layouts`.
+needs their job layouts to agree: :meth:`Workflow.check_layouts`.  A variant's section
+``variants.<name>`` may restrict the figures it simulates (``figures``), set the seeds of its q > 0
+curves (``seeds``) and name the figure it is compared on with the main run (``compare``).
 """
 
 from __future__ import annotations
@@ -15,7 +17,7 @@ from __future__ import annotations
 import hashlib
 from pathlib import Path
 
-from . import costmodel, kernels, paths
+from . import costmodel, paths
 from .figures import FIGURES, Figure, plot_config, table_config
 from .followup import plots as followup_plots
 from .followup import study as followup_study
@@ -24,8 +26,8 @@ from .grids import expand_grid
 from .params import ParameterError
 from .plan import Plan, build, parse_block
 from .plots import twolane as twolane_plot
-from .readings import TWOLANE, curve_suffix
 from .report import claims_within, report_config
+from .variants import DEFAULT_MODEL, MODELS, VARIANTS
 
 PACKAGE = Path(__file__).parent
 
@@ -39,15 +41,22 @@ def source_hash(*names: str) -> str:
     return h.hexdigest()[:16]
 
 
-#: what the simulations' results depend on: the ring's (NS, NSOS under every reading) and the
-#: two-lane road's, so that an edit of one model's kernel reruns only that model's simulations
-_API_SOURCES = ("readings.py", "params.py", "simulate.py", "observables.py")
-CORE_SOURCES = (*(f"kernels/{n}" for n in kernels.SOURCES), *_API_SOURCES)
-TWOLANE_CORE_SOURCES = (*(f"kernels/{n}" for n in kernels.TWOLANE_SOURCES), *_API_SOURCES)
+#: what the simulations' results depend on: each model's kernels (nsos.variants.Model.sources) and the
+#: API they share, so that an edit of one model's kernel reruns only that model's simulations
+_API_SOURCES = ("readings.py", "variants.py", "params.py", "simulate.py", "observables.py")
+
+
+def model_sources(model: str) -> tuple[str, ...]:
+    """The package files whose content defines the results of ``model``'s simulations."""
+    return (*(f"kernels/{n}" for n in MODELS[model].sources), *_API_SOURCES)
+
+
+CORE_SOURCES = model_sources(DEFAULT_MODEL)
 TABLE_SOURCES = ("tables.py", "analysis.py")
 REPORT_SOURCES = (*(f"report/{n.name}" for n in sorted((PACKAGE / "report").glob("*.py"))), "analysis.py", "paper.py")
 #: the follow-up study's simulations (ring and open road with detectors) and its report and figures
-FOLLOWUP_SOURCES = ("kernels/stream.py", "kernels/rules.py", "kernels/detectors.py", "kernels/openroad.py",
+FOLLOWUP_SOURCES = ("kernels/stream.py", "kernels/decisions.py", "kernels/counters.py", "kernels/rules.py",
+                    "kernels/detectors.py", "kernels/openroad.py",
                     *_API_SOURCES, "detection.py", "detect.py", "openroad.py", "grids.py", "synchronized.py",
                     "followup/study.py")
 FOLLOWUP_REPORT_SOURCES = ("followup/report.py", "followup/render.py", "synchronized.py", "detection.py",
@@ -95,13 +104,14 @@ class Workflow:
         self.config = config
         self.figures = figures
         self.main_reading = config["rule"]
-        self.other_readings = [r for r in config["variants"]["rules"] if r != self.main_reading]
+        #: the variants beside the main run's (nsos.variants), in the config's order
+        self.other_readings = [r for r in config["variants"]["names"] if r != self.main_reading]
         main = build(config, figures)
         #: the plan of each variant, by output prefix ("" for the config's rule)
         self.plans: dict[str, Plan] = {"": main}
         for r in self.other_readings:
             self.plans[paths.variant(r)] = build(config, self.simulated_figures(r), rule=r, cap_s=main.job_cap_s(),
-                                                 seeds_q=config["variants"]["twolane"]["seeds"] if r == TWOLANE else None)
+                                                 seeds_q=VARIANTS[r].settings(config).get("seeds"))
         #: every curve a simulation job may be asked for, in the main plan's job layout (a curve in
         #: several plans with different seeds: the most, as Plan.add keeps them)
         self.curves = Plan(config, cap_s=main.job_cap_s())
@@ -111,11 +121,12 @@ class Workflow:
                 if old is None or old.seeds < c.seeds:
                     self.curves.curves[c.id] = c
         #: readings simulated together in one job per (curve, block) (their curve ids carry a suffix;
-        #: the two-lane road shares no kernel with them and runs alone)
-        self.fused = [r for r in self.other_readings if curve_suffix(r) and r != TWOLANE]
+        #: another model shares no kernel with them and runs alone)
+        self.fused = [r for r in self.other_readings if VARIANTS[r].suffix and VARIANTS[r].model == DEFAULT_MODEL]
         self.check_layouts()
-        self.core_hash = source_hash(*CORE_SOURCES)
-        self.twolane_hash = source_hash(*TWOLANE_CORE_SOURCES)
+        #: each model's source hash (``model_sources``); the ring's is the core hash
+        self.model_hashes = {m: source_hash(*model_sources(m)) for m in MODELS}
+        self.core_hash = self.model_hashes[DEFAULT_MODEL]
         self.table_hash = source_hash(*TABLE_SOURCES)
         self.report_hash = source_hash(*REPORT_SOURCES)
         self.followup_hash = source_hash(*FOLLOWUP_SOURCES)
@@ -132,18 +143,17 @@ class Workflow:
         return self.main_reading if variant == "" else paths.reading(variant)
 
     def simulated_figures(self, reading: str) -> tuple[Figure, ...]:
-        """The registry entries a variant simulates: all of them, but for the two-lane road only
-        those of ``variants.twolane.figures`` (its kernel is the slowest and has no g(r))."""
-        if reading != TWOLANE:
+        """The registry entries a variant simulates: all of them, or those of its section's
+        ``figures`` (``variants.twolane.figures``: its kernel is the slowest and has no g(r))."""
+        keep = VARIANTS[reading].settings(self.config).get("figures")
+        if keep is None:
             return self.figures
-        keep = set(self.config["variants"]["twolane"]["figures"])
-        return tuple(f for f in self.figures if f.number in keep)
+        return tuple(f for f in self.figures if f.number in set(keep))
 
     def report_claims(self, variant: str) -> list[int] | None:
         """The claims a variant's report evaluates: those whose figures it simulates (None: all)."""
-        if self.reading(variant) != TWOLANE:
-            return None
-        return claims_within(set(self.config["variants"]["twolane"]["figures"]))
+        keep = VARIANTS[self.reading(variant)].settings(self.config).get("figures")
+        return None if keep is None else claims_within(set(keep))
 
     @property
     def variants(self) -> list[str]:
@@ -158,9 +168,9 @@ class Workflow:
         """A job of several readings writes every reading's file of one block: their layouts must
         agree (they do when a job's predicted cost does not depend on the reading)."""
         for cid in self.plans[""].curves:
-            layouts = {tuple(pl.block_names(cid + curve_suffix(self.reading(v))))
+            layouts = {tuple(pl.block_names(cid + VARIANTS[self.reading(v)].suffix))
                        for v, pl in self.plans.items()
-                       if self.reading(v) in self.fused and cid + curve_suffix(self.reading(v)) in pl.curves}
+                       if self.reading(v) in self.fused and cid + VARIANTS[self.reading(v)].suffix in pl.curves}
             if len(layouts) > 1:
                 raise ConfigError(f"the readings of curve {cid} have different job layouts: {layouts}")
 
@@ -190,31 +200,30 @@ class Workflow:
     # --- simulation jobs ----------------------------------------------------------------------
 
     def point(self, curve_id: str, block: str) -> dict:
-        """A job's params.point: its curve's parameters and the densities of its block."""
+        """A job's params.point: its curve's point (plan.Curve.point: the Params fields but rho) and the
+        densities of its block."""
         c = self.curves.curves[curve_id]
-        return {"L": c.L, "vmax": c.vmax, "p": c.p, "q": c.q, "steps": c.steps, "discard": c.discard,
-                "rhos": list(parse_block(block).densities(c)), "rmax": c.rmax, "g_every": c.g_every, "rule": c.rule}
+        return {**c.point(), "rhos": list(parse_block(block).densities(c))}
 
-    def twolane_hash_used(self) -> bool:
-        """Whether any simulation runs the two-lane road (the variant twolane is configured)."""
-        return TWOLANE in self.other_readings
-
-    def is_twolane(self, curve_id: str) -> bool:
-        return self.curves.curves[curve_id].rule == TWOLANE
+    def other_models(self) -> list[str]:
+        """The models beside the ring's that the configured variants run (each has its warm-up job)."""
+        return sorted({VARIANTS[r].model for r in self.other_readings} - {DEFAULT_MODEL})
 
     def code_hash(self, curve_id: str) -> str:
         """The source hash a simulation job of the curve depends on (its model's kernels)."""
-        return self.twolane_hash if self.is_twolane(curve_id) else self.core_hash
+        return self.model_hashes[self.curves.curves[curve_id].model]
 
     def warm_flag(self, curve_id: str) -> str:
         """The flag of the warm-up job that compiled the curve's kernels."""
-        if self.is_twolane(curve_id):
-            return paths.warm_flag(self.twolane_hash, "twolane")
-        return paths.warm_flag(self.core_hash)
+        return self.model_warm_flag(self.curves.curves[curve_id].model)
+
+    def model_warm_flag(self, model: str) -> str:
+        """The warm-up flag of ``model``'s kernels (the ring's: the plain one)."""
+        return paths.warm_flag(self.model_hashes[model], "" if model == DEFAULT_MODEL else model)
 
     def fused_curves(self, curve_id: str) -> list:
         """The curves of a several-readings job: the base curve under each fused reading."""
-        return [self.plans[paths.variant(r)].curves[curve_id + curve_suffix(r)] for r in self.fused]
+        return [self.plans[paths.variant(r)].curves[curve_id + VARIANTS[r].suffix] for r in self.fused]
 
     def fused_point(self, curve_id: str, block: str) -> dict:
         """A several-readings job's point (as :meth:`point`) and the readings it simulates."""
@@ -222,7 +231,7 @@ class Workflow:
 
     def fused_outputs(self) -> list[str]:
         """The output patterns of a several-readings job, one per fused reading, in their order."""
-        return [paths.sim("{curve}" + curve_suffix(r), "{block}") for r in self.fused]
+        return [paths.sim("{curve}" + VARIANTS[r].suffix, "{block}") for r in self.fused]
 
     @staticmethod
     def seeds(block: str) -> list[int]:
@@ -277,17 +286,21 @@ class Workflow:
                 if f.number in numbers for ext in ("pdf", "png")]
 
     def twolane_compared(self) -> dict:
-        """The comparison of NSOS and the two-lane road (variants.smk): the tables of the figure
-        ``variants.twolane.compare`` for both, and the figure's outputs; {} without the two-lane road."""
-        if TWOLANE not in self.other_readings:
+        """The comparison of the main run with the variant whose section names a figure to compare on
+        (``variants.<name>.compare``; variants.smk, the two-lane road's comparison figure): the tables of
+        that figure for both, and the figure's outputs; {} when no configured variant has one."""
+        named = [r for r in self.other_readings if "compare" in VARIANTS[r].settings(self.config)]
+        if not named:
             return {}
-        n = self.config["variants"]["twolane"]["compare"]
-        if n not in self.config["variants"]["twolane"]["figures"]:
-            raise ConfigError(f"config key 'variants.twolane.compare' ({n}) is not one of variants.twolane.figures")
+        r = named[0]
+        spec = VARIANTS[r].settings(self.config)
+        n = spec["compare"]
+        if n not in spec.get("figures", [n]):
+            raise ConfigError(f"config key 'variants.{r}.compare' ({n}) is not one of variants.{r}.figures")
         fig = next(f for f in self.figures if f.number == n)
-        v = paths.variant(TWOLANE)
+        v = paths.variant(r)
         return {"one": fig.table_file(""), "two": fig.table_file(v), "figure": f"Fig. {n}",
-                "pdf": paths.figure("twolane_compare", "pdf", v), "png": paths.figure("twolane_compare", "png", v)}
+                "pdf": paths.figure(f"{r}_compare", "pdf", v), "png": paths.figure(f"{r}_compare", "png", v)}
 
     def twolane_tables(self) -> list[str]:
         """The NSOS and two-lane tables the comparison reads ([] without the two-lane road)."""

@@ -36,22 +36,24 @@ rule warm_numba:
         "../scripts/warm_numba.py"
 
 
-# The two-lane road's kernels (variant twolane) compile apart, keyed by their own source hash.
-if WF.twolane_hash_used():
+# Another model's kernels (the variant twolane's) compile apart, keyed by their own source hash.
+for model in WF.other_models():
 
-    rule warm_numba_twolane:
+    rule:
+        name:
+            f"warm_numba_{model}"
         input:
             paths.warm_flag(WF.core_hash),
         output:
-            touch(paths.warm_flag(WF.twolane_hash, "twolane")),
+            touch(WF.model_warm_flag(model)),
         log:
-            paths.log("warm_numba_twolane"),
+            paths.log(f"warm_numba_{model}"),
         localrule: True
         conda:
             "../envs/nsos.yaml"
         params:
-            code=WF.twolane_hash,
-            twolane=True,
+            code=WF.model_hashes[model],
+            model=model,
         script:
             "../scripts/warm_numba.py"
 

@@ -22,7 +22,8 @@ with open(sm.log[0], "w") as log:
 
     rules = pt.get("rules", [pt["rule"]])
     frames = curve_frames(pt["L"], pt["rhos"], seeds, pt["vmax"], pt["p"], pt["q"], pt["steps"], pt["discard"],
-                          rmax=pt["rmax"], g_every=pt["g_every"], threads=sm.threads, progress=progress, rules=rules)
+                          rmax=pt["rmax"], g_every=pt["g_every"], threads=sm.threads, progress=progress, rules=rules,
+                          model=pt["model"])
     for rule, path in zip(rules, sm.output, strict=True):
         write_csv(frames[rule], path)
     print(f"done in {time.perf_counter() - t0:.1f} s", file=log)

@@ -1,7 +1,7 @@
 """Compile every numba kernel once into NUMBA_CACHE_DIR before the simulation fan-out, so that
 parallel jobs load the cache instead of compiling (and racing to write it) at the same time.
 With params.readings: the kernels of several readings in one group (rule simulate_readings, the
-`variants` target only), after the others; with params.twolane: the two-lane road's kernels."""
+`variants` target only), after the others; with params.model: that model's kernels (nsos.variants)."""
 
 import time
 
@@ -9,8 +9,9 @@ import nsos
 
 t = time.perf_counter()
 with open(snakemake.log[0], "w") as log:  # noqa: F821 (snakemake injects it)
-    if snakemake.params.get("twolane"):  # noqa: F821
-        nsos.simulate_batch(60, [0.2, 1.3], range(3), 5, 0.25, 0.25, 20, 10, threads=1, model="twolane")
+    if snakemake.params.get("model"):  # noqa: F821
+        nsos.simulate_batch(60, [0.2, 0.3], range(3), 5, 0.25, 0.25, 20, 10, threads=1,
+                            model=snakemake.params.model)  # noqa: F821
     elif snakemake.params.get("readings"):  # noqa: F821
         nsos.simulate_readings(60, [0.2, 0.3], range(3), 5, 0.25, 0.25, 20, 10, rmax=5, threads=1,
                                rules=["gap", "ns-failure"])

@@ -5,21 +5,22 @@
   lanes.py      the fast structure-of-arrays implementation of the same rules (many replicas per
                 call), bit-identical to rules.py per replica
   stream.py     the per-replica random stream and the random initial state, shared by all
+  decisions.py  what a draw decides (braking, overtaker, the flag byte) and when a point draws
+                nothing (p = q = 0), shared by all
+  counters.py   the counters of a ring replica and how a step adds to them, shared by all
   twolane.py    the two-lane road (a driving and a passing lane), one replica per numba task
   openroad.py   NS and NSOS between an entrance and an exit (the open road), one replica, with
                 its loop detectors
   detectors.py  virtual loop detectors on the ring (rules.py's replica, its state read after each step)
   reference.py  a plain baseline implementation, only for ``nsos bench``'s speed comparison
+
+The entry points the API and the tools of benchmarks/ call are the ones exported here (and each
+model's ``run_replica``/``run_batch``); the files each model's results depend on are listed in its
+``nsos.variants.Model.sources``.
 """
-
+from .counters import C_DRAWS, C_PAIRS, C_SUCCESS, C_VSUM, C_VSUM_TRANSIENT, N_COUNTERS
 from .lanes import run_batch, run_group, run_readings
-from .rules import (C_DRAWS, C_PAIRS, C_SUCCESS, C_VSUM, C_VSUM_TRANSIENT, N_COUNTERS, run_record,
-                    run_replica)
+from .rules import run_record, run_replica
 
-#: the source files whose content defines the ring's simulation results (the workflow's rerun trigger)
-SOURCES = ("stream.py", "rules.py", "lanes.py")
-#: the same for the two-lane road's: an edit of its kernel reruns only its simulations
-TWOLANE_SOURCES = ("stream.py", "rules.py", "twolane.py")
-
-__all__ = ["C_DRAWS", "C_PAIRS", "C_SUCCESS", "C_VSUM", "C_VSUM_TRANSIENT", "N_COUNTERS", "SOURCES", "TWOLANE_SOURCES",
+__all__ = ["C_DRAWS", "C_PAIRS", "C_SUCCESS", "C_VSUM", "C_VSUM_TRANSIENT", "N_COUNTERS",
            "run_batch", "run_group", "run_readings", "run_record", "run_replica"]

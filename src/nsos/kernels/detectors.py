@@ -15,7 +15,8 @@ read the state.  The open road reads its detectors inside ``openroad.step``.
 
 from numba import njit
 
-from .rules import C_DRAWS, C_PAIRS, C_SUCCESS, C_VSUM, C_VSUM_TRANSIENT, N_COUNTERS, _count_pairs, _initial_state, _step
+from .counters import C_PAIRS, N_COUNTERS, count_step
+from .rules import _count_pairs, _initial_state, _step
 
 D_OCC = 0  # steps after which the cell is occupied
 D_STOPPED = 1  # steps after which a standing vehicle (v = 0) occupies it
@@ -59,16 +60,10 @@ def run_ring(L, N, vmax, pthr, qthr, rule, steps, discard, s0, s1, lut, interval
     nint = acc.shape[0]
     for t in range(1, steps + 1):
         s0, s1, vs, zeros, dr, ns = _step(L, N, vmax, pthr, qthr, rule, x, v, scratch, s0, s1)
-        if t - 1 > discard:
-            counters[C_PAIRS] += zeros
+        count_step(counters, t, discard, vs, zeros, dr, ns)
         if t > discard:
-            counters[C_VSUM] += vs
-            counters[C_DRAWS] += dr
-            counters[C_SUCCESS] += ns
             k = (t - discard - 1) // interval
             if k < nint:
                 record_ring(x, v, N, L, lut, acc, k)
-        elif t < discard:
-            counters[C_VSUM_TRANSIENT] += vs
     counters[C_PAIRS] += _count_pairs(x, N, L)
     return s0, s1

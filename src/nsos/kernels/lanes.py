@@ -12,7 +12,7 @@ replicas, addressed by its offset ``j*R`` (unsigned, so numba emits no negative-
   V            velocities (in: time t; out: t+1, in the new slot order)
   VN           velocities of the step in the old slot order (final once the row is done)
   SU           1 where the vehicle of that slot overtook successfully in this step
-  FLAGS        the draws of the step, per slot and replica: brake + 2 * overtaker
+  FLAGS        the draws of the step, per slot and replica: the flag byte of decisions.py
   S0, S1       the xoroshiro128+ state of each replica (see stream.py)
   row          offset of the row being updated; lead: its leader's row (slot j+1);
   ahead, ahead2  the rows of slots j+2 and j+3 (the cell in front of the leader's new cell)
@@ -37,9 +37,11 @@ import numpy as np
 from numba import njit, prange, types, uint64
 from numba.extending import overload
 
-from nsos.vector_width import has_avx512, vector_bytes
-from .rules import C_DRAWS, C_PAIRS, C_SUCCESS, C_VSUM, C_VSUM_TRANSIENT, N_COUNTERS, RULE_GAP, RULE_NS_FAILURE
-from .stream import LOW32, below, init_positions, next_draw
+from nsos.vector_width import vector_bytes
+from .counters import C_PAIRS, C_VSUM, C_VSUM_TRANSIENT, N_COUNTERS, count_step
+from .decisions import brake_bit, brakes, draws_nothing, flag_byte, is_overtaker
+from .rules import RULE_GAP, RULE_NS_FAILURE
+from .stream import init_positions, next_draw
 
 
 def _enable_noalias_option():
@@ -121,26 +123,10 @@ def fits_int16(L, vmax):
     return 3 * L + 2 * vmax + 1 <= INT16_MAX and L * vmax <= INT16_MAX
 
 
-#: AVX-512 compares unsigned 64-bit lanes into mask registers, which store bytes directly; AVX2 has
-#: no unsigned compare and narrows its 64-bit masks to bytes with shuffles (``_flags``)
-MASK_COMPARES = has_avx512()
-
-
-@njit(inline="always")
-def _flags(rnd, pthr, qthr, can):
-    """FLAGS of one draw: brake + 2 * overtaker (``can``: the slot may overtake).  The same byte
-    either way, in the form each instruction set draws faster: compares on AVX-512, else the sign
-    bits of ``stream.below``, whose overtaker bit needs no mask narrowed (paired on AVX2: NSOS
-    0.945-0.955x; docs/performance.md "Why the kernels are built as they are")."""
-    if MASK_COMPARES:
-        return ((rnd >> uint64(32)) < pthr) + 2 * (((rnd & LOW32) < qthr) & can)
-    return np.uint8(below(rnd >> uint64(32), pthr, 1) | (below(rnd & LOW32, qthr, 2) & uint64(2 * can)))
-
-
 @njit(cache=True, **_ROW)
 def _draws(pthr, qthr, S0, S1, FLAGS, N, R):
     """The draws of a whole NSOS step, row after row (each replica's stream in slot order):
-    FLAGS[j*R + r] = brake + 2 * overtaker for the D = len(S0) lanes that draw; slots 0 and N-1
+    FLAGS[j*R + r] = decisions.flag_byte for the D = len(S0) lanes that draw; slots 0 and N-1
     are never overtakers.  With R = K*D lanes (K readings of rule 2(II) of the same seeds,
     ``run_readings``) the flags of lane r are copied to lanes r + k*D: the readings share every
     random number (common random numbers), so the stream is drawn once.  One call for all rows,
@@ -152,7 +138,7 @@ def _draws(pthr, qthr, S0, S1, FLAGS, N, R):
         row = uint64(j) * R
         for r in range(D):
             rnd, S0[r], S1[r] = next_draw(S0[r], S1[r])
-            FLAGS[row + r] = _flags(rnd, pthr, qthr, can)
+            FLAGS[row + r] = flag_byte(rnd, pthr, qthr, can)
         for o in range(row + D, row + R, D):
             for r in range(D):
                 FLAGS[o + r] = FLAGS[row + r]
@@ -164,7 +150,7 @@ def _row_brakes(pthr, S0, S1, FLAGS, R):
     uses them (paired runs: 1.16-1.19x the time when one call draws the whole step first)."""
     for r in range(R):
         rnd, S0[r], S1[r] = next_draw(S0[r], S1[r])
-        FLAGS[r] = (rnd >> uint64(32)) < pthr
+        FLAGS[r] = brakes(rnd, pthr)
 
 
 @njit(cache=True, **_ROW)
@@ -177,7 +163,7 @@ def _row_ns(I, lead_off, vmax, X, row, X_lead, lead, V, FLAGS, vs, zeros, R):
         zeros[r] += g == 0
         vn = min(I(V[row + r] + 1), vmax)
         vn = min(vn, g)
-        vn = I(vn - (FLAGS[r] & (vn > 0)))
+        vn = I(vn - (brake_bit(FLAGS[r]) & (vn > 0)))
         V[row + r] = vn
         X[row + r] = I(xr + vn)
         vs[r] += vn
@@ -205,7 +191,7 @@ def _step_ns(I, L, N, vmax, pthr, X, V, FLAGS, S0, S1, x0, vs, zeros):
     vmax_ = I(vmax)
     for r in range(R):
         x0[r] = X[r]  # slot 0 moves first; slot N-1 needs where it was
-    if pthr != 0:
+    if not draws_nothing(pthr, uint64(0)):
         for j in range(N - 1):
             _row_brakes(pthr, S0, S1, FLAGS, R)
             _row_ns(I, I(0), vmax_, X, uint64(j) * R, X, uint64(j + 1) * R, V, FLAGS, vs, zeros, R)
@@ -225,7 +211,7 @@ def _row_ordinary(I, lead_off, vmax, X, row, lead, V, VN, FLAGS, zeros, R):
         zeros[r] += g == 0
         vn = min(I(V[row + r] + 1), vmax)
         vn = min(vn, g)
-        VN[row + r] = I(vn - (FLAGS[row + r] & (vn > 0)))
+        VN[row + r] = I(vn - (brake_bit(FLAGS[row + r]) & (vn > 0)))
 
 
 @njit(cache=True, **_ROW)
@@ -252,8 +238,8 @@ def _row_overtake(I, vmax, BK, bk, NF, nf, B, U, VN_w, X_new, V_w, SU_w, zeros, 
         h = I(xl - xo)
         v1 = min(I(B[v + row + r] + 1), vmax)
         fl = U[f + row + r]
-        brake = I(fl & 1)
-        ov = fl >= 2
+        brake = I(brake_bit(fl))
+        ov = is_overtaker(fl)
         # rules 1 and 2(I): the gap is h - 1
         zeros[r] += h == 1
         vn = min(v1, I(h - 1))
@@ -314,7 +300,7 @@ def _step_sums(VN, SU, FLAGS, vs, draws, nsucc, N, R):
         row = uint64(j) * R
         for r in range(R):
             vs[r] += VN[row + r]
-            draws[r] += FLAGS[row + r] >= 2
+            draws[r] += is_overtaker(FLAGS[row + r])
             nsucc[r] += SU[row + r]
 
 
@@ -503,7 +489,7 @@ def _run_lanes(I, per_vector, L, N, vmax, pthr, qthr, rules, steps, discard, S0i
     # reading k of rules takes lanes k*D .. k*D + D-1 (R = K*D lanes)
     R_real = S0in.shape[0]
     K = _n_readings(rules) if qthr != 0 else 1
-    D = _group_width(R_real, K, per_vector, (pthr != 0) | (qthr != 0))
+    D = _group_width(R_real, K, per_vector, not draws_nothing(pthr, qthr))
     R = K * D
     # one buffer, the four arrays starting 1 KiB apart modulo 4 KiB, so that malloc can never give
     # two of them the same offset modulo 4 KiB (a store to one and a later load from the other
@@ -563,7 +549,7 @@ def _run_lanes(I, per_vector, L, N, vmax, pthr, qthr, rules, steps, discard, S0i
     gcount[:, :, :] = 0
     # p = q = 0 without g(r): a replica that enters an invariant set repeats its step sums forever,
     # so once all have, the remaining steps are added in closed form (exact: integer sums)
-    settle = pthr == 0 and qthr == 0 and rmax == 0
+    settle = draws_nothing(pthr, qthr) and rmax == 0
     vs_inf = np.full(R, -1, np.int64)
     zeros_inf = np.zeros(R, np.int64)
     n_settled = 0
@@ -591,14 +577,7 @@ def _run_lanes(I, per_vector, L, N, vmax, pthr, qthr, rules, steps, discard, S0i
         for k in range(K):
             for r in range(R_real):
                 lane = k * D + r
-                if t - 1 > discard:
-                    counters[k, r, C_PAIRS] += zeros[lane]
-                if t > discard:
-                    counters[k, r, C_VSUM] += vs[lane]
-                    counters[k, r, C_DRAWS] += draws[r]
-                    counters[k, r, C_SUCCESS] += nsucc[lane]
-                elif t < discard:
-                    counters[k, r, C_VSUM_TRANSIENT] += vs[lane]
+                count_step(counters[k, r], t, discard, vs[lane], zeros[lane], draws[r], nsucc[lane])
         if rmax > 0 and t > discard and (t - discard - 1) % g_every == 0:
             for k in range(K):
                 _accumulate_g(L, N, X, R, k * D, R_real, rmax, occ, acc, xr, gcount[k])

@@ -19,11 +19,12 @@ exit beta (de Gier & Nienhuis 1999; Evans, Rajewsky & Speer 1999), whose current
 """
 
 import numpy as np
-from numba import njit, uint64
+from numba import njit
 
+from .decisions import brakes, draws_nothing, overtakes
 from .detectors import D_OCC, D_PASS, D_STOPPED
-from .rules import RULE_GAP, RULE_NS_FAILURE
-from .stream import LOW32, next_draw
+from .rules import failure_speed, swap_successes
+from .stream import next_draw
 
 # counters of a run, summed over the sampled steps
 C_CROSSINGS = 0  # vehicles crossing the bonds between cells 0..L-1 (each bond: the current J)
@@ -60,7 +61,7 @@ def step(L, vmax, pthr, qthr, athr, bthr, rule, x, v, lo, hi, vnew, brk, ov, suc
     the buffer's size.  With slot >= 0 the detectors (``lut``, kernels.detectors) add the step to
     interval ``slot`` of ``acc``: the vehicles crossing their bonds (the leaving one included) and, after
     the entry, their cells' occupation."""
-    use_rng = pthr != 0 or qthr != 0
+    use_rng = not draws_nothing(pthr, qthr)
     nov = 0
     front = hi - 1
     for j in range(lo, hi):
@@ -68,8 +69,8 @@ def step(L, vmax, pthr, qthr, athr, bthr, rule, x, v, lo, hi, vnew, brk, ov, suc
         o = False
         if use_rng:
             r, s0, s1 = next_draw(s0, s1)
-            brake = (r >> uint64(32)) < pthr
-            o = ((r & LOW32) < qthr) & (j > lo) & (j < front)
+            brake = brakes(r, pthr)
+            o = overtakes(r, qthr) & (j > lo) & (j < front)
         brk[j] = brake
         ov[j] = o
         succ[j] = 0
@@ -82,8 +83,8 @@ def step(L, vmax, pthr, qthr, athr, bthr, rule, x, v, lo, hi, vnew, brk, ov, suc
             idx[nov] = j
             nov += 1
     rb, s0, s1 = next_draw(s0, s1)
-    enter = (rb >> uint64(32)) < athr
-    leave_ok = (rb & LOW32) < bthr
+    enter = brakes(rb, athr)  # the entry takes the draw's high half, the exit its low half
+    leave_ok = overtakes(rb, bthr)
     # the front vehicle at the exit
     leaves = False
     if hi > lo:
@@ -117,12 +118,7 @@ def step(L, vmax, pthr, qthr, athr, bthr, rule, x, v, lo, hi, vnew, brk, ov, suc
                 succ[j] = 1
                 nsucc += 1
                 continue
-        if rule == RULE_NS_FAILURE:
-            v2 = min(h - 1, v1)
-        else:
-            v2 = max(0, min(reach - (1 if succ[jl] == 0 else 2) - (rule == RULE_GAP), v1))
-        if brk[j] and v2 > 0:
-            v2 -= 1
+        v2 = failure_speed(rule, h, reach, v1, succ[jl] == 0, brk[j])
         if leaves and jl == front:
             v2 = min(v2, L - 1 - x[j])  # behind a leaving vehicle: at most to the last cell
         vnew[j] = v2
@@ -140,15 +136,7 @@ def step(L, vmax, pthr, qthr, athr, bthr, rule, x, v, lo, hi, vnew, brk, ov, suc
         x[j] = xn
         v[j] = vnew[j]
     if nsucc > 0:
-        for i in range(nov):
-            j = idx[i]
-            if succ[j] != 0:
-                tx = x[j]
-                x[j] = x[j + 1]
-                x[j + 1] = tx
-                tv = v[j]
-                v[j] = v[j + 1]
-                v[j + 1] = tv
+        swap_successes(x, v, succ, idx, nov)
     exits = 0
     if leaves:
         hi -= 1

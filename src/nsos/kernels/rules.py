@@ -15,15 +15,9 @@ import numpy as np
 from numba import njit, uint64
 
 from nsos.readings import READINGS  # absolute: benchmarks/ab_kernels.py loads this folder as a package of its own
-from .stream import LOW32, init_positions, next_draw
-
-# Counter slots of the per-replica accumulator (see ``observables.py`` for what is built from them).
-C_VSUM = 0  # sum of v_j(t) over the sampled steps                         -> flow, eq. (f)
-C_VSUM_TRANSIENT = 1  # sum of v_j(t) over 1 <= t < discard                 -> relaxation, eq. (2)
-C_PAIRS = 2  # sum over sampled t of #(adjacent occupied pairs)             -> m, eq. (1)
-C_DRAWS = 3  # overtaker draws in the sampled steps                        -> S, eq. (4)
-C_SUCCESS = 4  # successful overtakes in the sampled steps                 -> S, eq. (4)
-N_COUNTERS = 5
+from .counters import C_PAIRS, N_COUNTERS, count_step
+from .decisions import brakes, draws_nothing, overtakes
+from .stream import init_positions, next_draw
 
 #: the kernels take a reading of rule 2(II) (nsos.readings) as its index in READINGS
 RULE_HEADWAY, RULE_GAP, RULE_NS_FAILURE = (READINGS.index(r) for r in ("headway", "gap", "ns-failure"))
@@ -49,7 +43,7 @@ def step_ns(L, N, vmax, pthr, x, v, s0, s1):
     x0_old = x[0]
     vs = 0
     zeros = 0
-    use_rng = pthr != 0
+    use_rng = not draws_nothing(pthr, uint64(0))
     for j in range(N):
         # the leader's position must be the one of time t; only slot 0 was moved already
         xl = x[j + 1] if j + 1 < N else x0_old
@@ -61,7 +55,7 @@ def step_ns(L, N, vmax, pthr, x, v, s0, s1):
         vn = min(vn, g)
         if use_rng:
             r, s0, s1 = next_draw(s0, s1)
-            vn -= ((r >> uint64(32)) < pthr) & (vn > 0)
+            vn -= brakes(r, pthr) & (vn > 0)
         v[j] = vn
         xn = x[j] + vn
         if xn >= L:
@@ -80,7 +74,7 @@ def step_nsos(L, N, vmax, pthr, qthr, rule, x, v, ov, succ, vnew, brk, idx, s0, 
     indexed by the ring slots *before* the swaps; ``vnew``, ``brk``, ``idx`` are scratch arrays.
     Returns (s0, s1, sum of new v, zero gaps before the step, draws, successes).
     """
-    use_rng = pthr != 0 or qthr != 0
+    use_rng = not draws_nothing(pthr, qthr)
     nov = 0
     zeros = 0
     # rule 1, and rule 2(I) for every vehicle (overwritten below for the overtakers); branch-free
@@ -92,9 +86,9 @@ def step_nsos(L, N, vmax, pthr, qthr, rule, x, v, ov, succ, vnew, brk, idx, s0, 
         o = False
         if use_rng:
             r, s0, s1 = next_draw(s0, s1)
-            brake = (r >> uint64(32)) < pthr
+            brake = brakes(r, pthr)
             # slots 0 and N-1 are ordinary all the time (paper, end of section 2)
-            o = ((r & LOW32) < qthr) & (j >= 1) & (j <= N - 2)
+            o = overtakes(r, qthr) & (j >= 1) & (j <= N - 2)
         vn = min(v[j] + 1, vmax)
         vn = min(vn, g)
         vn -= brake & (vn > 0)
@@ -138,15 +132,7 @@ def step_nsos(L, N, vmax, pthr, qthr, rule, x, v, ov, succ, vnew, brk, idx, s0, 
                 succ[j] = 1
                 nsucc += 1
                 continue
-        if rule == RULE_NS_FAILURE:
-            v2 = min(h - 1, v1)  # as an ordinary vehicle: the gap at time t
-        else:
-            # behind the leader's new cell (behind the vehicle it passed, if it succeeded); the
-            # printed formula with d = empty cells ("gap") stays one more cell back
-            v2 = max(0, min(reach - (1 if lead_ok else 2) - (rule == RULE_GAP), v1))
-        if brk[j] and v2 > 0:
-            v2 -= 1
-        vnew[j] = v2
+        vnew[j] = failure_speed(rule, h, reach, v1, lead_ok, brk[j])
     # rule 4: movement, then successful overtakers swap slots with the vehicle they passed
     vs = 0
     for j in range(N):
@@ -158,16 +144,39 @@ def step_nsos(L, N, vmax, pthr, qthr, rule, x, v, ov, succ, vnew, brk, idx, s0, 
         x[j] = xn
         vs += vn
     if nsucc > 0:
-        for i in range(nov):
-            j = idx[i]
-            if succ[j] != 0:
-                tx = x[j]
-                x[j] = x[j + 1]
-                x[j + 1] = tx
-                tv = v[j]
-                v[j] = v[j + 1]
-                v[j + 1] = tv
+        swap_successes(x, v, succ, idx, nov)
     return s0, s1, vs, zeros, nov, nsucc
+
+
+@njit(inline="always")
+def failure_speed(rule, h, reach, v1, lead_ok, brake):
+    """Rule 2(II)'s failure branch: the velocity of an overtaker that does not pass, under the
+    reading ``rule`` (headway h to its leader, reach = h + the leader's new velocity, v1 = min(v + 1,
+    vmax), ``lead_ok``: the leader did not overtake in this step), braked by ``brake``."""
+    if rule == RULE_NS_FAILURE:
+        v2 = min(h - 1, v1)  # as an ordinary vehicle: the gap at time t
+    else:
+        # behind the leader's new cell (behind the vehicle it passed, if it succeeded); the
+        # printed formula with d = empty cells ("gap") stays one more cell back
+        v2 = max(0, min(reach - (1 if lead_ok else 2) - (rule == RULE_GAP), v1))
+    if brake and v2 > 0:
+        v2 -= 1
+    return v2
+
+
+@njit(inline="always")
+def swap_successes(x, v, succ, idx, nov):
+    """Rule 4's swaps: each successful overtaker among the ``nov`` of ``idx`` takes the slot ahead of
+    the vehicle it passed (successes are never adjacent, so the swaps are disjoint)."""
+    for i in range(nov):
+        j = idx[i]
+        if succ[j] != 0:
+            tx = x[j]
+            x[j] = x[j + 1]
+            x[j + 1] = tx
+            tv = v[j]
+            v[j] = v[j + 1]
+            v[j + 1] = tv
 
 
 @njit(inline="always")
@@ -235,16 +244,9 @@ def run_replica(L, N, vmax, pthr, qthr, rule, steps, discard, s0, s1, rmax, g_ev
     for t in range(1, steps + 1):
         # the step reports the adjacent pairs of the configuration it starts from (time t-1)
         s0, s1, vs, zeros, dr, ns = _step(L, N, vmax, pthr, qthr, rule, x, v, scratch, s0, s1)
-        if t - 1 > discard:
-            counters[C_PAIRS] += zeros
-        if t > discard:
-            counters[C_VSUM] += vs
-            counters[C_DRAWS] += dr
-            counters[C_SUCCESS] += ns
-            if rmax > 0 and (t - discard - 1) % g_every == 0:
-                accumulate_g(x, N, L, rmax, gcount)
-        elif t < discard:
-            counters[C_VSUM_TRANSIENT] += vs
+        count_step(counters, t, discard, vs, zeros, dr, ns)
+        if rmax > 0 and t > discard and (t - discard - 1) % g_every == 0:
+            accumulate_g(x, N, L, rmax, gcount)
         if series_every > 0 and t % series_every == 0:
             k = t // series_every
             if k < series.shape[0]:

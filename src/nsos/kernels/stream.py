@@ -2,15 +2,12 @@
 
 Every replica owns an inline xoroshiro128+ stream (two uint64 words), seeded by
 ``params.stream_state`` from a hash of the physics parameters and the seed.  One 64-bit draw per
-vehicle and step: bits 32..63 decide the random braking, bits 0..31 the overtaker draw.
-Probabilities are compared as 32-bit thresholds ``round(p * 2**32)`` (``params.threshold``).
+vehicle and step; what its halves decide is ``decisions.py``'s.
 Nothing here touches numba's global ``np.random``, so results depend only on the (parameter
 point, seed) and never on batching or thread count.
 """
 
-from numba import int64, njit, uint64
-
-LOW32 = uint64(0xFFFFFFFF)
+from numba import njit, uint64
 
 
 @njit(inline="always")
@@ -26,17 +23,6 @@ def next_draw(s0, s1):
     s0 = rotl(s0, 24) ^ s1 ^ (s1 << uint64(16))
     s1 = rotl(s1, 37)
     return r, s0, s1
-
-
-@njit(inline="always")
-def below(u32, thr, bits):
-    """2**bits - 1 where the 32-bit draw ``u32`` is below the threshold ``thr`` (<= 2**32), else 0.
-
-    The top ``bits`` bits of the 64-bit difference, i.e. ``u32 < thr`` times 2**bits - 1: a
-    compare would need an unsigned 64-bit one, which AVX2 lacks, and narrowing its mask to a
-    byte costs shuffles (with ``bits`` = 2 and a mask the overtaker flag needs none; the draw
-    loop of lanes.py, docs/performance.md "Why the kernels are built as they are")."""
-    return uint64(int64(u32) - int64(thr)) >> uint64(64 - bits)
 
 
 @njit(cache=True)

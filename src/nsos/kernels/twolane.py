@@ -26,12 +26,13 @@ ring order, which is the NS kernels' slot order, so vehicle j draws the NS model
 """
 
 import numpy as np
-from numba import njit, prange, uint64
+from numba import njit, prange
 
-from .rules import C_DRAWS, C_PAIRS, C_SUCCESS, C_VSUM, C_VSUM_TRANSIENT, N_COUNTERS
-from .stream import LOW32, init_positions, next_draw
+from .counters import C_PAIRS, N_COUNTERS, count_step
+from .decisions import brakes, draws_nothing, overtakes
+from .stream import init_positions, next_draw
 
-# Counter slots beyond rules.py's (which keep their meaning: C_DRAWS counts the moves to the passing
+# Counter slots beyond counters.py's (which keep their meaning: C_DRAWS counts the moves to the passing
 # lane, C_SUCCESS the completed passes, C_PAIRS the adjacent pairs of both lanes).
 C_VSUM_PASSING = N_COUNTERS  # sum of v over the passing lane in the sampled steps
 C_ON_PASSING = N_COUNTERS + 1  # vehicles on the passing lane, summed over the sampled steps
@@ -211,12 +212,12 @@ def step(L, N, vmax, pthr, qthr, pos, vid, cnt, npos, nvid, ncnt, v, X, target, 
     """One step of the two-lane road in place.  ``out`` (int64[8]) receives: sum of new v, its
     passing-lane part, zero gaps at t (both lanes), their passing-lane part, moves to the passing
     lane, completed passes, moves back, vehicles on the passing lane at t+1.  Returns the stream."""
-    use_rng = pthr != 0 or qthr != 0
+    use_rng = not draws_nothing(pthr, qthr)
     for i in range(N):
         if use_rng:
             r, s0, s1 = next_draw(s0, s1)
-            brake[i] = (r >> uint64(32)) < pthr
-            flag[i] = (r & LOW32) < qthr
+            brake[i] = brakes(r, pthr)
+            flag[i] = overtakes(r, qthr)
         else:
             brake[i] = 0
             flag[i] = 0
@@ -287,18 +288,13 @@ def run_replica(L, N, vmax, pthr, qthr, steps, discard, s0, s1, counters, series
     for t in range(1, steps + 1):
         s0, s1 = step(L, N, vmax, pthr, qthr, pos, vid, cnt, npos, nvid, ncnt, v, X, target, lap, brake,
                       flag, move, out, s0, s1)
+        count_step(counters, t, discard, out[0], out[2], out[4], out[5])
         if t - 1 > discard:
-            counters[C_PAIRS] += out[2]
             counters[C_PAIRS_PASSING] += out[3]
         if t > discard:
-            counters[C_VSUM] += out[0]
             counters[C_VSUM_PASSING] += out[1]
-            counters[C_DRAWS] += out[4]
-            counters[C_SUCCESS] += out[5]
             counters[C_RETURNS] += out[6]
             counters[C_ON_PASSING] += out[7]
-        elif t < discard:
-            counters[C_VSUM_TRANSIENT] += out[0]
         if series_every > 0 and t % series_every == 0:
             k = t // series_every
             if k < series.shape[0]:

@@ -1,0 +1,27 @@
+"""The counters of a ring replica, summed over a run (``observables.py`` builds the observables from
+them), and how one step adds to them: shared by every kernel of the ring and the two-lane road."""
+
+from numba import njit
+
+C_VSUM = 0  # sum of v_j(t) over the sampled steps                         -> flow, eq. (f)
+C_VSUM_TRANSIENT = 1  # sum of v_j(t) over 1 <= t < discard                 -> relaxation, eq. (2)
+C_PAIRS = 2  # sum over sampled t of #(adjacent occupied pairs)             -> m, eq. (1)
+C_DRAWS = 3  # overtaker draws in the sampled steps                        -> S, eq. (4)
+C_SUCCESS = 4  # successful overtakes in the sampled steps                 -> S, eq. (4)
+N_COUNTERS = 5
+
+
+@njit(inline="always")
+def count_step(counters, t, discard, vs, zeros, draws, successes):
+    """Step t's sums into ``counters``: its speed sum ``vs``, draws and successes where t is sampled
+    (t > discard; the speeds of 1 <= t < discard into the transient sum), and ``zeros``, the adjacent
+    pairs of the configuration it started from (time t - 1), where t - 1 is sampled.  The final
+    configuration's pairs (t = steps) are the caller's to add."""
+    if t - 1 > discard:
+        counters[C_PAIRS] += zeros
+    if t > discard:
+        counters[C_VSUM] += vs
+        counters[C_DRAWS] += draws
+        counters[C_SUCCESS] += successes
+    elif t < discard:
+        counters[C_VSUM_TRANSIENT] += vs

@@ -1,0 +1,122 @@
+"""The models and the variants of the workflow, each declared once (docs/extending.md).
+
+A *model* is a set of kernels with its own rules of the road: the one-lane ring of NS/NSOS
+("nsos", every reading of rule 2(II)) and the explicit two-lane road ("twolane").  Everything the
+package needs to know about a model lives in its :class:`Model` entry: the kernel sources its
+simulations execute (their rerun trigger), the cost model's kernel kind, its densities, whether it
+has readings of rule 2(II) and g(r), and its further CSV columns.
+
+A *variant* is a name the workflow's variant axis takes: the model it runs and the parameters it
+overrides in every point of the paper's figures (today: the reading of rule 2(II)).  Its outputs
+live under ``variants/<name>/`` (``nsos.paths``), its curves carry :attr:`Variant.suffix`, and
+its settings in the config are ``variants.<name>`` (the seeds and figures it simulates, the
+figure it is compared on), read through :meth:`Variant.settings`.  ``rule`` means only the reading.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from .readings import DEFAULT, READINGS
+
+
+class RegistryError(ValueError):
+    """An unknown model or variant; the message names it and the choices (nsos.params.ParameterError
+    is a subclass of ValueError too, and the CLI reports both the same way)."""
+
+
+@dataclass(frozen=True)
+class Model:
+    name: str
+    #: the kernel files (under src/nsos/kernels) whose content defines this model's results
+    sources: tuple[str, ...]
+    #: nsos.costmodel's kernel kind of its q > 0 points (q = 0 is the NS model on every model)
+    cost_kind: str
+    #: the densities it takes: 0 < rho <= rho_max, or < rho_max where ``rho_open``
+    rho_max: float
+    rho_open: bool
+    #: the readings of rule 2(II) apply (the one-lane overtaking rule)
+    readings: bool
+    #: g(r) (eq. 3) is defined
+    correlation: bool
+    #: its further columns of ``nsos simulate`` and of the workflow's tables, and the function of
+    #: nsos.observables that computes them from the counters (None: no further columns)
+    columns: tuple[str, ...] = ()
+    observables: str | None = None
+    doc: str = ""
+
+
+#: the models, by name (the API's and the CLI's ``model``)
+MODELS: dict[str, Model] = {
+    "nsos": Model("nsos", ("stream.py", "decisions.py", "counters.py", "rules.py", "lanes.py"), "nsos", 1.0, False, True, True,
+                  doc="NS (q = 0) and NSOS on one lane, every reading of rule 2(II) (docs/model.md)"),
+    "twolane": Model("twolane", ("stream.py", "decisions.py", "counters.py", "twolane.py"), "twolane", 2.0, True, False, False,
+                     ("flow_driving", "flow_passing", "passing_share", "change_rate", "return_rate",
+                      "order_driving", "order_passing"), "twolane",
+                     doc="a driving and a passing lane, rho = N/L < 2 (docs/model.md, \"The two-lane road\")"),
+}
+DEFAULT_MODEL = "nsos"
+
+
+def model(name) -> Model:
+    """The model ``name``; RegistryError naming it and the choices."""
+    try:
+        return MODELS[name]
+    except (KeyError, TypeError):
+        raise RegistryError(f"model={name!r} is invalid: model must be one of {', '.join(MODELS)}") from None
+
+
+@dataclass(frozen=True)
+class Variant:
+    name: str
+    model: str
+    #: point parameters this variant sets in every point it runs (Params field -> value)
+    overrides: dict = field(default_factory=dict)
+    doc: str = ""
+
+    @property
+    def rule(self) -> str:
+        """The reading of rule 2(II) it runs (the default where its model has none)."""
+        return self.overrides.get("rule", DEFAULT)
+
+    @property
+    def suffix(self) -> str:
+        """What it appends to a curve's id: nothing for the paper's own variant."""
+        return "" if self.name == DEFAULT else "_" + self.name.replace("-", "")
+
+    @property
+    def kernel_model(self) -> Model:
+        return MODELS[self.model]
+
+    def settings(self, config: dict) -> dict:
+        """Its section of the config (``variants.<name>``; {} where it has none)."""
+        return dict(config.get("variants", {}).get(self.name) or {})
+
+
+def _readings() -> dict[str, Variant]:
+    return {r: Variant(r, "nsos", {"rule": r}, f"NSOS with the reading {r!r} of rule 2(II) (docs/model.md)")
+            for r in READINGS}
+
+
+#: every variant, by name; the first is the paper's (``config['rule']`` picks the main run's reading)
+VARIANTS: dict[str, Variant] = {
+    **_readings(),
+    "twolane": Variant("twolane", "twolane", {}, MODELS["twolane"].doc),
+}
+NAMES = tuple(VARIANTS)
+
+
+def get(name) -> Variant:
+    """The variant ``name``; RegistryError naming it and the choices."""
+    try:
+        return VARIANTS[name]
+    except (KeyError, TypeError):
+        raise RegistryError(f"variant {name!r} is unknown: a variant is one of {', '.join(VARIANTS)}") from None
+
+
+def of(model_name: str, rule: str) -> Variant:
+    """The variant that runs ``model_name`` under the reading ``rule``."""
+    for v in VARIANTS.values():
+        if v.model == model_name and v.rule == rule:
+            return v
+    raise RegistryError(f"no variant runs model={model_name!r} with rule={rule!r}")
