@@ -10,7 +10,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .readings import DEFAULT, READINGS
-from .variants import DEFAULT_MODEL, MODELS, Variant, of
+from .variants import DEFAULT_MODEL, MODELS
 
 #: Bumped whenever the dynamics or the random stream change: part of every stream key and of the
 #: workflow's rerun trigger, so old tables are never mixed with new ones.
@@ -77,11 +77,6 @@ class Params:
     def __post_init__(self):
         check_params(self.L, self.rho, self.vmax, self.p, self.q, self.steps, self.discard, self.rmax, self.model)
         check_rule(self.rule, self.model)
-
-    @property
-    def variant(self) -> Variant:
-        """The registry entry of its (model, reading): nsos.variants."""
-        return of(self.model, self.rule)
 
     @property
     def rule_code(self) -> int:

@@ -148,13 +148,9 @@ def simulate_readings(L: int, rhos: Iterable[float], seeds: Iterable[int], vmax:
     """:func:`simulate_batch` under each reading of ``rules`` (``nsos.readings.READINGS``) at once:
     {rule: results} (:func:`run_points`)."""
     rules = _check_rules(rules)
-    rhos = list(rhos)
-    seeds = list(seeds)
+    rhos, seeds = list(rhos), list(seeds)
     if not rhos or not seeds:
         raise ParameterError("rho/seeds are invalid: need at least one density and one seed")
-    _check_every("g_every", g_every)
-    for r in rules:
-        check_rule(r, model)
     points = [Params(L, r, vmax, p, q, steps, discard, rmax, rules[0], model) for r in rhos]
     return run_points(points, seeds, g_every=g_every, threads=threads, lanes=lanes, rules=rules)
 

@@ -20,11 +20,6 @@ from dataclasses import dataclass, field
 from .readings import DEFAULT, READINGS
 
 
-class RegistryError(ValueError):
-    """An unknown model or variant; the message names it and the choices (nsos.params.ParameterError
-    is a subclass of ValueError too, and the CLI reports both the same way)."""
-
-
 @dataclass(frozen=True)
 class Model:
     name: str
@@ -58,14 +53,6 @@ MODELS: dict[str, Model] = {
 DEFAULT_MODEL = "nsos"
 
 
-def model(name) -> Model:
-    """The model ``name``; RegistryError naming it and the choices."""
-    try:
-        return MODELS[name]
-    except (KeyError, TypeError):
-        raise RegistryError(f"model={name!r} is invalid: model must be one of {', '.join(MODELS)}") from None
-
-
 @dataclass(frozen=True)
 class Variant:
     name: str
@@ -84,10 +71,6 @@ class Variant:
         """What it appends to a curve's id: nothing for the paper's own variant."""
         return "" if self.name == DEFAULT else "_" + self.name.replace("-", "")
 
-    @property
-    def kernel_model(self) -> Model:
-        return MODELS[self.model]
-
     def settings(self, config: dict) -> dict:
         """Its section of the config (``variants.<name>``; {} where it has none)."""
         return dict(config.get("variants", {}).get(self.name) or {})
@@ -103,20 +86,3 @@ VARIANTS: dict[str, Variant] = {
     **_readings(),
     "twolane": Variant("twolane", "twolane", {}, MODELS["twolane"].doc),
 }
-NAMES = tuple(VARIANTS)
-
-
-def get(name) -> Variant:
-    """The variant ``name``; RegistryError naming it and the choices."""
-    try:
-        return VARIANTS[name]
-    except (KeyError, TypeError):
-        raise RegistryError(f"variant {name!r} is unknown: a variant is one of {', '.join(VARIANTS)}") from None
-
-
-def of(model_name: str, rule: str) -> Variant:
-    """The variant that runs ``model_name`` under the reading ``rule``."""
-    for v in VARIANTS.values():
-        if v.model == model_name and v.rule == rule:
-            return v
-    raise RegistryError(f"no variant runs model={model_name!r} with rule={rule!r}")
