@@ -11,7 +11,7 @@ RMAX=150 (G_EVERY=10 by default) times the runs with g(r), as the workflow sampl
 READINGS=1,2 times run_readings instead, the readings (indices into nsos.readings.READINGS) of a variants
 job in one group.
 """
-import sys, os, time, shutil, importlib, statistics, tempfile, atexit
+import sys, os, time, shutil, importlib, inspect, statistics, tempfile, atexit
 import numpy as np
 os.sched_setaffinity(0, {int(os.environ.get("CPU", "1"))})
 A, B = sys.argv[1], sys.argv[2]
@@ -26,13 +26,23 @@ print(vector_width.describe())
 print(f"A = {A}\nB = {B}")
 ka = importlib.import_module("ka"); kb = importlib.import_module("kb")
 import numba; numba.set_num_threads(1)
-from nsos.params import stream_state, threshold
+from nsos.params import kernel_point, stream_state, threshold
 from nsos.params import n_vehicles
 steps = int(os.environ.get("STEPS", "1000")); L = 1000; lanes = 100
 readings = np.array([int(k) for k in os.environ["READINGS"].split(",")], np.int64) if os.environ.get("READINGS") else None
 K = 1 if readings is None else len(readings)
 rmax = int(os.environ.get("RMAX", "0")); g_every = int(os.environ.get("G_EVERY", "10"))  # RMAX=150: with g(r)
 cases = [("NS", 0.0, 0.25), ("NSOS", 0.25, 0.25)] if len(sys.argv) < 4 else [(sys.argv[3], float(sys.argv[4]), float(sys.argv[5]))]
+
+
+def point_args(mod, p, q):
+    """The point as this version of the kernels takes it: one KernelPoint, or (older kernels) the
+    thresholds of p and q."""
+    if "kp" in inspect.signature(mod.run_group.py_func).parameters:
+        return (kernel_point(p, q),)
+    return (threshold(p), threshold(q))
+
+
 for name, q, p in cases:
     for rho in (0.1, 0.17, 0.5):
         N = n_vehicles(L, rho)
@@ -45,10 +55,10 @@ for name, q, p in cases:
                 c = np.zeros((K, lanes, mod.N_COUNTERS), np.int64); g = np.zeros((K, lanes, rmax + 1), np.int64)
                 t = time.perf_counter()
                 if readings is None:
-                    mod.run_group(L, N, 5, threshold(p), threshold(q), 0, steps, steps // 2, s0, s1, rmax, g_every,
-                                  c[0], g[0])
+                    mod.run_group(L, N, 5, *point_args(mod, p, q), 0, steps, steps // 2, s0, s1, rmax, g_every, c[0],
+                                  g[0])
                 else:
-                    mod.run_readings(L, N, 5, threshold(p), threshold(q), readings, steps, steps // 2, s0, s1, rmax,
+                    mod.run_readings(L, N, 5, *point_args(mod, p, q), readings, steps, steps // 2, s0, s1, rmax,
                                      g_every, c, g)
                 tt[key].append(time.perf_counter() - t)
                 res[key] = (c.copy(), g.copy())

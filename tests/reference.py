@@ -34,6 +34,19 @@ def initial_positions(L, N, rng):
     return xs
 
 
+def initial_state(L, N, vmax, start, rng):
+    """The start configurations as docs/model.md states them: random (selection sampling, v = 0),
+    homogeneous (cell floor(j L / N), moving at min(vmax, gap)), jam (cells 0 .. N-1 at rest)."""
+    if start == "random":
+        return initial_positions(L, N, rng), [0] * N
+    if start == "homogeneous":
+        x = [j * L // N for j in range(N)]
+        return x, [min(vmax, (x[(j + 1) % N] - x[j] - 1) % L) for j in range(N)]
+    if start == "jam":
+        return list(range(N)), [0] * N
+    raise ValueError(start)
+
+
 def step(L, vmax, pthr, qthr, x, v, rng, rule="headway"):
     """One step of the rules; returns (x', v', overtaker flags, success flags) (flags by old slot).
     ``rule`` is the reading of the failure branch of rule 2(II) (docs/model.md)."""
@@ -88,11 +101,10 @@ def step(L, vmax, pthr, qthr, x, v, rng, rule="headway"):
     return nx, nv, ov, succ
 
 
-def run(L, N, vmax, pthr, qthr, steps, s0, s1, rule="headway"):
+def run(L, N, vmax, pthr, qthr, steps, s0, s1, rule="headway", start="random"):
     """Trajectory [(x, v, ov, succ)] for t = 1..steps, after the initial (x, v) at t = 0."""
     rng = Xoroshiro128Plus(s0, s1)
-    x = initial_positions(L, N, rng)
-    v = [0] * N
+    x, v = initial_state(L, N, vmax, start, rng)
     out = [(list(x), list(v), [False] * N, [False] * N)]
     for _ in range(steps):
         x, v, ov, su = step(L, vmax, pthr, qthr, x, v, rng, rule)

@@ -159,23 +159,23 @@ def test_g_of_r_of_the_lanes_equals_the_scalar_walk(L, rmax):
 def _det_group(L, N, vmax, steps, discard, seeds, rmax=0):
     """kernels.run_group for p = q = 0: (counters, steps simulated)."""
     from nsos import kernels
-    from nsos.params import stream_state
+    from nsos.params import kernel_point, stream_state
 
     st = [stream_state(L, N, vmax, 0.0, 0.0, s) for s in seeds]
     s0 = np.array([a for a, _ in st], np.uint64)
     s1 = np.array([b for _, b in st], np.uint64)
     c = np.zeros((len(seeds), kernels.N_COUNTERS), np.int64)
     g = np.zeros((len(seeds), rmax + 1), np.int64)
-    return c, kernels.run_group(L, N, vmax, 0, 0, 0, steps, discard, s0, s1, rmax, 1, c, g)
+    return c, kernels.run_group(L, N, vmax, kernel_point(0.0, 0.0), 0, steps, discard, s0, s1, rmax, 1, c, g)
 
 
 def _scalar_counters(L, N, vmax, steps, discard, seed):
     from nsos import kernels
-    from nsos.params import stream_state
+    from nsos.params import kernel_point, stream_state
 
     s0, s1 = stream_state(L, N, vmax, 0.0, 0.0, seed)
     c = np.zeros(kernels.N_COUNTERS, np.int64)
-    kernels.run_replica(L, N, vmax, 0, 0, 0, steps, discard, s0, s1, 0, 1, c, np.zeros(1, np.int64),
+    kernels.run_replica(L, N, vmax, kernel_point(0.0, 0.0), 0, steps, discard, s0, s1, 0, 1, c, np.zeros(1, np.int64),
                         np.zeros(0, np.int64), 0)
     return c
 
@@ -219,7 +219,7 @@ def test_int16_and_int32_lanes_agree(p, q):
     """run_group keeps the lanes in int16 when a run fits (lanes.fits_int16); the int32 lanes of
     the same run give the same bits, and so does any padding of the group (lanes per vector)."""
     from nsos.kernels import lanes
-    from nsos.params import stream_state, threshold
+    from nsos.params import kernel_point, stream_state
 
     L, N, vmax, steps, rmax = 300, 90, 5, 400, 12
     assert lanes.fits_int16(L, vmax)
@@ -230,7 +230,7 @@ def test_int16_and_int32_lanes_agree(p, q):
     for width, per_vector in ((np.int16, 32), (np.int16, 8), (np.int32, 16), (np.int32, 64)):
         c = np.zeros((2, 20, lanes.N_COUNTERS), np.int64)
         g = np.zeros((2, 20, rmax + 1), np.int64)
-        lanes._run_lanes(width, per_vector, L, N, vmax, threshold(p), threshold(q), np.array([0, 2]), steps, 200, s0,
+        lanes._run_lanes(width, per_vector, L, N, vmax, kernel_point(p, q), np.array([0, 2]), steps, 200, s0,
                          s1, rmax, 1, c, g)
         out.append((c, g))
     for c, g in out[1:]:

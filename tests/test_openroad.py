@@ -8,7 +8,7 @@ import pytest
 from nsos import cli
 from nsos.kernels import openroad as kernel
 from nsos.openroad import extrapolate_current, open_stream_state, simulate_open, tasep_current
-from nsos.params import ParameterError, threshold
+from nsos.params import ParameterError, kernel_point
 
 P = 0.25  # hop probability 1 - p = 0.75: alpha_c = 0.5
 SEEDS = range(8)
@@ -71,7 +71,7 @@ def test_invariants_step_by_step(vmax, q, rule):
     successes = 0
     for _ in range(400):
         n = hi - lo
-        s0, s1, lo, hi = kernel.step(L, vmax, threshold(0.3), threshold(q), threshold(0.7), threshold(0.6), rule, x, v,
+        s0, s1, lo, hi = kernel.step(L, vmax, kernel_point(0.3, q, 0.7, 0.6), rule, x, v,
                                      lo, hi, vnew, brk, ov, succ, idx, out, s0, s1, lut, acc, -1)
         s0, s1 = np.uint64(s0), np.uint64(s1)
         xs, vs = x[lo:hi], v[lo:hi]

@@ -13,6 +13,7 @@ from pathlib import Path
 
 import jsonschema
 import matplotlib.pyplot as plt
+import numpy as np
 import pandas as pd
 import pytest
 import yaml
@@ -94,6 +95,20 @@ def test_collect_records_the_run():
     assert provenance.git_state(Path("/")) == ("unknown", False)
 
 
+#: the figures drawn from fits through numpy's LAPACK (Figs. 9, 12, 14: results/analysis/), whose kernels
+#: OpenBLAS picks by CPU: on another instruction set they differ in the last digits and the PNGs in a few
+#: dozen pixels (docs/model.md, "Across machines"); every other figure is compared byte for byte
+FITTED = (9, 12, 14)
+FIT_PIXELS = 100
+
+
+def _differing_pixels(a: Path, b: Path) -> int:
+    import matplotlib.image as mpimg
+
+    x, y = mpimg.imread(a), mpimg.imread(b)
+    return int((np.abs(x - y).max(axis=-1) > 0).sum()) if x.shape == y.shape else x.size
+
+
 @pytest.mark.skipif(not (PUBLISHED / "tables" / "provenance.json").exists(), reason="no published tables")
 def test_figures_from_the_published_tables_match_the_committed_ones(tmp_path):
     out = tmp_path / "paper_figures"
@@ -101,7 +116,10 @@ def test_figures_from_the_published_tables_match_the_committed_ones(tmp_path):
     assert len(files) == 2 * len(figures.FIGURES) + 2
     for f in figures.FIGURES:
         png = Path(f.outputs()["png"]).name
-        assert (out / png).read_bytes() == (REPO / "docs/figures" / png).read_bytes(), png
+        if f.number in FITTED:
+            assert _differing_pixels(out / png, REPO / "docs/figures" / png) <= FIT_PIXELS, png
+        else:
+            assert (out / png).read_bytes() == (REPO / "docs/figures" / png).read_bytes(), png
     assert (tmp_path / "reproduction.md").read_text() == (REPO / "docs/reproduction.md").read_text()
     assert (tmp_path / "claims.json").read_text() == (REPO / "docs/claims.json").read_text()
     # a hand-edited table changes its figure

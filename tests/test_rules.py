@@ -7,17 +7,18 @@ from hypothesis import strategies as st
 
 import reference
 from nsos import kernels
-from nsos.params import n_vehicles, stream_state, threshold
+from nsos.params import STARTS, kernel_point, n_vehicles, stream_state, threshold
 from nsos.readings import READINGS as RULES
 
 
-def numba_trajectory(L, N, vmax, p, q, steps, seed, rule="headway"):
+def numba_trajectory(L, N, vmax, p, q, steps, seed, rule="headway", start="random"):
     s0, s1 = stream_state(L, N, vmax, p, q, seed)
     xs = np.zeros((steps + 1, N), np.int64)
     vs = np.zeros((steps + 1, N), np.int64)
     ovs = np.zeros((steps + 1, N), np.uint8)
     sus = np.zeros((steps + 1, N), np.uint8)
-    kernels.run_record(L, N, vmax, threshold(p), threshold(q), RULES.index(rule), steps, s0, s1, xs, vs, ovs, sus)
+    kernels.run_record(L, N, vmax, kernel_point(p, q, start=start), RULES.index(rule), steps, s0, s1, xs, vs, ovs,
+                       sus)
     return xs, vs, ovs.astype(bool), sus.astype(bool), (s0, s1)
 
 
@@ -30,20 +31,23 @@ points = st.tuples(
     st.integers(0, 10**6),  # seed
     st.sampled_from(RULES),  # the reading of rule 2(II)
 )
+#: the start configuration
+extensions = st.sampled_from(STARTS)
 
 
 def _n(L, frac):
     return max(1, min(L, int(round(frac * L))))
 
 
-@settings(max_examples=150, deadline=None)
-@given(points)
-def test_kernel_matches_reference(pt):
+@settings(max_examples=200, deadline=None)
+@given(points, extensions)
+def test_kernel_matches_reference(pt, ext):
     L, frac, vmax, p, q, seed, rule = pt
+    start = ext
     N = _n(L, frac)
     steps = 25
-    xs, vs, ovs, sus, (s0, s1) = numba_trajectory(L, N, vmax, p, q, steps, seed, rule)
-    ref = reference.run(L, N, vmax, int(threshold(p)), int(threshold(q)), steps, int(s0), int(s1), rule)
+    xs, vs, ovs, sus, (s0, s1) = numba_trajectory(L, N, vmax, p, q, steps, seed, rule, start)
+    ref = reference.run(L, N, vmax, int(threshold(p)), int(threshold(q)), steps, int(s0), int(s1), rule, start)
     for t, (x, v, ov, su) in enumerate(ref):
         assert list(xs[t]) == x, f"positions differ at t={t}"
         assert list(vs[t]) == v, f"velocities differ at t={t}"

@@ -24,7 +24,7 @@ from .detection import MINUTE, accumulator, lookup
 from .kernels import reference as reference_kernel
 from .kernels import detectors, twolane
 from .readings import DEFAULT, READINGS
-from .params import ParameterError, n_vehicles, stream_state, threshold
+from .params import ParameterError, kernel_point, n_vehicles, stream_state
 
 L, VMAX, P_BRAKE = 1000, 5, 0.25
 RHOS = (0.1, 0.17, 0.5)
@@ -48,8 +48,10 @@ def median_time(fn, repeats):
     return statistics.median(ts)
 
 
-def group_call(rho, q, steps, lanes=LANES, p=P_BRAKE, L=L, vmax=VMAX, rmax=0, g_every=1, discard=None, rule=0):
-    """(fn, N, simulated): fn runs run_group once for one point (lanes replicas) and appends the
+def group_call(rho, q, steps, lanes=LANES, p=P_BRAKE, L=L, vmax=VMAX, rmax=0, g_every=1, discard=None, rule=0,
+               **extensions):
+    """(fn, N, simulated): fn runs run_group once for one point (lanes replicas; the extension
+    parameters of nsos.params.EXTENSIONS by name) and appends the
     steps it simulated to the list ``simulated``; the last steps - discard steps are sampled
     (default discard: steps // 2), and with rmax > 0 it accumulates g(r), r <= rmax, every
     g_every-th sampled step; ``rule`` indexes nsos.readings.READINGS."""
@@ -63,13 +65,13 @@ def group_call(rho, q, steps, lanes=LANES, p=P_BRAKE, L=L, vmax=VMAX, rmax=0, g_
     discard = steps // 2 if discard is None else discard
 
     def fn():
-        simulated.append(kernels.run_group(L, N, vmax, threshold(p), threshold(q), rule, steps, discard, s0, s1, rmax,
-                                           g_every, c, g))
+        simulated.append(kernels.run_group(L, N, vmax, kernel_point(p, q, **extensions), rule, steps, discard, s0, s1,
+                                           rmax, g_every, c, g))
 
     return fn, N, simulated
 
 
-def readings_call(rho, q, steps, rules, lanes=LANES, p=P_BRAKE, L=L, vmax=VMAX):
+def readings_call(rho, q, steps, rules, lanes=LANES, p=P_BRAKE, L=L, vmax=VMAX, **extensions):
     """(fn, N): fn runs kernels.run_readings once for one point, ``lanes`` replicas under each
     reading of ``rules`` (indices into nsos.readings.READINGS) in one group, as a variants job does."""
     N = n_vehicles(L, rho)
@@ -81,12 +83,12 @@ def readings_call(rho, q, steps, rules, lanes=LANES, p=P_BRAKE, L=L, vmax=VMAX):
     g = np.zeros((len(rules), lanes, 1), np.int64)
 
     def fn():
-        kernels.run_readings(L, N, vmax, threshold(p), threshold(q), codes, steps, steps // 2, s0, s1, 0, 1, c, g)
+        kernels.run_readings(L, N, vmax, kernel_point(p, q, **extensions), codes, steps, steps // 2, s0, s1, 0, 1, c, g)
 
     return fn, N
 
 
-def twolane_call(rho, q, steps, replicas=TWOLANE_REPLICAS, p=P_BRAKE, L=L, vmax=VMAX):
+def twolane_call(rho, q, steps, replicas=TWOLANE_REPLICAS, p=P_BRAKE, L=L, vmax=VMAX, **extensions):
     """(fn, N): fn runs the two-lane road's kernels.twolane.run_batch once, ``replicas`` replicas."""
     N = n_vehicles(L, rho)
     st = [stream_state(L, N, vmax, p, q, s) for s in range(replicas)]
@@ -96,16 +98,17 @@ def twolane_call(rho, q, steps, replicas=TWOLANE_REPLICAS, p=P_BRAKE, L=L, vmax=
     Ns = np.full(replicas, N, np.int64)
 
     def fn():
-        twolane.run_batch(L, Ns, vmax, threshold(p), threshold(q), steps, steps // 2, s0, s1, c)
+        twolane.run_batch(L, Ns, vmax, kernel_point(p, q, **extensions), steps, steps // 2, s0, s1, c)
 
     return fn, N
 
 
-def time_group(rho, q, steps, lanes=LANES, repeats=3, p=P_BRAKE, L=L, vmax=VMAX, rmax=0, g_every=1, requested=False):
+def time_group(rho, q, steps, lanes=LANES, repeats=3, p=P_BRAKE, L=L, vmax=VMAX, rmax=0, g_every=1, requested=False,
+               **extensions):
     """Median ns per vehicle-update of run_group for one point (``group_call``).  p = q = 0 runs
     stop once stationary (kernels.run_group): per simulated update, and with ``requested`` also
     per update of all ``steps`` (what such a run costs), as a pair."""
-    fn, N, simulated = group_call(rho, q, steps, lanes, p, L, vmax, rmax, g_every)
+    fn, N, simulated = group_call(rho, q, steps, lanes, p, L, vmax, rmax, g_every, **extensions)
     ns = median_time(fn, repeats) / (N * lanes) * 1e9
     return (ns / simulated[-1], ns / steps) if requested else ns / simulated[-1]
 
@@ -132,7 +135,7 @@ def time_scalar(rho, q, steps, repeats=3):
     e = np.zeros(0, np.int64)
 
     def fn():
-        kernels.run_replica(L, N, VMAX, threshold(P_BRAKE), threshold(q), 0, steps, steps // 2, s0, s1, 0, 1, c, g, e, 0)
+        kernels.run_replica(L, N, VMAX, kernel_point(P_BRAKE, q), 0, steps, steps // 2, s0, s1, 0, 1, c, g, e, 0)
 
     return median_time(fn, repeats) / (N * steps) * 1e9
 
@@ -148,11 +151,11 @@ def detector_calls(rho, q, steps, sites=DETECTOR_SITES, interval=MINUTE):
     acc = accumulator(sites, interval, steps - steps // 2, VMAX)
 
     def plain():
-        kernels.run_replica(L, N, VMAX, threshold(P_BRAKE), threshold(q), 0, steps, steps // 2, s0, s1, 0, 1, c, g, e, 0)
+        kernels.run_replica(L, N, VMAX, kernel_point(P_BRAKE, q), 0, steps, steps // 2, s0, s1, 0, 1, c, g, e, 0)
 
     def detected():
         acc[:] = 0
-        detectors.run_ring(L, N, VMAX, threshold(P_BRAKE), threshold(q), 0, steps, steps // 2, s0, s1, lut, interval, c,
+        detectors.run_ring(L, N, VMAX, kernel_point(P_BRAKE, q), 0, steps, steps // 2, s0, s1, lut, interval, c,
                            acc)
 
     return plain, detected, N

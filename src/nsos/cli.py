@@ -9,7 +9,7 @@ import sys
 
 from . import paths
 from .detection import MINUTE
-from .params import FIELD_HELP, ParameterError, Params
+from .params import EXTENSIONS, FIELD_HELP, ParameterError, Params
 from .readings import DEFAULT, READINGS
 from .variants import DEFAULT_MODEL, MODELS
 
@@ -104,6 +104,15 @@ def _add_point_args(p, defaults):
     p.add_argument("--q", type=float, default=0.0, help=h["q"])
     p.add_argument("--steps", type=int, default=defaults.get("steps", 20000), help=h["steps"])
     p.add_argument("--rule", default=None, choices=READINGS, help=h["rule"])
+    # the extension parameters (nsos.params.EXTENSIONS): a flag each, unset meaning the paper's model
+    for e in EXTENSIONS.values():
+        p.add_argument(f"--{e.name}", type=e.type, default=None, help=h[e.name],
+                       **({"choices": e.choices} if e.choices else {}))
+
+
+def _extensions(a) -> dict:
+    """The extension parameters given on the command line, by name (nsos.params.EXTENSIONS)."""
+    return {name: getattr(a, name) for name in EXTENSIONS if getattr(a, name, None) is not None}
 
 
 def _write_rows(df, out: str) -> int:
@@ -136,19 +145,20 @@ def _cmd_simulate_open(a) -> int:
     discard = a.steps // 2 if a.discard is None else a.discard
     rule = a.rule or DEFAULT
     sites = _detector_args(a)
+    ext = _extensions(a)
     for s in seeds:  # every seed is checked before anything runs or is written
-        check_open(a.L, a.vmax, a.p, a.q, a.alpha, a.beta, a.steps, discard, s, rule)
+        check_open(a.L, a.vmax, a.p, a.q, a.alpha, a.beta, a.steps, discard, s, rule, **ext)
     if sites is not None:
         check_detectors(sites, a.interval, a.L, a.steps - discard, boundary="open")
     rows, series = [], []
     with progress(seeds, "nsos simulate: seeds") as it:
         for s in it:
-            r = simulate_open(a.L, a.vmax, a.p, a.q, a.alpha, a.beta, a.steps, discard, s, rule,
+            r = simulate_open(a.L, a.vmax, a.p, a.q, a.alpha, a.beta, a.steps, discard, s, rule, **ext,
                               **({"sites": sites, "interval": a.interval} if sites is not None else {}))
             rows.append(r.row())
             if sites is not None:
                 series.append(r.detectors.frame())
-    df = pd.DataFrame(rows)[OPEN_COLUMNS]
+    df = pd.DataFrame(rows)[OPEN_COLUMNS + [c for c in rows[0] if c not in OPEN_COLUMNS]]
     if sites is not None:
         _write_series(series, a.series_out)
     return _write_rows(df, a.out)
@@ -172,35 +182,35 @@ def _cmd_simulate(a) -> int:
     discard = a.steps // 2 if a.discard is None else a.discard
     rule = a.rule or DEFAULT
     sites = _detector_args(a)
+    ext = _extensions(a)
     # every density is checked before anything runs or is written
     for r in rhos:
-        Params(a.L, r, a.vmax, a.p, a.q, a.steps, discard, 0, rule, a.model)
+        P = Params(a.L, r, a.vmax, a.p, a.q, a.steps, discard, 0, rule, a.model, **ext)
+    columns = table_columns(a.model, extra=a.extra) + list(P.extensions())
     if sites is not None:
-        return _simulate_detectors(a, rhos, seeds, discard, rule, sites)
+        return _simulate_detectors(a, rhos, seeds, discard, rule, sites, ext, columns)
     with progress(None, "nsos simulate: densities", total=len(rhos)) as bar:
         df = curve_frame(a.L, rhos, seeds, a.vmax, a.p, a.q, a.steps, discard, threads=a.threads,
-                         progress=lambda *_: bar.update(), rule=rule, model=a.model)
-    return _write_rows(df[table_columns(a.model, extra=a.extra)], a.out)
+                         progress=lambda *_: bar.update(), rule=rule, model=a.model, **ext)
+    return _write_rows(df[columns], a.out)
 
 
-def _simulate_detectors(a, rhos, seeds, discard, rule, sites) -> int:
+def _simulate_detectors(a, rhos, seeds, discard, rule, sites, ext, columns) -> int:
     """The ring with detectors: one run per (rho, seed) (nsos.detect); the same rows as without."""
     import pandas as pd
 
     from .detect import detect
     from .detection import SERIES_COLUMNS, check_detectors
-    from .simulate import CSV_COLUMNS, EXTRA_COLUMNS
-
     check_detectors(sites, a.interval, a.L, a.steps - discard)
     rows, series = [], []
     with progress(None, "nsos simulate: runs", total=len(rhos) * len(seeds)) as bar:
         for rho in rhos:
             for s in seeds:
-                res, ser = detect(a.L, rho, a.vmax, a.p, a.q, a.steps, discard, s, sites, a.interval, rule)
+                res, ser = detect(a.L, rho, a.vmax, a.p, a.q, a.steps, discard, s, sites, a.interval, rule, **ext)
                 rows.append(res.row())
                 series.append(ser.frame().assign(rho=rho)[["rho", *SERIES_COLUMNS]])
                 bar.update()
-    df = pd.DataFrame(rows)[CSV_COLUMNS + (EXTRA_COLUMNS if a.extra else [])]
+    df = pd.DataFrame(rows)[columns]
     _write_series(series, a.series_out)
     return _write_rows(df, a.out)
 
@@ -216,7 +226,7 @@ def _cmd_spacetime(a) -> int:
         raise ParameterError(f"discard={a.discard!r} is invalid: discard must be an integer >= 0")
     if a.seed < 0:
         raise ParameterError(f"seed={a.seed!r} is invalid: seeds must be integers >= 0")
-    rec = record(a.L, rhos[0], a.vmax, a.p, a.q, a.steps + a.discard, a.seed, rule=a.rule or DEFAULT)
+    rec = record(a.L, rhos[0], a.vmax, a.p, a.q, a.steps + a.discard, a.seed, rule=a.rule or DEFAULT, **_extensions(a))
     print(render(rec, first=a.discard + 1 if a.discard else 0))
     return 0
 

@@ -13,6 +13,7 @@ from pathlib import Path
 
 import yaml
 
+from .extensions import EXTENSIONS
 from .readings import DEFAULT, READINGS
 from .variants import VARIANTS
 
@@ -27,15 +28,36 @@ class ConfigError(ValueError):
 
 def schema() -> dict:
     """The schema, with the readings of rule 2(II) (nsos.readings) as the enums of ``rule``,
-    the follow-up study's readings, and the variants (nsos.variants) as the enum of ``variants.names``:
-    they are listed in one place only."""
+    the follow-up study's readings, the variants (nsos.variants) as the enum of ``variants.names``,
+    and the extension parameters a variant takes from its section (nsos.extensions): they are
+    listed in one place only."""
     s = yaml.safe_load(SCHEMA_FILE.read_text())
     s["properties"]["rule"]["enum"] = list(READINGS)
-    s["properties"]["variants"]["properties"]["names"]["items"]["enum"] = [r for r in VARIANTS if r != DEFAULT]
+    v = s["properties"]["variants"]["properties"]
+    v["names"]["items"]["enum"] = [r for r in VARIANTS if r != DEFAULT]
+    # a variant's configured extension parameters (nsos.variants.Variant.configured) are keys of its
+    # section, with the schema of their declaration (nsos.extensions) and the variant's default
+    for var in VARIANTS.values():
+        if var.configured and var.name not in v:
+            v[var.name] = _variant_section(var)
+        for name, default in var.configured.items():
+            v[var.name]["properties"][name] = {**EXTENSIONS[name].schema(), "default": default}
     f = s["properties"]["followup"]["properties"]
     f["rule"]["enum"] = list(READINGS)
     f["calibration"]["properties"]["rules"]["items"]["enum"] = list(READINGS)
     return s
+
+
+def _variant_section(var) -> dict:
+    """The config section of a variant that sets extension parameters: its seeds and figures (as
+    the two-lane road's), and (added by :func:`schema`) its parameters."""
+    return {"type": "object", "description": f"the variant {var.name}: {var.doc}", "default": {},
+            "additionalProperties": False, "properties": {
+                "seeds": {"type": "integer", "minimum": 2, "description": "seeds per density of its own curves "
+                          "(default: the figure's)"},
+                "figures": {"type": "array", "items": {"type": "integer", "minimum": 3, "maximum": 14}, "minItems": 1,
+                            "uniqueItems": True, "description": "the figures whose curves it simulates and whose claims it "
+                            "evaluates (default: every figure)"}}}
 
 
 def _validator():

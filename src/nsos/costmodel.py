@@ -18,7 +18,7 @@ from pathlib import Path
 import numpy as np
 
 from .kernels.decisions import draws_nothing
-from .params import n_vehicles, threshold
+from .params import kernel_point, n_vehicles
 from .variants import DEFAULT_MODEL, MODELS
 
 CONSTANTS_FILE = Path(__file__).with_name("costmodel.json")
@@ -52,7 +52,7 @@ def kind(c) -> str:
     road (q > 0; at q = 0 it is the NS model and runs as one)."""
     if c.q > 0:
         return MODELS[getattr(c, "model", DEFAULT_MODEL)].cost_kind
-    return "det" if draws_nothing.py_func(threshold(c.p), threshold(c.q)) else "ns"
+    return "det" if draws_nothing.py_func(kernel_point(c.p, c.q, **dict(getattr(c, "extensions", ())))) else "ns"
 
 
 def block_updates(c, b) -> int:

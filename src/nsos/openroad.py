@@ -16,7 +16,8 @@ import numpy as np
 
 from .detection import MINUTE, DetectorSeries, accumulator, check_detectors, lookup
 from .kernels import openroad
-from .params import MODEL_VERSION, ParameterError, state_of, threshold
+from .params import (EXTENSIONS, MODEL_VERSION, ParameterError, kernel_point, resolve_extensions, set_extensions,
+                     state_of)
 from .readings import DEFAULT, READINGS
 
 #: columns of ``nsos simulate --boundary open``, one row per seed
@@ -49,9 +50,13 @@ class OpenResult:
     success_rate: float
     #: the run's detector series when detector sites were given (``nsos.detection``)
     detectors: DetectorSeries | None = field(default=None, compare=False)
+    #: the extension parameters that differ from the paper's model (nsos.params.EXTENSIONS)
+    extensions: dict = field(default_factory=dict)
 
     def row(self) -> dict:
-        return {c: getattr(self, c) for c in OPEN_COLUMNS}
+        """OPEN_COLUMNS, then the extension parameters where they differ from the paper's model (as the
+        ring's tables name them)."""
+        return {**{c: getattr(self, c) for c in OPEN_COLUMNS}, **self.extensions}
 
 
 def _prob(name, val):
@@ -64,8 +69,9 @@ def _int(name, val, lo):
         raise ParameterError(f"{name}={val!r} is invalid: {name} must be an integer >= {lo}")
 
 
-def check_open(L, vmax, p, q, alpha, beta, steps, discard, seed, rule=DEFAULT) -> None:
-    """ParameterError naming the first bad parameter."""
+def check_open(L, vmax, p, q, alpha, beta, steps, discard, seed, rule=DEFAULT, **extensions) -> dict:
+    """ParameterError naming the first bad parameter; the extension parameters (nsos.params.EXTENSIONS,
+    by name) that differ from the paper's model.  The open road starts empty: no ``start``."""
     _int("vmax", vmax, 1)
     _int("L", L, vmax + 2)
     for name, val in (("p", p), ("q", q), ("alpha", alpha), ("beta", beta)):
@@ -77,6 +83,13 @@ def check_open(L, vmax, p, q, alpha, beta, steps, discard, seed, rule=DEFAULT) -
     _int("seed", seed, 0)
     if rule not in READINGS:  # the readings of rule 2(II); the two-lane road has no open version
         raise ParameterError(f"rule={rule!r} is invalid on the open road: rule must be one of {', '.join(READINGS)}")
+    if extensions.get("start") is not None:
+        raise ParameterError(f"start={extensions['start']!r} does not apply to the open road: it starts empty")
+    unknown = set(extensions) - set(EXTENSIONS)
+    if unknown:
+        raise ParameterError(f"{', '.join(sorted(unknown))} is not a parameter of the open road")
+    values = {"p": p, "q": q, **{k: v for k, v in extensions.items() if v is not None}}
+    return set_extensions({**values, **resolve_extensions(values, None)})
 
 
 def open_stream_state(L, vmax, p, q, alpha, beta, seed) -> tuple[np.uint64, np.uint64]:
@@ -87,11 +100,13 @@ def open_stream_state(L, vmax, p, q, alpha, beta, seed) -> tuple[np.uint64, np.u
 
 
 def simulate_open(L: int, vmax: int, p: float, q: float, alpha: float, beta: float, steps: int, discard: int,
-                  seed: int, rule: str = DEFAULT, sites: Sequence[int] = (), interval: int = MINUTE) -> OpenResult:
+                  seed: int, rule: str = DEFAULT, sites: Sequence[int] = (), interval: int = MINUTE,
+                  **extensions) -> OpenResult:
     """One replica of the open road from the empty road; the last ``steps - discard`` steps sampled.
     With detector ``sites`` (cells 1 .. L-1) the result carries their series, aggregated every
-    ``interval`` sampled steps; the run itself is the same bit for bit."""
-    check_open(L, vmax, p, q, alpha, beta, steps, discard, seed, rule)
+    ``interval`` sampled steps; the run itself is the same bit for bit.  The extension parameters
+    (nsos.params.EXTENSIONS but the start) by name; they do not change the stream, as on the ring."""
+    ext = check_open(L, vmax, p, q, alpha, beta, steps, discard, seed, rule, **extensions)
     s0, s1 = open_stream_state(L, vmax, p, q, alpha, beta, seed)
     c = np.zeros(openroad.N_COUNTERS, np.int64)
     if len(sites):
@@ -99,8 +114,8 @@ def simulate_open(L: int, vmax: int, p: float, q: float, alpha: float, beta: flo
         acc = accumulator(sites, interval, steps - discard, vmax)
     else:
         acc, interval = accumulator((), 1, 0, vmax), 1
-    openroad.run(L, vmax, threshold(p), threshold(q), threshold(alpha), threshold(beta), READINGS.index(rule),
-                 steps, discard, s0, s1, c, lookup(sites, L), int(interval), acc)
+    openroad.run(L, vmax, kernel_point(p, q, alpha, beta, **ext), READINGS.index(rule), steps, discard, s0, s1, c,
+                 lookup(sites, L), int(interval), acc)
     series = DetectorSeries(tuple(sites), int(interval), acc, int(seed)) if len(sites) else None
     T = steps - discard
     on = c[openroad.C_ON_ROAD]
@@ -110,7 +125,8 @@ def simulate_open(L: int, vmax: int, p: float, q: float, alpha: float, beta: flo
                       density=float(c[openroad.C_BULK] / (T * ((3 * L) // 4 - L // 4))),
                       inflow=float(c[openroad.C_ENTRIES] / T), outflow=float(c[openroad.C_EXITS] / T),
                       mean_velocity=float(c[openroad.C_VSUM] / on) if on else float("nan"),
-                      success_rate=float(c[openroad.C_SUCCESS] / draws) if draws else float("nan"), detectors=series)
+                      success_rate=float(c[openroad.C_SUCCESS] / draws) if draws else float("nan"), detectors=series,
+                      extensions=ext)
 
 
 def tasep_current(alpha: float, beta: float, hop: float) -> float:

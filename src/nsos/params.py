@@ -5,10 +5,12 @@ from __future__ import annotations
 
 import hashlib
 import math
+from collections import namedtuple
 from dataclasses import dataclass
 
 import numpy as np
 
+from .extensions import EXTENSIONS, STARTS, Extension  # noqa: F401 (STARTS, Extension: part of this API)
 from .readings import DEFAULT, READINGS
 from .variants import DEFAULT_MODEL, MODELS
 
@@ -26,6 +28,13 @@ VMAX_MAX = 1000
 POINT_COLUMNS = ("L", "N", "rho", "vmax", "p", "q", "steps", "discard")
 
 
+#: The point as every kernel receives it (:meth:`Params.kernel_point`): the 32-bit thresholds
+#: (:func:`threshold`) of the random braking ``p`` and of the overtaking (lane-change) probability
+#: ``q``, the open road's entry ``alpha`` and exit ``beta`` (0 on the ring), then every extension
+#: parameter (EXTENSIONS: a threshold or a code).  What a draw decides from them is
+#: nsos.kernels.decisions'.
+KernelPoint = namedtuple("KernelPoint", ("p", "q", "alpha", "beta", *EXTENSIONS))
+
 #: What each field of :class:`Params` means, as ``nsos simulate --help`` says it (its flags are these
 #: fields; tests/test_cli.py checks that every field has a flag or is listed in NOT_FLAGS)
 FIELD_HELP = {
@@ -41,6 +50,7 @@ FIELD_HELP = {
     "rule": "reading of rule 2(II)'s failure branch (docs/model.md; default headway)",
     "model": "nsos (default; q = 0: NS) or twolane, the road with a passing lane (docs/model.md, \"The two-lane "
              "road\"; its columns flow_driving ... order_passing are added)",
+    **{e.name: e.help for e in EXTENSIONS.values()},
 }
 #: fields that ``nsos simulate`` does not take as flags (the workflow sets them)
 NOT_FLAGS = ("rmax",)
@@ -61,7 +71,8 @@ class Params:
     ``steps`` time steps of which the last ``steps - discard`` are sampled, ``rmax`` for g(r), the
     reading ``rule`` of rule 2(II) (``nsos.readings.READINGS``, docs/model.md) and the ``model``
     (``nsos.variants.MODELS``: "nsos", or "twolane", the two-lane road, where rho = N/L < 2 vehicles
-    per road length, no reading applies and there is no g(r)).  Validated on construction."""
+    per road length, no reading applies and there is no g(r)), and the extension parameters
+    (EXTENSIONS): the ``start`` configuration (STARTS).  Validated on construction."""
 
     L: int
     rho: float
@@ -73,10 +84,21 @@ class Params:
     rmax: int = 0
     rule: str = DEFAULT
     model: str = DEFAULT_MODEL
+    start: str = "random"
 
     def __post_init__(self):
         check_params(self.L, self.rho, self.vmax, self.p, self.q, self.steps, self.discard, self.rmax, self.model)
         check_rule(self.rule, self.model)
+        for name, value in resolve_extensions(self.__dict__, self.model).items():
+            object.__setattr__(self, name, value)
+
+    def kernel_point(self) -> KernelPoint:
+        """The point as the kernels receive it (KernelPoint; no open-road rates on the ring)."""
+        return kernel_point(self.p, self.q, **self.extensions())
+
+    def extensions(self) -> dict:
+        """The extension parameters that differ from the paper's model (EXTENSIONS), by name."""
+        return set_extensions(self.__dict__)
 
     @property
     def rule_code(self) -> int:
@@ -92,8 +114,9 @@ class Params:
         return self.steps - self.discard
 
     def columns(self) -> dict:
-        """The point's part of a table row (POINT_COLUMNS)."""
-        return {c: getattr(self, c) for c in POINT_COLUMNS}
+        """The point's part of a table row: POINT_COLUMNS, then the extension parameters where they
+        differ from the paper's model (:meth:`extensions`)."""
+        return {**{c: getattr(self, c) for c in POINT_COLUMNS}, **self.extensions()}
 
     def stream(self, seed: int) -> tuple[np.uint64, np.uint64]:
         """The xoroshiro128+ state of replica (point, seed) (:func:`stream_key`)."""
@@ -132,6 +155,42 @@ def check_params(L, rho, vmax, p, q, steps, discard, rmax=0, model=DEFAULT_MODEL
     if rmax and not M.correlation:
         raise ParameterError(f"rmax={rmax!r} is invalid for the {M.name} model: g(r) (eq. 3) is defined for one "
                              "lane; use rmax = 0")
+
+
+def resolve_extensions(values: dict, model: str | None = DEFAULT_MODEL) -> dict:
+    """Every extension parameter of ``values`` (a point's fields by name; a missing or None one takes
+    its default), each checked (ParameterError naming a bad value), and the start configuration
+    against what ``model`` takes (nsos.variants.Model.starts; None: no model, e.g. the open road,
+    whose caller checks it)."""
+    out = {}
+    for e in EXTENSIONS.values():
+        v = values.get(e.name)
+        out[e.name] = e.default_of(values) if v is None else v
+        e.check(out[e.name], ParameterError)
+    start = out["start"]
+    if model in MODELS and start not in MODELS[model].starts:
+        raise ParameterError(f"start={start!r} does not apply to the {model} model (model={model!r}): it starts "
+                             f"{' or '.join(MODELS[model].starts)}")
+    return out
+
+
+def set_extensions(values: dict) -> dict:
+    """The extension parameters of ``values`` that differ from their defaults, by name."""
+    return {e.name: values[e.name] for e in EXTENSIONS.values()
+            if values.get(e.name) is not None and values[e.name] != e.default_of(values)}
+
+
+def kernel_point(p, q, alpha=0.0, beta=0.0, **extensions) -> KernelPoint:
+    """The KernelPoint of these probabilities and extension parameters (by name; missing: their defaults)."""
+    ext = resolve_extensions({"p": p, "q": q, **extensions}, None)
+    return KernelPoint(threshold(p), threshold(q), threshold(alpha), threshold(beta),
+                       *(_kernel_value(e, ext[e.name]) for e in EXTENSIONS.values()))
+
+
+def _kernel_value(e: Extension, value):
+    """What the kernels receive of an extension parameter: a probability's 32-bit threshold, a
+    choice's index."""
+    return threshold(value) if e.type is float else np.int64(e.choices.index(value))
 
 
 def check_rule(rule, model: str = DEFAULT_MODEL) -> None:

@@ -14,7 +14,7 @@ from dataclasses import dataclass, field, fields, replace
 
 from .costmodel import curve_cost_s, job_cost_s, kind
 from .grids import expand_grid, label
-from .params import Params, n_vehicles
+from .params import EXTENSIONS, Params, n_vehicles
 from .readings import DEFAULT
 from .variants import VARIANTS
 
@@ -32,12 +32,17 @@ class Curve:
     rmax: int = 0
     g_every: int = 1
     seeds: int = 0  # seeds simulated per density (0: the figure's ``seeds``); not part of the id
-    #: the variant (nsos.variants.VARIANTS); irrelevant, so the default, at q = 0
+    #: the variant (nsos.variants.VARIANTS); the default at q = 0 where the variant is the NS model there
     variant: str = DEFAULT
+    #: the extension parameters (nsos.params.EXTENSIONS) it sets, as sorted (name, value) pairs (its
+    #: variant's, nsos.variants.Variant.extensions)
+    extensions: tuple = ()
 
     def __post_init__(self):
-        if self.q == 0 and self.variant != DEFAULT:  # q = 0 is the NS model under every variant: one curve
+        # q = 0 is the NS model under a variant that changes only overtaking: one curve for all of them
+        if self.q == 0 and self.variant != DEFAULT and VARIANTS[self.variant].ns_at_q0:
             object.__setattr__(self, "variant", DEFAULT)
+            object.__setattr__(self, "extensions", ())
 
     @property
     def model(self) -> str:
@@ -49,9 +54,11 @@ class Curve:
         return VARIANTS[self.variant].rule
 
     def point(self) -> dict:
-        """Its simulation point: every field of nsos.params.Params but rho (a curve sweeps it), and
-        ``g_every``; what a simulation job receives (nsos.workflow.Workflow.point)."""
-        return {**{f.name: getattr(self, f.name) for f in fields(Params) if f.name != "rho"}, "g_every": self.g_every}
+        """Its simulation point: every field of nsos.params.Params but rho (a curve sweeps it) and the
+        extension parameters it leaves at their defaults, and ``g_every``; what a simulation job
+        receives (nsos.workflow.Workflow.point)."""
+        own = {f.name: getattr(self, f.name) for f in fields(Params) if f.name != "rho" and f.name not in EXTENSIONS}
+        return {**own, **dict(self.extensions), "g_every": self.g_every}
 
     @property
     def id(self) -> str:
@@ -59,6 +66,7 @@ class Curve:
         if self.rmax:
             s += f"_r{self.rmax}g{self.g_every}"
         s += f"_{self.grid}"
+        s += "".join(f"_{EXTENSIONS[k].tag}{label(v) if isinstance(v, float) else v}" for k, v in self.extensions)
         return s + VARIANTS[self.variant].suffix
 
     def simulated_steps(self) -> int:
@@ -261,8 +269,9 @@ def build(config: dict, figures, rule: str | None = None, cap_s: float | None = 
             spec = config["figures"][fig.key]
             seeds = int(spec.get("seeds", config["seeds"]))
             for curve in fig.curves(spec, make):
-                n = seeds_q if seeds_q is not None and curve.q > 0 else (curve.seeds or seeds)
-                plan.add(fig.number, replace(curve, seeds=n, variant=rule))
+                own = curve.q > 0 or not VARIANTS[rule].ns_at_q0  # not the NS model's shared curve
+                n = seeds_q if seeds_q is not None and own else (curve.seeds or seeds)
+                plan.add(fig.number, replace(curve, seeds=n, variant=rule, extensions=VARIANTS[rule].extensions(config)))
     return plan
 
 

@@ -9,7 +9,7 @@ import numpy as np
 
 from . import kernels, observables
 from .kernels import twolane
-from .params import POINT_COLUMNS, ParameterError, Params, check_rule, threshold
+from .params import POINT_COLUMNS, ParameterError, Params, check_rule
 from .readings import DEFAULT, READINGS
 from .variants import DEFAULT_MODEL, MODELS
 
@@ -83,7 +83,7 @@ def _check_every(name, val):
 
 
 def run(P: Params, seed: int, *, series_every: int = 0, g_every: int = 1) -> Result:
-    """One replica of the point ``P`` (its model, reading and all) from its random start with v = 0.
+    """One replica of the point ``P`` (its model, reading and all) from its start configuration.
 
     ``P.rmax > 0`` accumulates g(r) for r = 0..rmax (eq. 3) every ``g_every``-th sampled step;
     ``series_every > 0`` also records the decimated mean-velocity series v̄(t) (``Result.vbar``)."""
@@ -99,36 +99,37 @@ def run(P: Params, seed: int, *, series_every: int = 0, g_every: int = 1) -> Res
 def _ring_replica(P, g_every, s0, s1, series, series_every):
     counters = np.zeros(kernels.N_COUNTERS, np.int64)
     gcount = np.zeros(P.rmax + 1, np.int64)
-    kernels.run_replica(P.L, P.N, P.vmax, threshold(P.p), threshold(P.q), P.rule_code, P.steps, P.discard, s0, s1,
-                        P.rmax, g_every, counters, gcount, series, series_every)
+    kernels.run_replica(P.L, P.N, P.vmax, P.kernel_point(), P.rule_code, P.steps, P.discard, s0, s1, P.rmax, g_every, counters, gcount, series, series_every)
     return counters, gcount
 
 
 def _twolane_replica(P, g_every, s0, s1, series, series_every):
     counters = np.zeros(twolane.N_COUNTERS_TWOLANE, np.int64)
-    twolane.run_replica(P.L, P.N, P.vmax, threshold(P.p), threshold(P.q), P.steps, P.discard, s0, s1, counters,
-                        series, series_every)
+    twolane.run_replica(P.L, P.N, P.vmax, P.kernel_point(), P.steps, P.discard, s0, s1, counters, series,
+                        series_every)
     return counters, np.zeros(1, np.int64)
 
 
 def simulate(L: int, rho: float, vmax: int, p: float, q: float, steps: int, discard: int, seed: int,
              rmax: int = 0, series_every: int = 0, g_every: int = 1, rule: str = DEFAULT,
-             model: str = DEFAULT_MODEL) -> Result:
-    """Run one replica of the NSOS model (q = 0: the NS model) from a random start with v = 0: :func:`run`
-    of ``Params(L, rho, vmax, p, q, steps, discard, rmax, rule, model)``.
+             model: str = DEFAULT_MODEL, **extensions) -> Result:
+    """Run one replica of the NSOS model (q = 0: the NS model) from its start configuration: :func:`run`
+    of ``Params(L, rho, vmax, p, q, steps, discard, rmax, rule, model, **extensions)`` (the extension
+    parameters by name: ``p0``, ``start``; nsos.params.EXTENSIONS).
 
     ``rule`` is the reading of rule 2(II) (``nsos.readings.READINGS``: "headway", the default, "gap" or
     "ns-failure"; docs/model.md).  The random stream of a (point, seed) is the same for every rule.
     ``model="twolane"`` runs the two-lane road instead (``nsos.kernels.twolane``; q is its lane-change
     probability, rho = N/L < 2, no rule and no g(r)); at q = 0 it is the NS model bit for bit.
     """
-    return run(Params(L, rho, vmax, p, q, steps, discard, rmax, rule, model), seed, series_every=series_every,
-               g_every=g_every)
+    return run(Params(L, rho, vmax, p, q, steps, discard, rmax, rule, model, **extensions), seed,
+               series_every=series_every, g_every=g_every)
 
 
 def simulate_batch(L: int, rhos: Iterable[float], seeds: Iterable[int], vmax: int, p: float, q: float,
                    steps: int, discard: int, rmax: int = 0, g_every: int = 1, threads: int | None = None,
-                   lanes: int = LANES_MAX, rule: str = DEFAULT, model: str = DEFAULT_MODEL) -> list[Result]:
+                   lanes: int = LANES_MAX, rule: str = DEFAULT, model: str = DEFAULT_MODEL,
+                   **extensions) -> list[Result]:
     """Every (rho, seed) pair (rho-major order) in one numba call (:func:`run_points`).
 
     The seeds of one density advance together in structure-of-arrays groups of at most ``lanes``
@@ -138,20 +139,20 @@ def simulate_batch(L: int, rhos: Iterable[float], seeds: Iterable[int], vmax: in
     replica per numba task (``kernels.twolane.run_batch``), equally bit-identical to :func:`simulate`.
     """
     return simulate_readings(L, rhos, seeds, vmax, p, q, steps, discard, rmax, g_every, threads, lanes, (rule,),
-                             model)[rule]
+                             model, **extensions)[rule]
 
 
 def simulate_readings(L: int, rhos: Iterable[float], seeds: Iterable[int], vmax: int, p: float, q: float,
                       steps: int, discard: int, rmax: int = 0, g_every: int = 1, threads: int | None = None,
                       lanes: int = LANES_MAX, rules: Sequence[str] = (DEFAULT,),
-                      model: str = DEFAULT_MODEL) -> dict[str, list[Result]]:
+                      model: str = DEFAULT_MODEL, **extensions) -> dict[str, list[Result]]:
     """:func:`simulate_batch` under each reading of ``rules`` (``nsos.readings.READINGS``) at once:
     {rule: results} (:func:`run_points`)."""
     rules = _check_rules(rules)
     rhos, seeds = list(rhos), list(seeds)
     if not rhos or not seeds:
         raise ParameterError("rho/seeds are invalid: need at least one density and one seed")
-    points = [Params(L, r, vmax, p, q, steps, discard, rmax, rules[0], model) for r in rhos]
+    points = [Params(L, r, vmax, p, q, steps, discard, rmax, rules[0], model, **extensions) for r in rhos]
     return run_points(points, seeds, g_every=g_every, threads=threads, lanes=lanes, rules=rules)
 
 
@@ -210,16 +211,15 @@ def _ring_batch(P0, pairs, Ns, starts, s0s, s1s, rules, g_every):
     # one reading as an integer: the kernels' code for it is compiled apart from that for several
     codes = np.int64(READINGS.index(rules[0])) if len(rules) == 1 else np.array([READINGS.index(r) for r in rules], np.int64)
     counters, gcount = kernels.run_batch(P0.L, np.array(Ns, np.int64), np.array(starts, np.int64), P0.vmax,
-                                         threshold(P0.p), threshold(P0.q), codes, P0.steps, P0.discard, s0s, s1s,
-                                         P0.rmax, g_every)
+                                         P0.kernel_point(), codes, P0.steps, P0.discard, s0s, s1s, P0.rmax, g_every)
     return {rule: [_result(replace(P, rule=rule), s, counters[k, i], gcount[k, i]) for i, (P, s) in enumerate(pairs)]
             for k, rule in enumerate(rules)}
 
 
 def _twolane_batch(P0, pairs, Ns, starts, s0s, s1s, rules, g_every):
     counters = np.zeros((len(pairs), twolane.N_COUNTERS_TWOLANE), np.int64)
-    twolane.run_batch(P0.L, np.array([P.N for P, _ in pairs], np.int64), P0.vmax, threshold(P0.p), threshold(P0.q),
-                      P0.steps, P0.discard, s0s, s1s, counters)
+    twolane.run_batch(P0.L, np.array([P.N for P, _ in pairs], np.int64), P0.vmax, P0.kernel_point(), P0.steps,
+                      P0.discard, s0s, s1s, counters)
     return {rules[0]: [_result(P, s, counters[i], None) for i, (P, s) in enumerate(pairs)]}
 
 
@@ -231,18 +231,18 @@ assert set(_REPLICA) == set(_BATCH) == set(MODELS), "every model of nsos.variant
 
 def curve_frame(L: int, rhos: Sequence[float], seeds: Sequence[int], vmax: int, p: float, q: float, steps: int,
                 discard: int, rmax: int = 0, g_every: int = 1, threads: int | None = None, progress=None,
-                rule: str = DEFAULT, model: str = DEFAULT_MODEL):
+                rule: str = DEFAULT, model: str = DEFAULT_MODEL, **extensions):
     """One tidy table of a density sweep: a row per (rho, seed) with :func:`table_columns` of the
     model (CSV_COLUMNS + EXTRA_COLUMNS and the model's own), plus g0..g<rmax> when ``rmax > 0`` (the
     workflow's simulation output).  The densities run one after the other; ``progress(i, rho,
     seconds)`` is called after each."""
     return curve_frames(L, rhos, seeds, vmax, p, q, steps, discard, rmax, g_every, threads, progress, (rule,),
-                        model)[rule]
+                        model, **extensions)[rule]
 
 
 def curve_frames(L: int, rhos: Sequence[float], seeds: Sequence[int], vmax: int, p: float, q: float, steps: int,
                  discard: int, rmax: int = 0, g_every: int = 1, threads: int | None = None, progress=None,
-                 rules: Sequence[str] = (DEFAULT,), model: str = DEFAULT_MODEL):
+                 rules: Sequence[str] = (DEFAULT,), model: str = DEFAULT_MODEL, **extensions):
     """:func:`curve_frame` under each reading of ``rules``, simulated together
     (:func:`simulate_readings`): {rule: table}."""
     import time
@@ -250,12 +250,13 @@ def curve_frames(L: int, rhos: Sequence[float], seeds: Sequence[int], vmax: int,
     import pandas as pd
 
     frames = {r: [] for r in rules}
-    columns = table_columns(model)
     for i, rho in enumerate(rhos):
         t = time.perf_counter()
         out = simulate_readings(L, [rho], seeds, vmax, p, q, steps, discard, rmax=rmax, g_every=g_every,
-                                threads=threads, rules=rules, model=model)
+                                threads=threads, rules=rules, model=model, **extensions)
         for rule, res in out.items():
+            # the extension parameters that differ from the paper's model follow the point's columns
+            columns = table_columns(model) + list(res[0].params.extensions())
             df = pd.DataFrame([r.row() for r in res])[columns]
             if rmax:
                 g = pd.DataFrame([r.g for r in res], columns=[f"g{k}" for k in range(rmax + 1)])
@@ -280,16 +281,17 @@ class Record:
     success: np.ndarray
 
 
-def record(L: int, rho: float, vmax: int, p: float, q: float, steps: int, seed: int, rule: str = DEFAULT) -> Record:
+def record(L: int, rho: float, vmax: int, p: float, q: float, steps: int, seed: int, rule: str = DEFAULT,
+           **extensions) -> Record:
     """Space-time record of one replica (Fig. 2).  Same dynamics and stream as :func:`simulate`."""
-    P = Params(L, rho, vmax, p, q, steps, 0, 0, rule)
+    P = Params(L, rho, vmax, p, q, steps, 0, 0, rule, **extensions)
     N = P.N
     s0, s1 = P.stream(seed)
     xs = np.zeros((steps + 1, N), np.int64)
     vs = np.zeros((steps + 1, N), np.int64)
     ovs = np.zeros((steps + 1, N), np.uint8)
     sus = np.zeros((steps + 1, N), np.uint8)
-    kernels.run_record(L, N, vmax, threshold(p), threshold(q), P.rule_code, steps, s0, s1, xs, vs, ovs, sus)
+    kernels.run_record(L, N, vmax, P.kernel_point(), P.rule_code, steps, s0, s1, xs, vs, ovs, sus)
     # the kernel reports flags by the slot a vehicle had *before* its step; a successful
     # overtaker and the vehicle it passed swap slots, so move their flags along
     ov_after = ovs.astype(bool)
@@ -317,15 +319,16 @@ class TwoLaneRecord:
     passes: np.ndarray
 
 
-def record_twolane(L: int, rho: float, vmax: int, p: float, q: float, steps: int, seed: int) -> TwoLaneRecord:
+def record_twolane(L: int, rho: float, vmax: int, p: float, q: float, steps: int, seed: int,
+                   **extensions) -> TwoLaneRecord:
     """Space-time record of one replica of the two-lane road; same dynamics and stream as
     :func:`simulate` with ``model="twolane"``."""
-    P = Params(L, rho, vmax, p, q, steps, 0, 0, model="twolane")
+    P = Params(L, rho, vmax, p, q, steps, 0, 0, model="twolane", **extensions)
     N = P.N
     s0, s1 = P.stream(seed)
     xs = np.zeros((steps + 1, N), np.int64)
     vs = np.zeros((steps + 1, N), np.int64)
     lanes = np.zeros((steps + 1, N), np.int64)
     passes = np.zeros(steps + 1, np.int64)
-    twolane.run_record(L, N, vmax, threshold(p), threshold(q), steps, s0, s1, xs, vs, lanes, passes)
+    twolane.run_record(L, N, vmax, P.kernel_point(), steps, s0, s1, xs, vs, lanes, passes)
     return TwoLaneRecord(P, int(seed), xs, vs, lanes, passes)

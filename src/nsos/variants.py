@@ -39,6 +39,8 @@ class Model:
     columns: tuple[str, ...] = ()
     observables: str | None = None
     doc: str = ""
+    #: the start configurations it takes (nsos.params.STARTS)
+    starts: tuple[str, ...] = ("random", "homogeneous", "jam")
 
 
 #: the models, by name (the API's and the CLI's ``model``)
@@ -48,7 +50,8 @@ MODELS: dict[str, Model] = {
     "twolane": Model("twolane", ("stream.py", "decisions.py", "counters.py", "twolane.py"), "twolane", 2.0, True, False, False,
                      ("flow_driving", "flow_passing", "passing_share", "change_rate", "return_rate",
                       "order_driving", "order_passing"), "twolane",
-                     doc="a driving and a passing lane, rho = N/L < 2 (docs/model.md, \"The two-lane road\")"),
+                     doc="a driving and a passing lane, rho = N/L < 2 (docs/model.md, \"The two-lane road\")",
+                     starts=("random",)),
 }
 DEFAULT_MODEL = "nsos"
 
@@ -60,6 +63,11 @@ class Variant:
     #: point parameters this variant sets in every point it runs (Params field -> value)
     overrides: dict = field(default_factory=dict)
     doc: str = ""
+    #: extension parameters (nsos.extensions.EXTENSIONS) whose values its config section gives
+    #: (``variants.<name>.<parameter>``), with their defaults there
+    configured: dict = field(default_factory=dict)
+    #: at q = 0 it is the NS model (it changes only overtaking), so its q = 0 curves are the main run's
+    ns_at_q0: bool = True
 
     @property
     def rule(self) -> str:
@@ -74,6 +82,14 @@ class Variant:
     def settings(self, config: dict) -> dict:
         """Its section of the config (``variants.<name>``; {} where it has none)."""
         return dict(config.get("variants", {}).get(self.name) or {})
+
+    def extensions(self, config: dict) -> tuple:
+        """The extension parameters it sets in every point, as sorted (name, value) pairs: its
+        overrides beyond the reading and the ``configured`` values of its config section."""
+        own = {k: v for k, v in self.overrides.items() if k != "rule"}
+        settings = self.settings(config)
+        own.update({k: settings.get(k, default) for k, default in self.configured.items()})
+        return tuple(sorted(own.items()))
 
 
 def _readings() -> dict[str, Variant]:

@@ -43,7 +43,7 @@ def source_hash(*names: str) -> str:
 
 #: what the simulations' results depend on: each model's kernels (nsos.variants.Model.sources) and the
 #: API they share, so that an edit of one model's kernel reruns only that model's simulations
-_API_SOURCES = ("readings.py", "variants.py", "params.py", "simulate.py", "observables.py")
+_API_SOURCES = ("readings.py", "extensions.py", "variants.py", "params.py", "simulate.py", "observables.py")
 
 
 def model_sources(model: str) -> tuple[str, ...]:

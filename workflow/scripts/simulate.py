@@ -9,6 +9,7 @@ curve accumulates g(r)).  Progress goes to the job's log.
 import time
 
 from nsos.io import write_csv
+from nsos.params import EXTENSIONS
 from nsos.simulate import curve_frames
 
 sm = snakemake  # noqa: F821 (snakemake injects it)
@@ -23,7 +24,7 @@ with open(sm.log[0], "w") as log:
     rules = pt.get("rules", [pt["rule"]])
     frames = curve_frames(pt["L"], pt["rhos"], seeds, pt["vmax"], pt["p"], pt["q"], pt["steps"], pt["discard"],
                           rmax=pt["rmax"], g_every=pt["g_every"], threads=sm.threads, progress=progress, rules=rules,
-                          model=pt["model"])
+                          model=pt["model"], **{k: pt[k] for k in EXTENSIONS if k in pt})
     for rule, path in zip(rules, sm.output, strict=True):
         write_csv(frames[rule], path)
     print(f"done in {time.perf_counter() - t0:.1f} s", file=log)

@@ -6,6 +6,12 @@ A probability ``prob`` is the 32-bit threshold ``round(prob * 2**32)`` (``params
 event happens when its 32-bit half of the draw lies below it.  Bits 32..63 decide the random braking
 (and an open road's entry), bits 0..31 the overtaker draw (the two-lane road's lane-change flag, an
 open road's exit).
+
+A point reaches every kernel as one ``params.KernelPoint`` (``params.Params.kernel_point``): the
+thresholds of its probabilities and the code of its start configuration, so that a new parameter of
+the decisions is one more entry of ``nsos.extensions`` and a change here, and the kernels that never
+read it need no edit.  Every kernel asks :func:`brake_threshold` with the vehicle's velocity at the
+start of the step, so that a velocity-dependent braking is a change of that function alone.
 """
 
 import numpy as np
@@ -24,17 +30,30 @@ FLAG_OVERTAKER = 2
 
 
 @njit(inline="always")
-def draws_nothing(pthr, qthr):
-    """p = q = 0: the point's dynamics are deterministic and no kernel draws a random number (the
-    stream stays where the initial state left it, and the early stop of ``lanes.py`` applies).  The
-    cost model asks the same (``draws_nothing.py_func``)."""
-    return pthr == 0 and qthr == 0
+def draws_nothing(kp):
+    """p = q = 0 (``kp`` a KernelPoint): the point's dynamics are deterministic and no kernel of
+    the ring draws a random number (the stream stays where the initial state left it, and the early
+    stop of ``lanes.py`` applies).  The cost model asks the same (``draws_nothing.py_func``)."""
+    return kp.p == 0 and kp.q == 0
 
 
 @njit(inline="always")
-def brakes(r, pthr):
-    """The random braking of the draw ``r``: its high half below the threshold of p."""
-    return (r >> uint64(32)) < pthr
+def brakes_nothing(kp):
+    """p = 0: no vehicle ever brakes at random (the NS rules' draws are skipped)."""
+    return kp.p == 0
+
+
+@njit(inline="always")
+def brake_threshold(v, kp):
+    """The braking threshold of a vehicle whose velocity at the start of the step is ``v``: p."""
+    return kp.p
+
+
+@njit(inline="always")
+def brakes(r, thr):
+    """The random braking of the draw ``r``: its high half below the threshold ``thr``
+    (:func:`brake_threshold`; the open road's entry takes the same half)."""
+    return (r >> uint64(32)) < thr
 
 
 @njit(inline="always")

@@ -48,18 +48,18 @@ def record_ring(x, v, N, L, lut, acc, k):
 
 
 @njit(cache=True)
-def run_ring(L, N, vmax, pthr, qthr, rule, steps, discard, s0, s1, lut, interval, counters, acc):
-    """One ring replica from the random initial state (v = 0) with detectors.
+def run_ring(L, N, vmax, kp, rule, steps, discard, s0, s1, lut, interval, counters, acc):
+    """One ring replica of the point ``kp`` (``params.KernelPoint``) from its start configuration with detectors.
 
     ``counters`` as ``rules.run_replica`` fills them; ``acc`` (intervals, detectors, n_fields(vmax)) the
     aggregates of the sampled steps t = discard + 1 .. discard + intervals * interval.
     """
-    x, v, scratch, s0, s1 = _initial_state(L, N, s0, s1)
+    x, v, scratch, s0, s1 = _initial_state(L, N, vmax, kp.start, s0, s1)
     for c in range(N_COUNTERS):
         counters[c] = 0
     nint = acc.shape[0]
     for t in range(1, steps + 1):
-        s0, s1, vs, zeros, dr, ns = _step(L, N, vmax, pthr, qthr, rule, x, v, scratch, s0, s1)
+        s0, s1, vs, zeros, dr, ns = _step(L, N, vmax, kp, rule, x, v, scratch, s0, s1)
         count_step(counters, t, discard, vs, zeros, dr, ns)
         if t > discard:
             k = (t - discard - 1) // interval

@@ -39,9 +39,9 @@ from numba.extending import overload
 
 from nsos.vector_width import vector_bytes
 from .counters import C_PAIRS, C_VSUM, C_VSUM_TRANSIENT, N_COUNTERS, count_step
-from .decisions import brake_bit, brakes, draws_nothing, flag_byte, is_overtaker
+from .decisions import brake_bit, brakes, brakes_nothing, draws_nothing, flag_byte, is_overtaker
 from .rules import RULE_GAP, RULE_NS_FAILURE
-from .stream import init_positions, next_draw
+from .stream import init_state, next_draw
 
 
 def _enable_noalias_option():
@@ -184,14 +184,15 @@ def _row_deterministic(I, lead_off, vmax, X, row, X_lead, lead, V, vs, zeros, R)
 
 
 @njit(inline="always")
-def _step_ns(I, L, N, vmax, pthr, X, V, FLAGS, S0, S1, x0, vs, zeros):
+def _step_ns(I, L, N, vmax, kp, X, V, FLAGS, S0, S1, x0, vs, zeros):
     """One NS step of all replicas in place; slot N-1 reads slot 0's position of time t from x0."""
     R = uint64(S0.shape[0])
     L_ = I(L)
     vmax_ = I(vmax)
     for r in range(R):
         x0[r] = X[r]  # slot 0 moves first; slot N-1 needs where it was
-    if not draws_nothing(pthr, uint64(0)):
+    pthr = kp.p
+    if not brakes_nothing(kp):
         for j in range(N - 1):
             _row_brakes(pthr, S0, S1, FLAGS, R)
             _row_ns(I, I(0), vmax_, X, uint64(j) * R, X, uint64(j + 1) * R, V, FLAGS, vs, zeros, R)
@@ -305,7 +306,7 @@ def _step_sums(VN, SU, FLAGS, vs, draws, nsucc, N, R):
 
 
 @njit(inline="always")
-def _step_nsos(I, L, N, vmax, pthr, qthr, R, buf, U, x, xn, v, vn_, f, BK, bk, NF, nf, S0, S1, vs, zeros, draws,
+def _step_nsos(I, L, N, vmax, kp, R, buf, U, x, xn, v, vn_, f, BK, bk, NF, nf, S0, S1, vs, zeros, draws,
                nsucc):
     """One NSOS step of all R lanes; the new positions go to X_new (the caller swaps buffers).
     ``buf``/``U``, the region offsets and the readings: see ``_row_overtake``; the other arrays are
@@ -321,7 +322,7 @@ def _step_nsos(I, L, N, vmax, pthr, qthr, R, buf, U, x, xn, v, vn_, f, BK, bk, N
     vmax_ = I(vmax)
     # the draws of the step; rules 1 and 2(I) for slots N-1 and 0, which never overtake and are the
     # first ones the backward pass reads
-    _draws(pthr, qthr, S0, S1, FLAGS, N, R)
+    _draws(kp.p, kp.q, S0, S1, FLAGS, N, R)
     _row_ordinary(I, L_, vmax_, X, uint64(N - 1) * R, uint64(0), V, VN, FLAGS, zeros, R)
     if N > 1:
         _row_ordinary(I, I(0), vmax_, X, uint64(0), uint64(1) * R, V, VN, FLAGS, zeros, R)
@@ -432,8 +433,9 @@ def _count_in(a, b):
 
 
 @njit(cache=True)
-def run_group(L, N, vmax, pthr, qthr, rule, steps, discard, S0in, S1in, rmax, g_every, counters, gcount):
-    """Run R = len(S0in) replicas of one point together under the reading ``rule`` of rule 2(II);
+def run_group(L, N, vmax, kp, rule, steps, discard, S0in, S1in, rmax, g_every, counters, gcount):
+    """Run R = len(S0in) replicas of the point ``kp`` (``params.KernelPoint``) together from its start
+    configuration under the reading ``rule`` of rule 2(II);
     fills counters[R, :], gcount[R, :] and returns the steps it simulated: ``steps``, or fewer when
     p = q = 0 (and no g(r)) and every replica has entered an invariant set of the deterministic
     rules (``_settled``), whose step sums it then repeats; the counters are those of all ``steps``
@@ -444,14 +446,14 @@ def run_group(L, N, vmax, pthr, qthr, rule, steps, discard, S0in, S1in, rmax, g_
     """
     c = np.zeros((1,) + counters.shape, np.int64)
     g = np.zeros((1,) + gcount.shape, np.int64)
-    last = run_readings(L, N, vmax, pthr, qthr, rule, steps, discard, S0in, S1in, rmax, g_every, c, g)
+    last = run_readings(L, N, vmax, kp, rule, steps, discard, S0in, S1in, rmax, g_every, c, g)
     counters[:, :] = c[0]
     gcount[:, :] = g[0]
     return last
 
 
 @njit(cache=True)
-def run_readings(L, N, vmax, pthr, qthr, rules, steps, discard, S0in, S1in, rmax, g_every, counters, gcount):
+def run_readings(L, N, vmax, kp, rules, steps, discard, S0in, S1in, rmax, g_every, counters, gcount):
     """``run_group`` for the same R = len(S0in) replicas under each reading rules[k] at once:
     counters[k, r, :], gcount[k, r, :] are replica r's under rules[k], bit-identical to
     run_group(..., rules[k], ...); ``rules`` may also be one reading (an integer, K = 1).  The K*R
@@ -460,9 +462,9 @@ def run_readings(L, N, vmax, pthr, qthr, rules, steps, discard, S0in, S1in, rmax
     docs/performance.md).  At q = 0 every reading is the NS model: it
     runs once and the counters are copied."""
     if fits_int16(L, vmax):
-        return _run_lanes(np.int16, VECTOR_BYTES // 2, L, N, vmax, pthr, qthr, rules, steps, discard, S0in, S1in, rmax,
+        return _run_lanes(np.int16, VECTOR_BYTES // 2, L, N, vmax, kp, rules, steps, discard, S0in, S1in, rmax,
                           g_every, counters, gcount)
-    return _run_lanes(np.int32, VECTOR_BYTES // 4, L, N, vmax, pthr, qthr, rules, steps, discard, S0in, S1in, rmax,
+    return _run_lanes(np.int32, VECTOR_BYTES // 4, L, N, vmax, kp, rules, steps, discard, S0in, S1in, rmax,
                       g_every, counters, gcount)
 
 
@@ -481,15 +483,15 @@ def _group_width(R_real, K, per_vector, random):
 
 
 @njit(cache=True)
-def _run_lanes(I, per_vector, L, N, vmax, pthr, qthr, rules, steps, discard, S0in, S1in, rmax, g_every, counters,
+def _run_lanes(I, per_vector, L, N, vmax, kp, rules, steps, discard, S0in, S1in, rmax, g_every, counters,
                gcount):
     """run_readings with the state and the per-step sums in integers of type I, ``per_vector`` of
     them per vector."""
     # D lanes draw (R_real replicas, then padding lanes that replay lane 0, results dropped);
     # reading k of rules takes lanes k*D .. k*D + D-1 (R = K*D lanes)
     R_real = S0in.shape[0]
-    K = _n_readings(rules) if qthr != 0 else 1
-    D = _group_width(R_real, K, per_vector, not draws_nothing(pthr, qthr))
+    K = _n_readings(rules) if kp.q != 0 else 1
+    D = _group_width(R_real, K, per_vector, not draws_nothing(kp))
     R = K * D
     # one buffer, the four arrays starting 1 KiB apart modulo 4 KiB, so that malloc can never give
     # two of them the same offset modulo 4 KiB (a store to one and a later load from the other
@@ -512,21 +514,25 @@ def _run_lanes(I, per_vector, L, N, vmax, pthr, qthr, rules, steps, discard, S0i
     S0 = np.empty(D, np.uint64)
     S1 = np.empty(D, np.uint64)
     xr = np.empty(N, np.int64)
+    vr = np.empty(N, np.int64)
     for r in range(R_real):
-        a, b = init_positions(L, N, S0in[r], S1in[r], xr)
+        a, b = init_state(L, N, vmax, kp.start, S0in[r], S1in[r], xr, vr)
         S0[r] = a
         S1[r] = b
         for j in range(N):
             X[j * R + r] = xr[j]
+            V[j * R + r] = vr[j]
     for r in range(R_real, D):  # padding: a copy of lane 0
         S0[r] = S0[0]
         S1[r] = S1[0]
         for j in range(N):
             X[j * R + r] = X[j * R]
+            V[j * R + r] = V[j * R]
     for k in range(1, K):  # the other readings start where the first does
         for j in range(N):
             for r in range(D):
                 X[j * R + k * D + r] = X[j * R + r]
+                V[j * R + k * D + r] = V[j * R + r]
     x0 = np.zeros(R, I)
     # g(r): the occupancy of one replica's ring, extended by W cells, and its window sums
     # (in the lanes' type: a window sum is at most N <= L, and int16 halves the vector work)
@@ -549,7 +555,7 @@ def _run_lanes(I, per_vector, L, N, vmax, pthr, qthr, rules, steps, discard, S0i
     gcount[:, :, :] = 0
     # p = q = 0 without g(r): a replica that enters an invariant set repeats its step sums forever,
     # so once all have, the remaining steps are added in closed form (exact: integer sums)
-    settle = draws_nothing(pthr, qthr) and rmax == 0
+    settle = draws_nothing(kp) and rmax == 0
     vs_inf = np.full(R, -1, np.int64)
     zeros_inf = np.zeros(R, np.int64)
     n_settled = 0
@@ -559,10 +565,10 @@ def _run_lanes(I, per_vector, L, N, vmax, pthr, qthr, rules, steps, discard, S0i
         zeros[:] = 0
         draws[:] = 0
         nsucc[:] = 0
-        if qthr == 0:
-            _step_ns(I, L, N, vmax, pthr, X, V, FLAGS, S0, S1, x0, vs, zeros)
+        if kp.q == 0:
+            _step_ns(I, L, N, vmax, kp, X, V, FLAGS, S0, S1, x0, vs, zeros)
         else:
-            _step_nsos(I, L, N, vmax, pthr, qthr, uint64(R), buf, U, x, xn, v, vn_, f, BK, bk, NF, nf, S0, S1, vs,
+            _step_nsos(I, L, N, vmax, kp, uint64(R), buf, U, x, xn, v, vn_, f, BK, bk, NF, nf, S0, S1, vs,
                        zeros, draws, nsucc)
             x, xn = xn, x
             X = buf[x:x + n]
@@ -606,7 +612,7 @@ def _run_lanes(I, per_vector, L, N, vmax, pthr, qthr, rules, steps, discard, S0i
 
 
 @njit(cache=True, parallel=True)
-def run_batch(L, Ns, starts, vmax, pthr, qthr, rules, steps, discard, s0s, s1s, rmax, g_every):
+def run_batch(L, Ns, starts, vmax, kp, rules, steps, discard, s0s, s1s, rmax, g_every):
     """Many groups of replicas in one call: group i is replicas starts[i]:starts[i+1], all with
     Ns[i] vehicles, advanced together under every reading of ``rules`` (an array, or one reading
     as an integer) by ``run_readings``; one prange task per group.
@@ -623,6 +629,6 @@ def run_batch(L, Ns, starts, vmax, pthr, qthr, rules, steps, discard, s0s, s1s, 
     for i in prange(G):
         a = starts[i]
         b = starts[i + 1]
-        run_readings(L, Ns[i], vmax, pthr, qthr, rules, steps, discard, s0s[a:b], s1s[a:b], rmax, g_every,
+        run_readings(L, Ns[i], vmax, kp, rules, steps, discard, s0s[a:b], s1s[a:b], rmax, g_every,
                      counters[:, a:b], gcount[:, a:b])
     return counters, gcount

@@ -21,7 +21,7 @@ exit beta (de Gier & Nienhuis 1999; Evans, Rajewsky & Speer 1999), whose current
 import numpy as np
 from numba import njit
 
-from .decisions import brakes, draws_nothing, overtakes
+from .decisions import brake_threshold, brakes, draws_nothing, overtakes
 from .detectors import D_OCC, D_PASS, D_STOPPED
 from .rules import failure_speed, swap_successes
 from .stream import next_draw
@@ -55,13 +55,13 @@ def _recentre(x, v, lo, hi):
 
 
 @njit(cache=True)
-def step(L, vmax, pthr, qthr, athr, bthr, rule, x, v, lo, hi, vnew, brk, ov, succ, idx, out, s0, s1, lut, acc, slot):
+def step(L, vmax, kp, rule, x, v, lo, hi, vnew, brk, ov, succ, idx, out, s0, s1, lut, acc, slot):
     """One step in place; returns (s0, s1, lo, hi).  ``out`` (int64[6]): bond crossings, entries,
     exits, speed sum, overtaker draws, successes of the step.  vnew, brk, ov, succ, idx: scratch of
     the buffer's size.  With slot >= 0 the detectors (``lut``, kernels.detectors) add the step to
     interval ``slot`` of ``acc``: the vehicles crossing their bonds (the leaving one included) and, after
     the entry, their cells' occupation."""
-    use_rng = not draws_nothing(pthr, qthr)
+    use_rng = not draws_nothing(kp)
     nov = 0
     front = hi - 1
     for j in range(lo, hi):
@@ -69,8 +69,8 @@ def step(L, vmax, pthr, qthr, athr, bthr, rule, x, v, lo, hi, vnew, brk, ov, suc
         o = False
         if use_rng:
             r, s0, s1 = next_draw(s0, s1)
-            brake = brakes(r, pthr)
-            o = overtakes(r, qthr) & (j > lo) & (j < front)
+            brake = brakes(r, brake_threshold(v[j], kp))  # v[j]: the velocity at t
+            o = overtakes(r, kp.q) & (j > lo) & (j < front)
         brk[j] = brake
         ov[j] = o
         succ[j] = 0
@@ -83,8 +83,8 @@ def step(L, vmax, pthr, qthr, athr, bthr, rule, x, v, lo, hi, vnew, brk, ov, suc
             idx[nov] = j
             nov += 1
     rb, s0, s1 = next_draw(s0, s1)
-    enter = brakes(rb, athr)  # the entry takes the draw's high half, the exit its low half
-    leave_ok = overtakes(rb, bthr)
+    enter = brakes(rb, kp.alpha)  # the entry takes the draw's high half, the exit its low half
+    leave_ok = overtakes(rb, kp.beta)
     # the front vehicle at the exit
     leaves = False
     if hi > lo:
@@ -169,7 +169,7 @@ def step(L, vmax, pthr, qthr, athr, bthr, rule, x, v, lo, hi, vnew, brk, ov, suc
 
 
 @njit(cache=True)
-def run(L, vmax, pthr, qthr, athr, bthr, rule, steps, discard, s0, s1, counters, lut, interval, acc):
+def run(L, vmax, kp, rule, steps, discard, s0, s1, counters, lut, interval, acc):
     """One replica from the empty road; ``counters`` (N_COUNTERS) summed over t > discard; the
     detectors (``lut``) fill ``acc`` (intervals, detectors, detectors.n_fields(vmax)) with the sampled steps
     t = discard + 1 .. discard + intervals * interval (an empty ``acc``: no detectors)."""
@@ -192,7 +192,7 @@ def run(L, vmax, pthr, qthr, athr, bthr, rule, steps, discard, s0, s1, counters,
         slot = (t - discard - 1) // interval if t > discard else -1
         if slot >= nint:
             slot = -1
-        s0, s1, lo, hi = step(L, vmax, pthr, qthr, athr, bthr, rule, x, v, lo, hi, vnew, brk, ov, succ, idx, out,
+        s0, s1, lo, hi = step(L, vmax, kp, rule, x, v, lo, hi, vnew, brk, ov, succ, idx, out,
                               s0, s1, lut, acc, slot)
         if t > discard:
             counters[C_CROSSINGS] += out[0]

@@ -8,7 +8,8 @@ same bits as these.
 
 State of one replica: ``x[j]`` (cell, 0 <= x < L) and ``v[j]`` of the vehicle in ring slot ``j``;
 the leader of slot ``j`` is slot ``j+1`` and the leader of ``N-1`` is ``0``.  With p = q = 0 no
-random number is drawn at all (``stream.py`` describes the stream).
+random number is drawn at all (``stream.py`` describes the stream).  A point arrives as one
+``params.KernelPoint`` ``kp``: the thresholds of p, q, p0 and the start configuration's code.
 """
 
 import numpy as np
@@ -16,8 +17,8 @@ from numba import njit, uint64
 
 from nsos.readings import READINGS  # absolute: benchmarks/ab_kernels.py loads this folder as a package of its own
 from .counters import C_PAIRS, N_COUNTERS, count_step
-from .decisions import brakes, draws_nothing, overtakes
-from .stream import init_positions, next_draw
+from .decisions import brake_threshold, brakes, brakes_nothing, draws_nothing, overtakes
+from .stream import init_state, next_draw
 
 #: the kernels take a reading of rule 2(II) (nsos.readings) as its index in READINGS
 RULE_HEADWAY, RULE_GAP, RULE_NS_FAILURE = (READINGS.index(r) for r in ("headway", "gap", "ns-failure"))
@@ -35,15 +36,15 @@ def _gap(x, j, N, L):
 
 
 @njit(cache=True)
-def step_ns(L, N, vmax, pthr, x, v, s0, s1):
-    """One parallel NS step (q = 0) in place.
+def step_ns(L, N, vmax, kp, x, v, s0, s1):
+    """One parallel NS step (q = 0) in place; a vehicle standing at t brakes with p0, a moving one with p.
 
     Returns (s0, s1, sum of new v, number of zero gaps *before* the step = sum_i n_i n_{i+1} at t).
     """
     x0_old = x[0]
     vs = 0
     zeros = 0
-    use_rng = not draws_nothing(pthr, uint64(0))
+    use_rng = not brakes_nothing(kp)
     for j in range(N):
         # the leader's position must be the one of time t; only slot 0 was moved already
         xl = x[j + 1] if j + 1 < N else x0_old
@@ -55,7 +56,7 @@ def step_ns(L, N, vmax, pthr, x, v, s0, s1):
         vn = min(vn, g)
         if use_rng:
             r, s0, s1 = next_draw(s0, s1)
-            vn -= brakes(r, pthr) & (vn > 0)
+            vn -= brakes(r, brake_threshold(v[j], kp)) & (vn > 0)
         v[j] = vn
         xn = x[j] + vn
         if xn >= L:
@@ -66,7 +67,7 @@ def step_ns(L, N, vmax, pthr, x, v, s0, s1):
 
 
 @njit(cache=True)
-def step_nsos(L, N, vmax, pthr, qthr, rule, x, v, ov, succ, vnew, brk, idx, s0, s1):
+def step_nsos(L, N, vmax, kp, rule, x, v, ov, succ, vnew, brk, idx, s0, s1):
     """One parallel NSOS step in place (rules 1-4 of docs/model.md; ``rule`` indexes READINGS, the
     reading of the failure branch).
 
@@ -74,7 +75,7 @@ def step_nsos(L, N, vmax, pthr, qthr, rule, x, v, ov, succ, vnew, brk, idx, s0, 
     indexed by the ring slots *before* the swaps; ``vnew``, ``brk``, ``idx`` are scratch arrays.
     Returns (s0, s1, sum of new v, zero gaps before the step, draws, successes).
     """
-    use_rng = not draws_nothing(pthr, qthr)
+    use_rng = not draws_nothing(kp)
     nov = 0
     zeros = 0
     # rule 1, and rule 2(I) for every vehicle (overwritten below for the overtakers); branch-free
@@ -86,9 +87,11 @@ def step_nsos(L, N, vmax, pthr, qthr, rule, x, v, ov, succ, vnew, brk, idx, s0, 
         o = False
         if use_rng:
             r, s0, s1 = next_draw(s0, s1)
-            brake = brakes(r, pthr)
+            # the velocity at t decides the braking probability (slow-to-start); an overtaker
+            # that fails brakes with the same decision (failure_speed)
+            brake = brakes(r, brake_threshold(v[j], kp))
             # slots 0 and N-1 are ordinary all the time (paper, end of section 2)
-            o = overtakes(r, qthr) & (j >= 1) & (j <= N - 2)
+            o = overtakes(r, kp.q) & (j >= 1) & (j <= N - 2)
         vn = min(v[j] + 1, vmax)
         vn = min(vn, g)
         vn -= brake & (vn > 0)
@@ -207,43 +210,44 @@ def accumulate_g(x, N, L, rmax, gcount):
 
 
 @njit(inline="always")
-def _initial_state(L, N, s0, s1):
-    """The random initial configuration (v = 0), the scratch arrays of ``step_nsos`` (ov, succ,
-    vnew, brk, idx) and the advanced stream."""
+def _initial_state(L, N, vmax, start, s0, s1):
+    """The start configuration ``start`` (``stream.init_state``), the scratch arrays of ``step_nsos``
+    (ov, succ, vnew, brk, idx) and the stream after it."""
     x = np.empty(N, np.int64)
-    s0, s1 = init_positions(L, N, s0, s1, x)
+    v = np.empty(N, np.int64)
+    s0, s1 = init_state(L, N, vmax, start, s0, s1, x, v)
     scratch = (np.zeros(N, np.uint8), np.zeros(N, np.uint8), np.zeros(N, np.int64), np.zeros(N, np.uint8),
                np.zeros(N, np.int64))
-    return x, np.zeros(N, np.int64), scratch, s0, s1
+    return x, v, scratch, s0, s1
 
 
 @njit(inline="always")
-def _step(L, N, vmax, pthr, qthr, rule, x, v, scratch, s0, s1):
+def _step(L, N, vmax, kp, rule, x, v, scratch, s0, s1):
     """One step of the NS (q = 0) or NSOS model: (s0, s1, sum of new v, zero gaps before the step,
     overtaker draws, successes); the flags of the step are in scratch[0], scratch[1]."""
     ov, succ, vnew, brk, idx = scratch
-    if qthr == 0:
-        s0, s1, vs, zeros = step_ns(L, N, vmax, pthr, x, v, s0, s1)
+    if kp.q == 0:
+        s0, s1, vs, zeros = step_ns(L, N, vmax, kp, x, v, s0, s1)
         return s0, s1, vs, zeros, 0, 0
-    return step_nsos(L, N, vmax, pthr, qthr, rule, x, v, ov, succ, vnew, brk, idx, s0, s1)
+    return step_nsos(L, N, vmax, kp, rule, x, v, ov, succ, vnew, brk, idx, s0, s1)
 
 
 @njit(cache=True)
-def run_replica(L, N, vmax, pthr, qthr, rule, steps, discard, s0, s1, rmax, g_every, counters, gcount, series, series_every):
-    """Run one replica from the random initial state (v = 0) for ``steps`` steps.
+def run_replica(L, N, vmax, kp, rule, steps, discard, s0, s1, rmax, g_every, counters, gcount, series, series_every):
+    """Run one replica of the point ``kp`` from its start configuration for ``steps`` steps.
 
     Fills ``counters`` (N_COUNTERS int64), ``gcount`` (rmax+1 int64, only when rmax > 0, every
     ``g_every``-th sampled step) and, when ``series_every > 0``, ``series[k] = sum_j v_j(t)`` at
     t = k * series_every (t = 0 included).
     """
-    x, v, scratch, s0, s1 = _initial_state(L, N, s0, s1)
+    x, v, scratch, s0, s1 = _initial_state(L, N, vmax, kp.start, s0, s1)
     for c in range(N_COUNTERS):
         counters[c] = 0
     if series_every > 0 and series.shape[0] > 0:
         series[0] = 0
     for t in range(1, steps + 1):
         # the step reports the adjacent pairs of the configuration it starts from (time t-1)
-        s0, s1, vs, zeros, dr, ns = _step(L, N, vmax, pthr, qthr, rule, x, v, scratch, s0, s1)
+        s0, s1, vs, zeros, dr, ns = _step(L, N, vmax, kp, rule, x, v, scratch, s0, s1)
         count_step(counters, t, discard, vs, zeros, dr, ns)
         if rmax > 0 and t > discard and (t - discard - 1) % g_every == 0:
             accumulate_g(x, N, L, rmax, gcount)
@@ -256,18 +260,18 @@ def run_replica(L, N, vmax, pthr, qthr, rule, steps, discard, s0, s1, rmax, g_ev
 
 
 @njit(cache=True)
-def run_record(L, N, vmax, pthr, qthr, rule, steps, s0, s1, xs, vs, ovs, succs):
+def run_record(L, N, vmax, kp, rule, steps, s0, s1, xs, vs, ovs, succs):
     """Like ``run_replica`` but stores the state of every step (space-time diagrams, tests).
 
     Row t of ``xs``/``vs`` is the configuration at time t in ring-slot order (t = 0 is the initial
     one); row t of ``ovs``/``succs`` holds the flags drawn in step t, indexed by the slot order of
     row t-1 (row 0 is unused; all zero for q = 0).
     """
-    x, v, scratch, s0, s1 = _initial_state(L, N, s0, s1)
+    x, v, scratch, s0, s1 = _initial_state(L, N, vmax, kp.start, s0, s1)
     xs[0, :] = x
     vs[0, :] = v
     for t in range(1, steps + 1):
-        s0, s1, _, _, _, _ = _step(L, N, vmax, pthr, qthr, rule, x, v, scratch, s0, s1)
+        s0, s1, _, _, _, _ = _step(L, N, vmax, kp, rule, x, v, scratch, s0, s1)
         xs[t, :] = x
         vs[t, :] = v
         ovs[t, :] = scratch[0]

@@ -29,7 +29,7 @@ import numpy as np
 from numba import njit, prange
 
 from .counters import C_PAIRS, N_COUNTERS, count_step
-from .decisions import brakes, draws_nothing, overtakes
+from .decisions import brake_threshold, brakes, draws_nothing, overtakes
 from .stream import init_positions, next_draw
 
 # Counter slots beyond counters.py's (which keep their meaning: C_DRAWS counts the moves to the passing
@@ -207,17 +207,17 @@ def _drive(L, vmax, npos, nvid, n, v, X, brake, pos, vid, ln):
 
 
 @njit(cache=True)
-def step(L, N, vmax, pthr, qthr, pos, vid, cnt, npos, nvid, ncnt, v, X, target, lap, brake, flag, move,
+def step(L, N, vmax, kp, pos, vid, cnt, npos, nvid, ncnt, v, X, target, lap, brake, flag, move,
          out, s0, s1):
     """One step of the two-lane road in place.  ``out`` (int64[8]) receives: sum of new v, its
     passing-lane part, zero gaps at t (both lanes), their passing-lane part, moves to the passing
     lane, completed passes, moves back, vehicles on the passing lane at t+1.  Returns the stream."""
-    use_rng = not draws_nothing(pthr, qthr)
+    use_rng = not draws_nothing(kp)
     for i in range(N):
         if use_rng:
             r, s0, s1 = next_draw(s0, s1)
-            brake[i] = brakes(r, pthr)
-            flag[i] = overtakes(r, qthr)
+            brake[i] = brakes(r, brake_threshold(v[i], kp))  # v[i]: the velocity at t
+            flag[i] = overtakes(r, kp.q)
         else:
             brake[i] = 0
             flag[i] = 0
@@ -275,7 +275,7 @@ def _state(L, N):
 
 
 @njit(cache=True)
-def run_replica(L, N, vmax, pthr, qthr, steps, discard, s0, s1, counters, series, series_every):
+def run_replica(L, N, vmax, kp, steps, discard, s0, s1, counters, series, series_every):
     """One replica for ``steps`` steps from the initial state: ``counters`` (N_COUNTERS_TWOLANE)
     accumulated over the sampled steps as rules.run_replica does, and the decimated series of the
     summed speeds when ``series_every > 0``."""
@@ -286,7 +286,7 @@ def run_replica(L, N, vmax, pthr, qthr, steps, discard, s0, s1, counters, series
     if series_every > 0 and series.shape[0] > 0:
         series[0] = 0
     for t in range(1, steps + 1):
-        s0, s1 = step(L, N, vmax, pthr, qthr, pos, vid, cnt, npos, nvid, ncnt, v, X, target, lap, brake,
+        s0, s1 = step(L, N, vmax, kp, pos, vid, cnt, npos, nvid, ncnt, v, X, target, lap, brake,
                       flag, move, out, s0, s1)
         count_step(counters, t, discard, out[0], out[2], out[4], out[5])
         if t - 1 > discard:
@@ -307,23 +307,23 @@ def run_replica(L, N, vmax, pthr, qthr, steps, discard, s0, s1, counters, series
 
 
 @njit(cache=True, parallel=True)
-def run_batch(L, Ns, vmax, pthr, qthr, steps, discard, S0, S1, counters):
+def run_batch(L, Ns, vmax, kp, steps, discard, S0, S1, counters):
     """Replica r (N = Ns[r], stream (S0[r], S1[r])) into counters[r]; each replica owns its stream,
     so the result does not depend on how replicas are batched or on the thread count."""
     empty = np.zeros(0, np.int64)
     for r in prange(Ns.shape[0]):
-        run_replica(L, Ns[r], vmax, pthr, qthr, steps, discard, S0[r], S1[r], counters[r], empty, 0)
+        run_replica(L, Ns[r], vmax, kp, steps, discard, S0[r], S1[r], counters[r], empty, 0)
 
 
 @njit(cache=True)
-def run_record(L, N, vmax, pthr, qthr, steps, s0, s1, xs, vs, lanes, passes):
+def run_record(L, N, vmax, kp, steps, s0, s1, xs, vs, lanes, passes):
     """Every step of one replica, by vehicle id: position, speed and lane (row 0: the initial
     state), and the completed passes of each step (``passes[t]``)."""
     pos, vid, cnt, npos, nvid, ncnt, v, X, target, lap, brake, flag, move, out = _state(L, N)
     s0, s1 = initial_state(L, N, s0, s1, pos, vid, cnt, v, X, target, lap)
     for t in range(steps + 1):
         if t > 0:
-            s0, s1 = step(L, N, vmax, pthr, qthr, pos, vid, cnt, npos, nvid, ncnt, v, X, target, lap,
+            s0, s1 = step(L, N, vmax, kp, pos, vid, cnt, npos, nvid, ncnt, v, X, target, lap,
                           brake, flag, move, out, s0, s1)
             passes[t] = out[5]
         for ln in range(2):

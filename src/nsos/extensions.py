@@ -1,0 +1,62 @@
+"""The parameters of a point beyond the paper's model, each declared once (docs/extending.md, "A
+parameter of the point"): its type, its default, its tag in curve ids and its meaning.  ``Params``
+(nsos.params) has a field of each name; the kernels receive each in ``params.KernelPoint``; the
+CLI's flags, the config schema's keys and the tables' columns are built from this list."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+#: The start configurations of a ring replica (``start``; the kernels' codes are the index here;
+#: stream.init_state builds them, docs/model.md "Slow-to-start and start configurations")
+STARTS = ("random", "homogeneous", "jam")
+
+
+@dataclass(frozen=True)
+class Extension:
+    """A parameter of the point beyond the paper's model (a field of ``params.Params`` of the same name).
+
+    Its ``default`` is the paper's model, or where ``default_from`` names another field, that
+    field's value (p0 = p).  A table, a curve id and ``nsos simulate`` name it only where it differs
+    from its default, so the paper's tables and ids stay what they are (``Params.columns``).
+    A ``float`` extension is a probability in [0, 1] and reaches the kernels as a threshold
+    (KernelPoint), a ``str`` one is one of its ``choices`` and reaches them as its index."""
+
+    name: str
+    type: type
+    default: object = None
+    default_from: str | None = None
+    choices: tuple = ()
+    #: its tag in a curve id (``plan.Curve.id``)
+    tag: str = ""
+    #: what it means (``nsos simulate --help``, the config schema)
+    help: str = ""
+
+    def default_of(self, values: dict):
+        return values[self.default_from] if self.default_from else self.default
+
+    def check(self, value, error=ValueError) -> None:
+        """``error`` (params.ParameterError) naming a bad value."""
+        if self.type is float:
+            if (not isinstance(value, (int, float)) or isinstance(value, bool) or math.isnan(value)
+                    or not 0 <= value <= 1):
+                raise error(f"{self.name}={value!r} is invalid: {self.name} must lie in [0, 1]")
+        elif value not in self.choices:
+            raise error(f"{self.name}={value!r} is invalid: {self.name} must be one of {', '.join(self.choices)}")
+
+    def schema(self) -> dict:
+        """Its JSON schema for a config key (nsos.config)."""
+        if self.type is float:
+            return {"type": "number", "minimum": 0, "maximum": 1, "description": self.help}
+        return {"type": "string", "enum": list(self.choices), "description": self.help}
+
+
+#: The extension parameters, by name (each also a field of Params, and of KernelPoint)
+EXTENSIONS = {e.name: e for e in (
+    Extension("start", str, "random", choices=STARTS, tag="s",
+              help="start configuration: random (default; v = 0), homogeneous (equally spaced, v = min(vmax, gap)) or "
+                   "jam (one compact block at rest); the ring only (docs/model.md, \"Slow-to-start and start "
+                   "configurations\")"),
+)}
+
