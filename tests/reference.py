@@ -47,16 +47,18 @@ def initial_state(L, N, vmax, start, rng):
     raise ValueError(start)
 
 
-def step(L, vmax, pthr, qthr, x, v, rng, rule="headway"):
+def step(L, vmax, pthr, qthr, x, v, rng, rule="headway", p0thr=None):
     """One step of the rules; returns (x', v', overtaker flags, success flags) (flags by old slot).
-    ``rule`` is the reading of the failure branch of rule 2(II) (docs/model.md)."""
+    ``rule`` is the reading of the failure branch of rule 2(II) (docs/model.md); ``p0thr`` the
+    braking threshold of a vehicle standing at t (slow-to-start; None: pthr)."""
     N = len(x)
-    use_rng = pthr != 0 or qthr != 0
+    p0thr = pthr if p0thr is None else p0thr
+    use_rng = pthr != 0 or qthr != 0 or p0thr != 0
     brake, ov = [False] * N, [False] * N
     for j in range(N):
         if use_rng:
             r = rng.next()
-            brake[j] = (r >> 32) < pthr
+            brake[j] = (r >> 32) < (p0thr if v[j] == 0 else pthr)
             ov[j] = qthr != 0 and (r & 0xFFFFFFFF) < qthr and 1 <= j <= N - 2
     new_v = [None] * N
     succ = [False] * N
@@ -101,12 +103,12 @@ def step(L, vmax, pthr, qthr, x, v, rng, rule="headway"):
     return nx, nv, ov, succ
 
 
-def run(L, N, vmax, pthr, qthr, steps, s0, s1, rule="headway", start="random"):
+def run(L, N, vmax, pthr, qthr, steps, s0, s1, rule="headway", p0thr=None, start="random"):
     """Trajectory [(x, v, ov, succ)] for t = 1..steps, after the initial (x, v) at t = 0."""
     rng = Xoroshiro128Plus(s0, s1)
     x, v = initial_state(L, N, vmax, start, rng)
     out = [(list(x), list(v), [False] * N, [False] * N)]
     for _ in range(steps):
-        x, v, ov, su = step(L, vmax, pthr, qthr, x, v, rng, rule)
+        x, v, ov, su = step(L, vmax, pthr, qthr, x, v, rng, rule, p0thr)
         out.append((list(x), list(v), ov, su))
     return out

@@ -36,6 +36,7 @@ DETECTOR_SITES = (0, 250, 500, 750)  # the follow-up study's ring detectors (con
 TWOLANE_REPLICAS = 4  # replicas of a two-lane timing (its cost per update does not depend on their number)
 #: the readings a variants job simulates together (every reading but the default)
 VARIANT_RULES = tuple(r for r in READINGS if r != DEFAULT)
+P0_SLOW = 0.75  # slow-to-start: the braking probability of a standing vehicle of Barlovic et al. (1998)
 
 
 def median_time(fn, repeats):
@@ -242,6 +243,18 @@ def main(quick: bool = False, reference: bool = True, cpu: int | None = None) ->
         t_apart, t_together = (statistics.median(t) * per_update for t in ts)
         print(f"{rho:>5.2f} {t_apart:>8.2f} {t_together:>9.2f} {ratio:>6.2f}", flush=True)
     print(f"median time of the readings together / apart: {statistics.median(ratios):.2f}")
+    print(f"slow-to-start (p0 = {P0_SLOW}, Barlovic et al.'s) against p0 = p, SoA, {lanes} seeds, paired runs:")
+    print(f"{'q':>5} {'rho':>5} {'p0 = p':>8} {'p0':>8} {'ratio':>6}")
+    for q in (0.0, 0.25):
+        ratios = []
+        for rho in RHOS:
+            base, N, _ = group_call(rho, q, steps, lanes)
+            slow = group_call(rho, q, steps, lanes, p0=P0_SLOW)[0]
+            ts = paired_times([base, slow], repeats)
+            t_base, t_slow = (statistics.median(t) * 1e9 / (N * lanes * steps) for t in ts)
+            ratios.append(statistics.median(b / a for a, b in zip(ts[0], ts[1])))
+            print(f"{q:>5.2f} {rho:>5.2f} {t_base:>8.2f} {t_slow:>8.2f} {ratios[-1]:>6.2f}", flush=True)
+        print(f"median slow-to-start / p0 = p ({'NS' if q == 0 else 'NSOS'}): {statistics.median(ratios):.2f}")
     print(f"the two-lane road (kernels.twolane, {TWOLANE_REPLICAS} replicas one after the other) against the NSOS SoA "
           f"kernel at the same (rho, q), paired runs; budget two-lane/NSOS <= {TWOLANE_BUDGET:g}:")
     print(f"{'q':>5} {'rho':>5} {'two-lane':>9} {'NSOS SoA':>9} {'ratio':>6}")

@@ -58,5 +58,9 @@ EXTENSIONS = {e.name: e for e in (
               help="start configuration: random (default; v = 0), homogeneous (equally spaced, v = min(vmax, gap)) or "
                    "jam (one compact block at rest); the ring only (docs/model.md, \"Slow-to-start and start "
                    "configurations\")"),
+    Extension("p0", float, default_from="p", tag="p0",
+              help="braking probability in [0,1] of a vehicle standing at the start of the step (slow-to-start, "
+                   "Barlovic et al. 1998; default: p, the paper's model; docs/model.md, \"Slow-to-start and start "
+                   "configurations\")"),
 )}
 

@@ -72,7 +72,8 @@ class Params:
     reading ``rule`` of rule 2(II) (``nsos.readings.READINGS``, docs/model.md) and the ``model``
     (``nsos.variants.MODELS``: "nsos", or "twolane", the two-lane road, where rho = N/L < 2 vehicles
     per road length, no reading applies and there is no g(r)), and the extension parameters
-    (EXTENSIONS): the ``start`` configuration (STARTS).  Validated on construction."""
+    (EXTENSIONS): the ``start`` configuration (STARTS) and ``p0``, the braking probability of a
+    vehicle standing at the start of the step (None: p).  Validated on construction."""
 
     L: int
     rho: float
@@ -85,6 +86,7 @@ class Params:
     rule: str = DEFAULT
     model: str = DEFAULT_MODEL
     start: str = "random"
+    p0: float | None = None
 
     def __post_init__(self):
         check_params(self.L, self.rho, self.vmax, self.p, self.q, self.steps, self.discard, self.rmax, self.model)

@@ -101,4 +101,7 @@ def _readings() -> dict[str, Variant]:
 VARIANTS: dict[str, Variant] = {
     **_readings(),
     "twolane": Variant("twolane", "twolane", {}, MODELS["twolane"].doc),
+    "vdr": Variant("vdr", "nsos", {}, "slow-to-start: a standing vehicle brakes with p0 (variants.vdr.p0), a moving "
+                   "one with p (Barlovic et al. 1998; docs/model.md, \"Slow-to-start and start configurations\")",
+                   configured={"p0": 0.75}, ns_at_q0=False),
 }

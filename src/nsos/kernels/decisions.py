@@ -10,8 +10,10 @@ open road's exit).
 A point reaches every kernel as one ``params.KernelPoint`` (``params.Params.kernel_point``): the
 thresholds of its probabilities and the code of its start configuration, so that a new parameter of
 the decisions is one more entry of ``nsos.extensions`` and a change here, and the kernels that never
-read it need no edit.  Every kernel asks :func:`brake_threshold` with the vehicle's velocity at the
-start of the step, so that a velocity-dependent braking is a change of that function alone.
+read it need no edit.  The random braking is velocity-dependent (slow-to-start, Barlovic et al.
+1998): every kernel asks :func:`brake_threshold` with the vehicle's velocity at the start of the
+step, p0 for a standing vehicle (v = 0), p for a moving one; p0 = p is the NS and NSOS braking bit
+for bit.
 """
 
 import numpy as np
@@ -31,22 +33,29 @@ FLAG_OVERTAKER = 2
 
 @njit(inline="always")
 def draws_nothing(kp):
-    """p = q = 0 (``kp`` a KernelPoint): the point's dynamics are deterministic and no kernel of
+    """p = p0 = q = 0 (``kp`` a KernelPoint): the point's dynamics are deterministic and no kernel of
     the ring draws a random number (the stream stays where the initial state left it, and the early
     stop of ``lanes.py`` applies).  The cost model asks the same (``draws_nothing.py_func``)."""
-    return kp.p == 0 and kp.q == 0
+    return kp.p == 0 and kp.q == 0 and kp.p0 == 0
 
 
 @njit(inline="always")
 def brakes_nothing(kp):
-    """p = 0: no vehicle ever brakes at random (the NS rules' draws are skipped)."""
-    return kp.p == 0
+    """p = p0 = 0: no vehicle ever brakes at random (the NS rules' draws are skipped)."""
+    return kp.p == 0 and kp.p0 == 0
+
+
+@njit(inline="always")
+def slow_to_start(kp):
+    """p0 != p: the braking depends on the velocity (the structure-of-arrays rows take their own path)."""
+    return kp.p0 != kp.p
 
 
 @njit(inline="always")
 def brake_threshold(v, kp):
-    """The braking threshold of a vehicle whose velocity at the start of the step is ``v``: p."""
-    return kp.p
+    """The braking threshold of a vehicle whose velocity at the start of the step is ``v``: p0 if it
+    stands (v = 0), else p (Barlovic et al. 1998; docs/model.md, "Slow-to-start")."""
+    return kp.p0 if v == 0 else kp.p
 
 
 @njit(inline="always")

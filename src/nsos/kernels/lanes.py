@@ -39,7 +39,8 @@ from numba.extending import overload
 
 from nsos.vector_width import vector_bytes
 from .counters import C_PAIRS, C_VSUM, C_VSUM_TRANSIENT, N_COUNTERS, count_step
-from .decisions import brake_bit, brakes, brakes_nothing, draws_nothing, flag_byte, is_overtaker
+from .decisions import (FLAG_BRAKE, FLAG_OVERTAKER, brake_bit, brakes, brakes_nothing, draws_nothing, flag_byte,
+                        is_overtaker, slow_to_start)
 from .rules import RULE_GAP, RULE_NS_FAILURE
 from .stream import init_state, next_draw
 
@@ -145,12 +146,41 @@ def _draws(pthr, qthr, S0, S1, FLAGS, N, R):
 
 
 @njit(cache=True, **_ROW)
+def _draws_slow_to_start(pthr, qthr, p0thr, S0, S1, FLAGS, V, N, R):
+    """``_draws`` where p0 != p: a lane's brake bit depends on its own velocity at t (``V``), which
+    the K readings of a replica do not share.  The D drawing lanes store both decisions of their
+    high half (FLAG_BRAKE at p, bit 2 at p0), every lane copies them, and each lane then keeps the
+    one its velocity selects, so the readings still share every random number."""
+    D = uint64(S0.shape[0])
+    for j in range(N):
+        can = (j >= 1) & (j <= N - 2)
+        row = uint64(j) * R
+        for r in range(D):
+            rnd, S0[r], S1[r] = next_draw(S0[r], S1[r])
+            FLAGS[row + r] = np.uint8(flag_byte(rnd, pthr, qthr, can)) | np.uint8(brakes(rnd, p0thr) * 4)
+        for o in range(row + D, row + R, D):
+            for r in range(D):
+                FLAGS[o + r] = FLAGS[row + r]
+        for r in range(R):
+            fl = np.int64(FLAGS[row + r])
+            FLAGS[row + r] = np.uint8((fl & FLAG_OVERTAKER) | ((fl >> 2) if V[row + r] == 0 else (fl & FLAG_BRAKE)))
+
+
+@njit(cache=True, **_ROW)
 def _row_brakes(pthr, S0, S1, FLAGS, R):
     """The draws of one NS row (FLAGS[r] = brake): NS takes them row by row, beside the row that
     uses them (paired runs: 1.16-1.19x the time when one call draws the whole step first)."""
     for r in range(R):
         rnd, S0[r], S1[r] = next_draw(S0[r], S1[r])
         FLAGS[r] = brakes(rnd, pthr)
+
+
+@njit(cache=True, **_ROW)
+def _row_brakes_slow_to_start(pthr, p0thr, S0, S1, FLAGS, V, row, R):
+    """``_row_brakes`` where p0 != p: the threshold of each lane by its velocity at t (V's row)."""
+    for r in range(R):
+        rnd, S0[r], S1[r] = next_draw(S0[r], S1[r])
+        FLAGS[r] = brakes(rnd, p0thr if V[row + r] == 0 else pthr)
 
 
 @njit(cache=True, **_ROW)
@@ -185,14 +215,21 @@ def _row_deterministic(I, lead_off, vmax, X, row, X_lead, lead, V, vs, zeros, R)
 
 @njit(inline="always")
 def _step_ns(I, L, N, vmax, kp, X, V, FLAGS, S0, S1, x0, vs, zeros):
-    """One NS step of all replicas in place; slot N-1 reads slot 0's position of time t from x0."""
+    """One NS step of all replicas in place; slot N-1 reads slot 0's position of time t from x0.
+    Each row draws before it moves, so V's row is still the velocity at t when slow-to-start reads it."""
     R = uint64(S0.shape[0])
     L_ = I(L)
     vmax_ = I(vmax)
     for r in range(R):
         x0[r] = X[r]  # slot 0 moves first; slot N-1 needs where it was
     pthr = kp.p
-    if not brakes_nothing(kp):
+    if slow_to_start(kp):
+        for j in range(N - 1):
+            _row_brakes_slow_to_start(pthr, kp.p0, S0, S1, FLAGS, V, uint64(j) * R, R)
+            _row_ns(I, I(0), vmax_, X, uint64(j) * R, X, uint64(j + 1) * R, V, FLAGS, vs, zeros, R)
+        _row_brakes_slow_to_start(pthr, kp.p0, S0, S1, FLAGS, V, uint64(N - 1) * R, R)
+        _row_ns(I, L_, vmax_, X, uint64(N - 1) * R, x0, uint64(0), V, FLAGS, vs, zeros, R)
+    elif not brakes_nothing(kp):
         for j in range(N - 1):
             _row_brakes(pthr, S0, S1, FLAGS, R)
             _row_ns(I, I(0), vmax_, X, uint64(j) * R, X, uint64(j + 1) * R, V, FLAGS, vs, zeros, R)
@@ -322,7 +359,10 @@ def _step_nsos(I, L, N, vmax, kp, R, buf, U, x, xn, v, vn_, f, BK, bk, NF, nf, S
     vmax_ = I(vmax)
     # the draws of the step; rules 1 and 2(I) for slots N-1 and 0, which never overtake and are the
     # first ones the backward pass reads
-    _draws(kp.p, kp.q, S0, S1, FLAGS, N, R)
+    if slow_to_start(kp):
+        _draws_slow_to_start(kp.p, kp.q, kp.p0, S0, S1, FLAGS, V, N, R)
+    else:
+        _draws(kp.p, kp.q, S0, S1, FLAGS, N, R)
     _row_ordinary(I, L_, vmax_, X, uint64(N - 1) * R, uint64(0), V, VN, FLAGS, zeros, R)
     if N > 1:
         _row_ordinary(I, I(0), vmax_, X, uint64(0), uint64(1) * R, V, VN, FLAGS, zeros, R)
@@ -437,7 +477,7 @@ def run_group(L, N, vmax, kp, rule, steps, discard, S0in, S1in, rmax, g_every, c
     """Run R = len(S0in) replicas of the point ``kp`` (``params.KernelPoint``) together from its start
     configuration under the reading ``rule`` of rule 2(II);
     fills counters[R, :], gcount[R, :] and returns the steps it simulated: ``steps``, or fewer when
-    p = q = 0 (and no g(r)) and every replica has entered an invariant set of the deterministic
+    p = p0 = q = 0 (and no g(r)) and every replica has entered an invariant set of the deterministic
     rules (``_settled``), whose step sums it then repeats; the counters are those of all ``steps``
     either way.
 
@@ -553,7 +593,7 @@ def _run_lanes(I, per_vector, L, N, vmax, kp, rules, steps, discard, S0in, S1in,
     BK, NF = _row_readings(I, rules, buf, U)
     counters[:, :, :] = 0
     gcount[:, :, :] = 0
-    # p = q = 0 without g(r): a replica that enters an invariant set repeats its step sums forever,
+    # p = p0 = q = 0 without g(r): a replica that enters an invariant set repeats its step sums forever,
     # so once all have, the remaining steps are added in closed form (exact: integer sums)
     settle = draws_nothing(kp) and rmax == 0
     vs_inf = np.full(R, -1, np.int64)
