@@ -114,3 +114,10 @@ def test_the_cli_writes_the_start_column(tmp_path):
     assert r.returncode == 0, r.stderr
     df = pd.read_csv(out)
     assert df.columns[-1] == "start" and (df.start == "homogeneous").all() and (df.mean_velocity == 5).all()
+
+
+def test_the_speed_series_starts_with_the_start_configuration():
+    """v̄(0) is the start's mean speed: vmax for a free homogeneous start, 0 from rest."""
+    r = S.simulate(600, 0.1, 5, 0.25, 0.0, 100, 10, 0, series_every=10, start="homogeneous")
+    assert r.vbar[0] == 5 and S.simulate(600, 0.1, 5, 0.25, 0.0, 100, 10, 0, series_every=10).vbar[0] == 0
+    assert S.simulate(600, 0.1, 5, 0.25, 0.5, 100, 10, 0, series_every=10, model="twolane").vbar[0] == 0

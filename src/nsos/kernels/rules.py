@@ -238,13 +238,13 @@ def run_replica(L, N, vmax, kp, rule, steps, discard, s0, s1, rmax, g_every, cou
 
     Fills ``counters`` (N_COUNTERS int64), ``gcount`` (rmax+1 int64, only when rmax > 0, every
     ``g_every``-th sampled step) and, when ``series_every > 0``, ``series[k] = sum_j v_j(t)`` at
-    t = k * series_every (t = 0 included).
+    t = k * series_every (t = 0, the start configuration, included).
     """
     x, v, scratch, s0, s1 = _initial_state(L, N, vmax, kp.start, s0, s1)
     for c in range(N_COUNTERS):
         counters[c] = 0
     if series_every > 0 and series.shape[0] > 0:
-        series[0] = 0
+        series[0] = v.sum()  # the start's speeds (0 but for the homogeneous start)
     for t in range(1, steps + 1):
         # the step reports the adjacent pairs of the configuration it starts from (time t-1)
         s0, s1, vs, zeros, dr, ns = _step(L, N, vmax, kp, rule, x, v, scratch, s0, s1)

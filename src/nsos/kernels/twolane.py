@@ -284,7 +284,7 @@ def run_replica(L, N, vmax, kp, steps, discard, s0, s1, counters, series, series
     for c in range(N_COUNTERS_TWOLANE):
         counters[c] = 0
     if series_every > 0 and series.shape[0] > 0:
-        series[0] = 0
+        series[0] = v.sum()  # the start's speeds
     for t in range(1, steps + 1):
         s0, s1 = step(L, N, vmax, kp, pos, vid, cnt, npos, nvid, ncnt, v, X, target, lap, brake,
                       flag, move, out, s0, s1)
