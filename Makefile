@@ -6,7 +6,7 @@ SNAKEMAKE := $(VENV)/bin/snakemake
 export NUMBA_CACHE_DIR ?= $(CURDIR)/.numba_cache
 JOBS ?= 2
 
-.PHONY: venv test test-unit layers figures variants docs-variants followup docs-followup figures-ci figures-from-tables docs-figures report lint format bench estimate calibrate clean
+.PHONY: venv test test-unit layers figures variants docs-variants followup docs-followup vdr docs-vdr figures-ci figures-from-tables docs-figures report lint format bench estimate calibrate clean
 
 venv: $(VENV)/.installed
 
@@ -52,6 +52,16 @@ docs-followup: followup
 	mkdir -p docs/followup
 	cp results/followup/followup.md results/followup/followup.json docs/followup/
 	cp paper_figures/followup/*.png docs/followup/
+
+## make vdr: the slow-to-start study — hysteresis, metastability under overtaking (results/vdr/, paper_figures/vdr/)
+vdr: venv
+	$(SNAKEMAKE) -j$(JOBS) vdr
+
+## make docs-vdr: the slow-to-start run, its report, JSON and figures copied under docs/vdr (committed)
+docs-vdr: vdr
+	mkdir -p docs/vdr
+	cp results/vdr/vdr.md results/vdr/vdr.json docs/vdr/
+	cp paper_figures/vdr/*.png docs/vdr/
 
 figures-ci: venv
 	$(SNAKEMAKE) -j$(JOBS) --configfile=config/ci.yaml all

@@ -3,6 +3,7 @@
 #   snakemake -j2 --configfile config/ci.yaml all    # reduced
 #   snakemake -j2 variants                           # the claims under the other readings of rule II
 #   snakemake -j2 followup                           # the follow-up study (docs/followup.md)
+#   snakemake -j2 vdr                                # the slow-to-start study (docs/vdr.md)
 # The config is validated against src/nsos/config.schema.yaml by nsos.config (workflow/rules/common.smk).
 from snakemake.utils import min_version
 
@@ -19,6 +20,7 @@ include: "workflow/rules/analysis.smk"
 include: "workflow/rules/figures.smk"
 include: "workflow/rules/variants.smk"
 include: "workflow/rules/followup.smk"
+include: "workflow/rules/vdr.smk"
 
 
 rule all:

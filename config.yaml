@@ -36,6 +36,23 @@ followup:
                 q: [0.0, 0.5], rules: [headway, ns-failure], points: [[0.1, 0.6], [0.3, 0.4], [0.6, 0.1], [0.45, 0.2], [0.8, 0.9]]}
   criterion: {cc_max: 0.3, stopped_max: 0.05, sigmas: 4, tau_max: 30}
 
+# --- the slow-to-start study (chosen; `snakemake -j2 vdr`, docs/vdr/; every key in the schema) ---
+vdr:
+  L: 1000
+  vmax: 5
+  p: 0.015625        # Barlovic et al.'s 1/64
+  p0: [0.75, 0.5]    # Barlovic et al.'s 0.75, and one more
+  q: [0.1, 0.25, 0.5, 1.0]
+  readings: [headway, gap, ns-failure]
+  grid: ["0.02:0.40:0.01"]
+  steps: 20000
+  discard: 10000
+  seeds: 64
+  sigmas: 3
+  min_gap: 0.05
+  bootstrap: 200
+  lifetime: {grid: ["0.06:0.20:0.01"], steps: 20000, seeds: 32, every: 10}
+
 # --- density grids (chosen): numbers and "start:stop:step" segments (stop included) ---
 grids:
   fd: ["0.01:0.30:0.01", "0.32:0.96:0.04", 0.98]     # fundamental diagrams, S(rho), m(rho)

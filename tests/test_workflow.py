@@ -214,6 +214,23 @@ def test_followup_on_the_reduced_config(full_run):
     assert "Nothing to be done" in (lambda r: r.stdout + r.stderr)(smk(full_run, "-n", *CI, "all"))
 
 
+def test_vdr_on_the_reduced_config(full_run):
+    """`vdr` runs the slow-to-start study's parts (one job each) and its report: every verdict of one
+    of the four kinds, the JSON beside it, every figure; `all` stays up to date."""
+    smk(full_run, "-j2", *CI, "vdr")
+    text = (full_run / "results/vdr/vdr.md").read_text()
+    rows = [line for line in text.splitlines() if line.startswith("| ") and "**" in line]
+    assert len(rows) >= 6  # control, two of Barlovic et al.'s, two lifetimes, two readings at q = 0.5
+    for line in rows:
+        assert re.search(r"\*\*(reproduced|partly|not reproduced|unresolved( at \d+ seeds)?)\*\*", line), line
+    doc = json.loads((full_run / "results/vdr/vdr.json").read_text())
+    assert set(doc["sections"]) == {"control", "barlovic", "lifetimes", "overtaking"}
+    assert len(doc["sections"]["overtaking"]) == 2 and doc["windows"]
+    pngs = list((full_run / "paper_figures/vdr").glob("*.png"))
+    assert len(pngs) == 4 and all(p.stat().st_size > 1000 for p in pngs)
+    assert "Nothing to be done" in (lambda r: r.stdout + r.stderr)(smk(full_run, "-n", *CI, "all"))
+
+
 def test_a_plot_key_reruns_only_its_figure(full_run):
     r = smk(full_run, "-n", *CI, "all")
     assert "Nothing to be done" in r.stdout + r.stderr

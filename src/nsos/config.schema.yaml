@@ -133,6 +133,35 @@ properties:
           stopped_max: {type: number, minimum: 0, maximum: 1, default: 0.05, description: "share of the steps with a standing vehicle on the detector above which the state is jammed (stop-and-go)"}
           sigmas: {type: number, exclusiveMinimum: 0, default: 4, description: "a point is decided when its bounds are cleared by this many standard errors over seeds"}
           tau_max: {type: integer, minimum: 1, default: 30, description: "largest lag of the autocorrelations (intervals)"}
+  vdr:
+    type: object
+    description: "the `vdr` target (not part of `all`): slow-to-start (velocity-dependent randomization, Barlovic et al. 1998) — the hysteresis loop from the homogeneous and the jammed start, its window of metastability and the lifetime of the homogeneous state, under NS and under NSOS (docs/vdr.md)"
+    default: {}
+    additionalProperties: false
+    properties:
+      L: {type: integer, minimum: 10, default: 1000, description: "ring length"}
+      vmax: {type: integer, minimum: 1, default: 5, description: "maximum velocity"}
+      p: {$ref: "#/definitions/prob", default: 0.015625, description: "braking probability of a moving vehicle (Barlovic et al.'s 1/64)"}
+      p0: {$ref: "#/definitions/probs", default: [0.75, 0.5], description: "braking probabilities of a standing vehicle, each a hysteresis loop (the first: Barlovic et al.'s 0.75; the control p = 0 runs at it)"}
+      q: {$ref: "#/definitions/probs", default: [0.1, 0.25, 0.5, 1.0], description: "the overtaking probabilities of the NSOS loops (q = 0, the NS model, always runs)"}
+      readings: {type: array, items: {type: string}, minItems: 1, uniqueItems: true, default: [headway, gap, ns-failure], description: "the readings of rule 2(II) of the NSOS loops (nsos.readings.READINGS), simulated together on the same random numbers"}
+      grid: {$ref: "#/definitions/grid", default: ["0.02:0.40:0.01"], description: "densities of the loops (equally spaced: the window's width is its points times the spacing)"}
+      steps: {type: integer, minimum: 2, default: 20000, description: "steps per run"}
+      discard: {type: integer, minimum: 0, default: 10000, description: "unsampled first steps (< steps): both branches are averaged over the same later steps"}
+      seeds: {type: integer, minimum: 2, default: 64, description: "seeds per point of the loops (a seed's two starts share its random numbers)"}
+      sigmas: {type: number, exclusiveMinimum: 0, default: 3, description: "a density is metastable where the homogeneous start's flow exceeds the jammed start's by more than this many standard errors"}
+      min_gap: {type: number, minimum: 0, default: 0.05, description: "and by more than this fraction of the homogeneous start's flow (a second branch, not a slow relaxation of the headways; docs/vdr.md)"}
+      bootstrap: {type: integer, minimum: 10, default: 200, description: "bootstrap resamples over seeds for the σ of the window's edges and width"}
+      lifetime:
+        type: object
+        description: "the time to the first jam (the mean speed below vmax - 1) from the homogeneous start, per seed, at the first reading"
+        default: {}
+        additionalProperties: false
+        properties:
+          grid: {$ref: "#/definitions/grid", default: ["0.06:0.20:0.01"], description: "densities"}
+          steps: {type: integer, minimum: 2, default: 20000, description: "steps per run (a seed that never breaks down counts as longer than this)"}
+          seeds: {type: integer, minimum: 2, default: 32, description: "seeds per density"}
+          every: {type: integer, minimum: 1, default: 10, description: "the mean speed is looked at every this many steps (the time's resolution)"}
   plan_cores: {type: integer, minimum: 1, default: 2, description: "cores the job layout is planned for: a curve whose one job would run longer than the predicted total work / plan_cores is split into runs of densities (then seeds), so that the critical path shrinks with the cores (nsos estimate --cores K); the results do not depend on it"}
   min_job_s: {type: number, minimum: 0, default: 30, description: "no layout splits a curve into jobs shorter than this on average (seconds predicted by nsos.costmodel): a shorter job spends about as long starting (interpreter, imports, numba cache; seconds more on a cluster) as it saves; the results do not depend on it"}
   threads: {type: integer, minimum: 1, default: 1, description: "numba threads of a simulation job (snakemake threads:)"}

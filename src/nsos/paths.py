@@ -25,6 +25,11 @@ FOLLOWUP = f"{RESULTS}/followup"
 FOLLOWUP_REPORT = f"{FOLLOWUP}/followup.md"
 FOLLOWUP_JSON = f"{FOLLOWUP}/followup.json"
 FOLLOWUP_PROVENANCE = f"{FOLLOWUP}/provenance.json"
+#: the slow-to-start study (snakemake -j2 vdr): its tables, report and figures
+VDR = f"{RESULTS}/vdr"
+VDR_REPORT = f"{VDR}/vdr.md"
+VDR_JSON = f"{VDR}/vdr.json"
+VDR_PROVENANCE = f"{VDR}/provenance.json"
 
 #: the published copy of a run (make docs-figures, make docs-variants; nsos render reads it)
 DOCS = "docs"
@@ -34,6 +39,7 @@ DOCS_VARIANTS = f"{DOCS}/variants"
 DOCS_REPORT = f"{DOCS}/reproduction.md"
 DOCS_CLAIMS = f"{DOCS}/claims.json"
 DOCS_FOLLOWUP = f"{DOCS}/followup"
+DOCS_VDR = f"{DOCS}/vdr"
 
 
 def followup_table(name: str) -> str:
@@ -42,6 +48,14 @@ def followup_table(name: str) -> str:
 
 def followup_figure(name: str, ext: str) -> str:
     return f"{FIGURES}/followup/{name}.{ext}"
+
+
+def vdr_table(name: str) -> str:
+    return f"{VDR}/{name}.csv"
+
+
+def vdr_figure(name: str, ext: str) -> str:
+    return f"{FIGURES}/vdr/{name}.{ext}"
 
 
 def variant(reading: str) -> str:
@@ -145,4 +159,9 @@ def run_path(published_path: str) -> str | None:
             return followup_figure(p.stem, "png")
         if p.name in (PurePosixPath(FOLLOWUP_REPORT).name, PurePosixPath(FOLLOWUP_JSON).name):
             return f"{FOLLOWUP}/{p.name}"
+    if p.parent.as_posix() == DOCS_VDR:
+        if p.suffix == ".png":
+            return vdr_figure(p.stem, "png")
+        if p.name in (PurePosixPath(VDR_REPORT).name, PurePosixPath(VDR_JSON).name):
+            return f"{VDR}/{p.name}"
     return None

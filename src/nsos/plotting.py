@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+from typing import Callable
+
 import matplotlib
 
 matplotlib.use("Agg")
@@ -51,3 +54,22 @@ def save(fig, pdf: str, png: str, provenance: dict | None = None):
 
 def subtitle(ax, letter, text):
     ax.set_title(f"({letter}) {text}", loc="left", fontsize="medium")
+
+
+@dataclass(frozen=True)
+class StudyFigure:
+    """One figure of a study beyond the paper (nsos.followup, nsos.vdr): its file stem, what it shows,
+    the study tables it reads besides the report's JSON, and ``draw(tables, doc, study_config)``."""
+
+    name: str
+    caption: str
+    tables: tuple
+    draw: Callable
+
+
+def find_figure(figures: tuple, name: str) -> StudyFigure:
+    """The entry ``name`` of a study's figure registry; ValueError naming the valid ones."""
+    for f in figures:
+        if f.name == name:
+            return f
+    raise ValueError(f"figure={name!r} is invalid: one of {', '.join(f.name for f in figures)}")

@@ -21,6 +21,8 @@ from . import costmodel, paths
 from .figures import FIGURES, Figure, plot_config, table_config
 from .followup import plots as followup_plots
 from .followup import study as followup_study
+from .vdr import plots as vdr_plots
+from .vdr import study as vdr_study
 from .config import ConfigError
 from .grids import expand_grid
 from .params import ParameterError
@@ -62,6 +64,10 @@ FOLLOWUP_SOURCES = ("kernels/stream.py", "kernels/decisions.py", "kernels/counte
 FOLLOWUP_REPORT_SOURCES = ("followup/report.py", "followup/render.py", "synchronized.py", "detection.py",
                            "openroad.py", "report/verdicts.py", "provenance.py")
 FOLLOWUP_PLOT_SOURCES = ("followup/plots.py", "followup/render.py", "plotting.py", "openroad.py")
+#: the slow-to-start study's simulations (the ring's kernels and API) and its report and figures
+VDR_SOURCES = (*CORE_SOURCES, "grids.py", "vdr/study.py")
+VDR_REPORT_SOURCES = ("vdr/report.py", "vdr/study.py", "provenance.py")
+VDR_PLOT_SOURCES = ("vdr/plots.py", "plotting.py")
 
 
 def check_config(config: dict, figures) -> None:
@@ -132,10 +138,17 @@ class Workflow:
         self.followup_hash = source_hash(*FOLLOWUP_SOURCES)
         self.followup_report_hash = source_hash(*FOLLOWUP_REPORT_SOURCES)
         self.followup_plot_hash = source_hash(*FOLLOWUP_PLOT_SOURCES)
+        self.vdr_hash = source_hash(*VDR_SOURCES)
+        self.vdr_report_hash = source_hash(*VDR_REPORT_SOURCES)
+        self.vdr_plot_hash = source_hash(*VDR_PLOT_SOURCES)
         try:
             followup_study.check(self.config["followup"])
         except ParameterError as e:
             raise ConfigError(f"followup: {e}") from None
+        try:
+            vdr_study.check(self.config["vdr"])
+        except ParameterError as e:
+            raise ConfigError(f"vdr: {e}") from None
 
     # --- readings and their output prefixes ---------------------------------------------------
 
@@ -330,6 +343,24 @@ class Workflow:
     def followup_targets(self) -> list[str]:
         """`followup`: its report, the report's JSON and its figures."""
         return [paths.FOLLOWUP_REPORT, paths.FOLLOWUP_JSON, *self.followup_figures()]
+
+    # --- the slow-to-start study (vdr.smk) -------------------------------------------------------
+
+    def vdr_parts(self) -> dict[str, list[str]]:
+        """{part: its tables} (nsos.vdr.study.PARTS)."""
+        return {part: [paths.vdr_table(t) for t in tables] for part, tables in vdr_study.PARTS.items()}
+
+    def vdr_figure_names(self) -> tuple:
+        return vdr_plots.NAMES
+
+    def vdr_figure_tables(self, name: str) -> list[str]:
+        """The study tables one figure of nsos.vdr.plots.FIGURES reads (beside vdr.json)."""
+        return [paths.vdr_table(t) for t in vdr_plots.figure(name).tables]
+
+    def vdr_targets(self) -> list[str]:
+        """`vdr`: its report, the report's JSON and its figures."""
+        return [paths.VDR_REPORT, paths.VDR_JSON,
+                *(paths.vdr_figure(n, ext) for n in vdr_plots.NAMES for ext in ("pdf", "png"))]
 
     def variants_targets(self) -> list[str]:
         cmp = self.twolane_compared()

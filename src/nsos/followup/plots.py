@@ -14,15 +14,12 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-from typing import Callable
-
 import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 
 from ..openroad import tasep_current
-from ..plotting import SYMBOL, band, fmt, palette, subtitle
+from ..plotting import SYMBOL, StudyFigure, band, find_figure, fmt, palette, subtitle
 
 #: the density of the series figure: inside NSOS's decoupled window at p = 0.25, q = 0.5, where NS jams
 SERIES_RHO = 0.2
@@ -167,17 +164,6 @@ def phase(ph: pd.DataFrame, bounds: pd.DataFrame):
     return fig
 
 
-@dataclass(frozen=True)
-class StudyFigure:
-    """One figure of the follow-up study: its file stem, what it shows, the study tables it reads
-    (nsos.followup.study.PARTS) besides the report's JSON, and ``draw(tables, doc, fc)``."""
-
-    name: str
-    caption: str
-    tables: tuple
-    draw: Callable
-
-
 #: the study's figures, each declared once (the workflow generates one rule per entry)
 FIGURES = (
     StudyFigure("calibration", "the open road at vmax = 1 against the exact TASEP current, and z", (),
@@ -197,7 +183,4 @@ NAMES = tuple(f.name for f in FIGURES)
 
 
 def figure(name: str) -> StudyFigure:
-    for f in FIGURES:
-        if f.name == name:
-            return f
-    raise ValueError(f"figure={name!r} is invalid: one of {', '.join(NAMES)}")
+    return find_figure(FIGURES, name)
