@@ -165,13 +165,15 @@ def verdicts(win: pd.DataFrame, life: pd.DataFrame, vc: dict, branches: pd.DataF
 
             r = float(spearmanr(g["rho"][fin], t[fin]).statistic)
             verdict = REPRODUCED if r < -0.5 else (PARTLY if r < 0 else NOT_REPRODUCED)
-            reason = (f"median time to the first jam over {int(g['seeds'].iloc[0])} seeds at the {int(fin.sum())} "
-                      f"densities where more than half broke down: {t[fin][0]:.0f} (rho = {g['rho'][fin].iloc[0]:.3f}) "
-                      f"… {t[fin][-1]:.0f} (rho = {g['rho'][fin].iloc[-1]:.3f}); Spearman {r:.2f}")
+            reason = (f"p0 = {p0:g}, q = {q:g}: the median time to the first jam over {int(g['seeds'].iloc[0])} "
+                      f"seeds, at the {int(fin.sum())} densities where more than half broke down, falls from "
+                      f"{t[fin][0]:.0f} steps (rho = {g['rho'][fin].iloc[0]:.3f}) to {t[fin][-1]:.0f} (rho = "
+                      f"{g['rho'][fin].iloc[-1]:.3f}); Spearman {r:.2f}")
         else:
             verdict, r = UNRESOLVED, float("nan")
-            reason = (f"fewer than 3 densities with different median times (more than half of the "
-                      f"{int(g['seeds'].iloc[0])} seeds broken down within {int(g['steps'].iloc[0])} steps)")
+            reason = (f"p0 = {p0:g}, q = {q:g}: at {int(fin.sum())} densities did more than half of the "
+                      f"{int(g['seeds'].iloc[0])} seeds break down within {int(g['steps'].iloc[0])} steps (with "
+                      "different medians); elsewhere the homogeneous state outlives the run")
         out["lifetimes"].append(_v(verdict, reason, claim="the metastable state lives shorter at higher density",
                                    p0=float(p0), q=float(q), spearman=r))
     # the new question: does overtaking shrink, close or widen the window?
