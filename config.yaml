@@ -17,7 +17,7 @@ threads: 1         # numba threads per simulation job (-j2 then runs two jobs at
 
 # --- the reading of rule 2(II) (docs/model.md) ---
 rule: headway      # for `all`; `snakemake -j2 variants` runs the others
-variants: {names: [gap, ns-failure, twolane], figures: [3, 5, 12, 14],
+variants: {names: [gap, ns-failure, twolane, vdr], figures: [3, 5, 12, 14],
            twolane: {seeds: 6, figures: [3, 4, 5, 6, 7, 8], compare: 7}}   # seeds chosen: the two-lane kernel is the slowest
 
 # --- the follow-up study (chosen; `snakemake -j2 followup`, docs/followup/; every key in the schema) ---

@@ -163,12 +163,14 @@ def test_tables_have_columns_and_sane_values(full_run):
 
 
 def test_variants_on_the_reduced_config(full_run):
-    """`variants` simulates only the q > 0 curves of the other variants, each (curve, block) under
-    both readings in one job and the two-lane road's alone, writes the claims table, the figures per
-    variant and the two-lane comparison, and leaves `all` up to date."""
+    """`variants` simulates only the q > 0 curves of the other readings, each (curve, block) under
+    both readings in one job, and the two-lane road's and slow-to-start's curves alone (vdr's q = 0
+    curves too: they are not the NS model), writes the claims table, the figures per variant and the
+    two-lane comparison, and leaves `all` up to date."""
     dry = smk(full_run, "-n", *CI, "variants").stdout
     alone = re.findall(r"^rule simulate:\n(?:.*\n)*?\s+output: (.*)\n", dry, re.M)
-    assert alone and all(re.fullmatch(r"results/sim/\S+_twolane/seeds\S+\.csv", o) for o in alone)
+    assert alone and all(re.fullmatch(r"results/sim/\S+_(twolane|p0\S+_vdr)/seeds\S+\.csv", o) for o in alone)
+    assert any(re.fullmatch(r"results/sim/\S+_q0_\S+_vdr/seeds\S+\.csv", o) for o in alone)
     jobs = re.findall(r"^rule simulate_readings:\n.*\n\s+output: (.*)\n", dry, re.M)
     assert jobs and len(jobs) + len(alone) == len(re.findall(r"wildcards: curve=\S+, block", dry))
     for outs in jobs:
@@ -181,11 +183,14 @@ def test_variants_on_the_reduced_config(full_run):
     cfg = yaml.safe_load((full_run / "config/ci.yaml").read_text())
     two = cfg["variants"]["twolane"]
     computed = report.claims_within(set(two["figures"]))
-    assert len(rows) == 12  # a verdict per reading, and on the two-lane road where it simulates the figures
+    names = ["headway", *cfg["variants"]["names"]]
+    assert names == ["headway", "gap", "ns-failure", "twolane", "vdr"]
+    assert len(rows) == 12  # a verdict per variant, on the two-lane road where it simulates the figures
     for line in rows:
         n = int(line.split("|")[1])
-        assert line.count("**") == (8 if n in computed else 6) and ("not computed" in line) == (n not in computed)
-    assert "| headway | gap | ns-failure | twolane |" in text and "## The flow at the largest q" in text
+        assert line.count("**") == 2 * (len(names) - (n not in computed)) and ("not computed" in line) == (n not in computed)
+    assert "| " + " | ".join(names) + " |" in text and "## The flow at the largest q" in text
+    assert "- **vdr**: slow-to-start" in text
     assert "## The one-lane abstraction against the two-lane road" in text
     for n in cfg["variants"]["figures"]:
         for rule in cfg["variants"]["names"]:

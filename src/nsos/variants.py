@@ -79,6 +79,12 @@ class Variant:
         """What it appends to a curve's id: nothing for the paper's own variant."""
         return "" if self.name == DEFAULT else "_" + self.name.replace("-", "")
 
+    @property
+    def reading_only(self) -> bool:
+        """It runs the ring's model and differs from the paper's only in the reading of rule 2(II)
+        (its curves are the main run's points under another reading, simulated in the same jobs)."""
+        return self.model == DEFAULT_MODEL and set(self.overrides) <= {"rule"} and not self.configured
+
     def settings(self, config: dict) -> dict:
         """Its section of the config (``variants.<name>``; {} where it has none)."""
         return dict(config.get("variants", {}).get(self.name) or {})

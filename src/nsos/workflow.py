@@ -128,8 +128,9 @@ class Workflow:
                 if old is None or old.seeds < c.seeds:
                     self.curves.curves[c.id] = c
         #: readings simulated together in one job per (curve, block) (their curve ids carry a suffix;
-        #: another model shares no kernel with them and runs alone)
-        self.fused = [r for r in self.other_readings if VARIANTS[r].suffix and VARIANTS[r].model == DEFAULT_MODEL]
+        #: another model shares no kernel with them, and a variant that sets further parameters has
+        #: curves of its own points: each runs alone)
+        self.fused = [r for r in self.other_readings if VARIANTS[r].suffix and VARIANTS[r].reading_only]
         self.check_layouts()
         #: each model's source hash (``model_sources``); the ring's is the core hash
         self.model_hashes = {m: source_hash(*model_sources(m)) for m in MODELS}
