@@ -18,7 +18,8 @@ threads: 1         # numba threads per simulation job (-j2 then runs two jobs at
 # --- the reading of rule 2(II) (docs/model.md) ---
 rule: headway      # for `all`; `snakemake -j2 variants` runs the others
 variants: {names: [gap, ns-failure, twolane, vdr], figures: [3, 5, 12, 14],
-           twolane: {seeds: 6, figures: [3, 4, 5, 6, 7, 8], compare: 7}}   # seeds chosen: the two-lane kernel is the slowest
+           twolane: {seeds: 6, figures: [3, 4, 5, 6, 7, 8], compare: 7},   # seeds chosen: the two-lane kernel is the slowest
+           vdr: {p0: 0.75, figures: [3, 4, 5, 6, 7, 8, 11, 12, 13, 14]}}   # chosen: Figs. 9-10 are the relaxation at p = 0 and 0.05, whose claims are about the NS model; with p0 > 0 no run stops early
 
 # --- the follow-up study (chosen; `snakemake -j2 followup`, docs/followup/; every key in the schema) ---
 followup:

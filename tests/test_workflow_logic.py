@@ -23,8 +23,10 @@ def wf():
 
 
 def test_the_readings_have_their_plans_and_share_the_ns_curves(wf):
-    assert list(wf.plans) == ["", "variants/gap/", "variants/ns-failure/", "variants/twolane/"]
-    assert wf.fused == ["gap", "ns-failure"]
+    assert list(wf.plans) == ["", "variants/gap/", "variants/ns-failure/", "variants/twolane/", "variants/vdr/"]
+    assert wf.fused == ["gap", "ns-failure"]  # the readings; vdr sets p0, its points are its own
+    vdr = wf.plans["variants/vdr/"]
+    assert vdr.curves and all(i.endswith("_p00.75_vdr") and c.point()["p0"] == 0.75 for i, c in vdr.curves.items())
     main, gap = wf.plans[""], wf.plans["variants/gap/"]
     assert {i for i in gap.curves if i in main.curves} == {i for i, c in main.curves.items() if c.q == 0}
     assert set(wf.curves.curves) == set().union(*(pl.curves for pl in wf.plans.values()))
@@ -132,15 +134,17 @@ def test_targets(wf):
     assert v[0] == paths.VARIANTS_TABLE
     numbers = wf.config["variants"]["figures"]
     two = [n for n in numbers if n in wf.config["variants"]["twolane"]["figures"]]
-    # readings x figures x (pdf, png), the two-lane road's figures, its comparison figure
-    assert len(v) - 1 == 2 * 2 * len(numbers) + 2 * len(two) + 2
+    # (readings, vdr) x figures x (pdf, png), the two-lane road's figures, its comparison figure
+    assert len(v) - 1 == 3 * 2 * len(numbers) + 2 * len(two) + 2
+    assert f"paper_figures/variants/vdr/{figure(12).name}.png" in v
     assert f"paper_figures/variants/gap/{figure(3).name}.png" in v
     assert f"paper_figures/variants/twolane/{figure(3).name}.png" in v
     assert f"paper_figures/variants/twolane/{figure(12).name}.png" not in v  # g(r) does not apply
     assert "paper_figures/variants/twolane/twolane_compare.png" in v
     assert wf.variants_claims() == {"headway": "results/claims.json", "gap": "results/variants/gap/claims.json",
                                     "ns-failure": "results/variants/ns-failure/claims.json",
-                                    "twolane": "results/variants/twolane/claims.json"}
+                                    "twolane": "results/variants/twolane/claims.json",
+                                    "vdr": "results/variants/vdr/claims.json"}
     rx = re.compile(wf.variant_regex())
     assert rx.fullmatch("") and rx.fullmatch("variants/gap/") and not rx.fullmatch("variants/headway/")
 
