@@ -2,6 +2,8 @@
 stationary current is exact in its three phases (nsos.openroad.tasep_current), for q = 0 and for
 NSOS under the ns-failure reading; and its invariants."""
 
+import re
+
 import numpy as np
 import pytest
 
@@ -103,3 +105,37 @@ def test_cli_writes_flow_and_density(tmp_path):
     assert len(df) == 2 and {"flow", "density"} <= set(df.columns)
     assert (df["density"] > 0).all() and (df["density"] < 0.5).all()  # the low-density phase
     assert cli.main(["simulate", "--alpha", "0.3", "--out", str(out)]) == 2  # --alpha without --boundary open
+
+
+def test_an_open_road_point_is_one_params_value():
+    """The open road is a Params with boundary="open": its stream, kernel point and columns come from
+    the value, simulate_open is run_open of it, and a ring point takes no boundary rates."""
+    from nsos.openroad import OPEN_COLUMNS, open_point, run_open
+    from nsos.params import Params
+
+    P = open_point(100, 5, 0.25, 0.5, 0.6, 0.7, 400, 100, "gap", p0=0.5)
+    assert P == Params(100, None, 5, 0.25, 0.5, 400, 100, rule="gap", boundary="open", alpha=0.6, beta=0.7, p0=0.5)
+    assert P.start is None and P.extensions() == {"p0": 0.5}
+    assert P.stream(3) == open_stream_state(100, 5, 0.25, 0.5, 0.6, 0.7, 3) != P.stream(4)
+    assert P.kernel_point() == kernel_point(0.25, 0.5, 0.6, 0.7, p0=0.5)
+    assert list(P.columns()) == OPEN_COLUMNS[:8] + ["p0"]
+    a, b = run_open(P, 3), simulate_open(100, 5, 0.25, 0.5, 0.6, 0.7, 400, 100, 3, "gap", p0=0.5)
+    assert a.row() == b.row() and a.row()["p0"] == 0.5
+    with pytest.raises(ParameterError, match=r"alpha=0.6 applies only to boundary='open'"):
+        Params(100, 0.3, 5, 0.25, 0.5, 400, 100, alpha=0.6)
+    with pytest.raises(ParameterError, match="run_open runs open-road points"):
+        run_open(Params(100, 0.3, 5, 0.25, 0.5, 400, 100), 0)
+
+
+@pytest.mark.parametrize("kw,needle", [
+    ({"boundary": "closed"}, "boundary='closed' is invalid"), ({"rho": 0.3}, "rho=0.3 does not apply to the open road"),
+    ({"model": "twolane"}, "model='twolane' does not apply to the open road"), ({"start": "jam"}, "start='jam'"),
+    ({"beta": None}, "beta=None is invalid"), ({"alpha": -0.1}, "alpha=-0.1 is invalid"), ({"L": 6}, "L=6"),
+    ({"rmax": 3}, "rmax=3 does not apply"), ({"rule": "bogus"}, "rule='bogus' is invalid on the open road"),
+    ({"discard": 400}, "discard=400"), ({"p0": 1.5}, "p0=1.5")])
+def test_a_bad_open_road_point_is_named(kw, needle):
+    from nsos.params import Params
+
+    base = dict(L=100, rho=None, vmax=5, p=0.25, q=0.5, steps=400, discard=100, boundary="open", alpha=0.6, beta=0.7)
+    with pytest.raises(ParameterError, match=re.escape(needle)):
+        Params(**{**base, **kw})

@@ -9,7 +9,7 @@ import sys
 
 from . import paths
 from .detection import MINUTE
-from .params import EXTENSIONS, FIELD_HELP, ParameterError, Params
+from .params import BOUNDARIES, EXTENSIONS, FIELD_HELP, OPEN_FIELDS, ParameterError, Params
 from .readings import DEFAULT, READINGS
 from .variants import DEFAULT_MODEL, MODELS
 
@@ -131,7 +131,7 @@ def _cmd_simulate_open(a) -> int:
     import pandas as pd
 
     from .detection import check_detectors
-    from .openroad import OPEN_COLUMNS, check_open, simulate_open
+    from .openroad import OPEN_COLUMNS, open_point, run_open
 
     if a.rho is not None:
         raise ParameterError(f"--rho {a.rho} does not apply to --boundary open: the road starts empty and its "
@@ -146,15 +146,15 @@ def _cmd_simulate_open(a) -> int:
     rule = a.rule or DEFAULT
     sites = _detector_args(a)
     ext = _extensions(a)
+    P = open_point(a.L, a.vmax, a.p, a.q, a.alpha, a.beta, a.steps, discard, rule, **ext)
     for s in seeds:  # every seed is checked before anything runs or is written
-        check_open(a.L, a.vmax, a.p, a.q, a.alpha, a.beta, a.steps, discard, s, rule, **ext)
+        P.stream(s)
     if sites is not None:
         check_detectors(sites, a.interval, a.L, a.steps - discard, boundary="open")
     rows, series = [], []
     with progress(seeds, "nsos simulate: seeds") as it:
         for s in it:
-            r = simulate_open(a.L, a.vmax, a.p, a.q, a.alpha, a.beta, a.steps, discard, s, rule, **ext,
-                              **({"sites": sites, "interval": a.interval} if sites is not None else {}))
+            r = run_open(P, s, **({"sites": sites, "interval": a.interval} if sites is not None else {}))
             rows.append(r.row())
             if sites is not None:
                 series.append(r.detectors.frame())
@@ -327,12 +327,9 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--out", type=str, required=True, help="CSV file to write, '-' for stdout")
     s.add_argument("--threads", type=int, default=None, help="numba threads (default: all cores)")
     s.add_argument("--extra", action="store_true", help="also write transient_velocity_sum, draws, successes")
-    s.add_argument("--boundary", default="ring", choices=("ring", "open"),
-                   help="ring (default) or open: an entrance at cell 0 (rate --alpha) and an exit past cell L-1 "
-                        "(rate --beta), the road empty at t = 0 (docs/model.md, \"The open road\"); one row per seed "
-                        "with flow (bond current) and density (bulk occupation)")
-    s.add_argument("--alpha", type=float, default=None, help="open road: entry probability per step, in [0,1]")
-    s.add_argument("--beta", type=float, default=None, help="open road: exit probability per step, in [0,1]")
+    s.add_argument("--boundary", default="ring", choices=BOUNDARIES, help=FIELD_HELP["boundary"])
+    for name in OPEN_FIELDS:
+        s.add_argument(f"--{name}", type=float, default=None, help=FIELD_HELP[name])
     s.add_argument("--detectors", default=None,
                    help="loop detectors at these cells (a comma list; the open road: 1 .. L-1): their per-interval "
                         "flow, speed, occupancy and local density go to --series-out (docs/model.md, \"Detectors\"); "

@@ -1,9 +1,11 @@
 """The open road (docs/model.md, "The open road"): NS and NSOS between an entrance and an exit, and
 the exact current of its vmax = 1 limit, the parallel-update TASEP, that calibrates it.
 
-``simulate_open`` runs one replica from the empty road (``nsos.kernels.openroad``).  Its random
-stream is keyed by the physics parameters, the boundary rates and the seed, like the ring's
-(``params.stream_state``), so a (point, seed) has one stream however runs are batched.
+An open-road point is a ``nsos.params.Params`` with ``boundary="open"`` (:func:`open_point` builds
+it from keywords); :func:`run_open` runs one replica of it from the empty road
+(``nsos.kernels.openroad``), :func:`simulate_open` is the keyword form.  Its random stream is keyed
+by the physics parameters, the boundary rates and the seed (``Params.stream``), so a (point, seed)
+has one stream however runs are batched.
 """
 
 from __future__ import annotations
@@ -16,13 +18,12 @@ import numpy as np
 
 from .detection import MINUTE, DetectorSeries, accumulator, check_detectors, lookup
 from .kernels import openroad
-from .params import (EXTENSIONS, MODEL_VERSION, ParameterError, kernel_point, resolve_extensions, set_extensions,
-                     state_of)
+from .params import EXTENSIONS, OPEN_POINT_COLUMNS, ParameterError, Params, open_stream_key, state_of
 from .readings import DEFAULT, READINGS
 
 #: columns of ``nsos simulate --boundary open``, one row per seed
-OPEN_COLUMNS = ["L", "vmax", "p", "q", "alpha", "beta", "steps", "discard", "seed", "rule", "flow", "density",
-                "inflow", "outflow", "mean_velocity", "success_rate"]
+OPEN_COLUMNS = [*OPEN_POINT_COLUMNS, "seed", "rule", "flow", "density", "inflow", "outflow", "mean_velocity",
+                "success_rate"]
 
 
 @dataclass(frozen=True)
@@ -59,74 +60,63 @@ class OpenResult:
         return {**{c: getattr(self, c) for c in OPEN_COLUMNS}, **self.extensions}
 
 
-def _prob(name, val):
-    if not isinstance(val, (int, float, np.floating)) or isinstance(val, bool) or math.isnan(val) or not 0 <= val <= 1:
-        raise ParameterError(f"{name}={val!r} is invalid: {name} must lie in [0, 1]")
-
-
-def _int(name, val, lo):
-    if not isinstance(val, (int, np.integer)) or isinstance(val, bool) or val < lo:
-        raise ParameterError(f"{name}={val!r} is invalid: {name} must be an integer >= {lo}")
-
-
-def check_open(L, vmax, p, q, alpha, beta, steps, discard, seed, rule=DEFAULT, **extensions) -> dict:
-    """ParameterError naming the first bad parameter; the extension parameters (nsos.params.EXTENSIONS,
-    by name) that differ from the paper's model.  The open road starts empty: no ``start``."""
-    _int("vmax", vmax, 1)
-    _int("L", L, vmax + 2)
-    for name, val in (("p", p), ("q", q), ("alpha", alpha), ("beta", beta)):
-        _prob(name, val)
-    _int("steps", steps, 1)
-    _int("discard", discard, 0)
-    if discard >= steps:
-        raise ParameterError(f"discard={discard!r} is invalid: discard must be an integer in [0, steps-1]")
-    _int("seed", seed, 0)
-    if rule not in READINGS:  # the readings of rule 2(II); the two-lane road has no open version
-        raise ParameterError(f"rule={rule!r} is invalid on the open road: rule must be one of {', '.join(READINGS)}")
-    if extensions.get("start") is not None:
-        raise ParameterError(f"start={extensions['start']!r} does not apply to the open road: it starts empty")
+def open_point(L, vmax, p, q, alpha, beta, steps, discard, rule=DEFAULT, **extensions) -> Params:
+    """The open-road point of these keywords (ParameterError naming the first bad one; the
+    extension parameters, nsos.params.EXTENSIONS, by name; None: the default)."""
     unknown = set(extensions) - set(EXTENSIONS)
     if unknown:
         raise ParameterError(f"{', '.join(sorted(unknown))} is not a parameter of the open road")
-    values = {"p": p, "q": q, **{k: v for k, v in extensions.items() if v is not None}}
-    return set_extensions({**values, **resolve_extensions(values, None)})
+    return Params(L, None, vmax, p, q, steps, discard, rule=rule, boundary="open", alpha=alpha, beta=beta,
+                  **extensions)
+
+
+def check_open(L, vmax, p, q, alpha, beta, steps, discard, seed, rule=DEFAULT, **extensions) -> dict:
+    """ParameterError naming the first bad parameter (:func:`open_point`, then the seed); the
+    extension parameters that differ from the paper's model.  The open road starts empty: no ``start``."""
+    P = open_point(L, vmax, p, q, alpha, beta, steps, discard, rule, **extensions)
+    P.stream(seed)  # checks the seed
+    return P.extensions()
 
 
 def open_stream_state(L, vmax, p, q, alpha, beta, seed) -> tuple[np.uint64, np.uint64]:
     """The xoroshiro128+ state of an open-road replica: a hash of its parameters and the seed."""
-    key = (f"{MODEL_VERSION}|open|L={L}|vmax={vmax}|p={float(p).hex()}|q={float(q).hex()}|"
-           f"alpha={float(alpha).hex()}|beta={float(beta).hex()}|seed={int(seed)}")
-    return state_of(key)
+    return state_of(open_stream_key(L, vmax, p, q, alpha, beta, seed))
+
+
+def run_open(P: Params, seed: int, sites: Sequence[int] = (), interval: int = MINUTE) -> OpenResult:
+    """One replica of the open-road point ``P`` from the empty road; the last ``steps - discard``
+    steps sampled.  With detector ``sites`` (cells 1 .. L-1) the result carries their series,
+    aggregated every ``interval`` sampled steps; the run itself is the same bit for bit.  The
+    extension parameters do not change the stream, as on the ring."""
+    if not P.is_open:
+        raise ParameterError(f"boundary={P.boundary!r}: run_open runs open-road points (nsos.simulate runs the ring)")
+    s0, s1 = P.stream(seed)
+    L, T = P.L, P.T
+    c = np.zeros(openroad.N_COUNTERS, np.int64)
+    if len(sites):
+        sites = check_detectors(sites, interval, L, T, boundary="open")
+        acc = accumulator(sites, interval, T, P.vmax)
+    else:
+        acc, interval = accumulator((), 1, 0, P.vmax), 1
+    openroad.run(L, P.vmax, P.kernel_point(), P.rule_code, P.steps, P.discard, s0, s1, c, lookup(sites, L),
+                 int(interval), acc)
+    series = DetectorSeries(tuple(sites), int(interval), acc, int(seed)) if len(sites) else None
+    on = c[openroad.C_ON_ROAD]
+    draws = c[openroad.C_DRAWS]
+    return OpenResult(L, P.vmax, float(P.p), float(P.q), float(P.alpha), float(P.beta), P.steps, P.discard, int(seed),
+                      P.rule, flow=float(c[openroad.C_CROSSINGS] / (T * (L - 1))),
+                      density=float(c[openroad.C_BULK] / (T * ((3 * L) // 4 - L // 4))),
+                      inflow=float(c[openroad.C_ENTRIES] / T), outflow=float(c[openroad.C_EXITS] / T),
+                      mean_velocity=float(c[openroad.C_VSUM] / on) if on else float("nan"),
+                      success_rate=float(c[openroad.C_SUCCESS] / draws) if draws else float("nan"), detectors=series,
+                      extensions=P.extensions())
 
 
 def simulate_open(L: int, vmax: int, p: float, q: float, alpha: float, beta: float, steps: int, discard: int,
                   seed: int, rule: str = DEFAULT, sites: Sequence[int] = (), interval: int = MINUTE,
                   **extensions) -> OpenResult:
-    """One replica of the open road from the empty road; the last ``steps - discard`` steps sampled.
-    With detector ``sites`` (cells 1 .. L-1) the result carries their series, aggregated every
-    ``interval`` sampled steps; the run itself is the same bit for bit.  The extension parameters
-    (nsos.params.EXTENSIONS but the start) by name; they do not change the stream, as on the ring."""
-    ext = check_open(L, vmax, p, q, alpha, beta, steps, discard, seed, rule, **extensions)
-    s0, s1 = open_stream_state(L, vmax, p, q, alpha, beta, seed)
-    c = np.zeros(openroad.N_COUNTERS, np.int64)
-    if len(sites):
-        sites = check_detectors(sites, interval, L, steps - discard, boundary="open")
-        acc = accumulator(sites, interval, steps - discard, vmax)
-    else:
-        acc, interval = accumulator((), 1, 0, vmax), 1
-    openroad.run(L, vmax, kernel_point(p, q, alpha, beta, **ext), READINGS.index(rule), steps, discard, s0, s1, c,
-                 lookup(sites, L), int(interval), acc)
-    series = DetectorSeries(tuple(sites), int(interval), acc, int(seed)) if len(sites) else None
-    T = steps - discard
-    on = c[openroad.C_ON_ROAD]
-    draws = c[openroad.C_DRAWS]
-    return OpenResult(L, vmax, float(p), float(q), float(alpha), float(beta), steps, discard, int(seed), rule,
-                      flow=float(c[openroad.C_CROSSINGS] / (T * (L - 1))),
-                      density=float(c[openroad.C_BULK] / (T * ((3 * L) // 4 - L // 4))),
-                      inflow=float(c[openroad.C_ENTRIES] / T), outflow=float(c[openroad.C_EXITS] / T),
-                      mean_velocity=float(c[openroad.C_VSUM] / on) if on else float("nan"),
-                      success_rate=float(c[openroad.C_SUCCESS] / draws) if draws else float("nan"), detectors=series,
-                      extensions=ext)
+    """:func:`run_open` of the point :func:`open_point` builds from these keywords."""
+    return run_open(open_point(L, vmax, p, q, alpha, beta, steps, discard, rule, **extensions), seed, sites, interval)
 
 
 def tasep_current(alpha: float, beta: float, hop: float) -> float:

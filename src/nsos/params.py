@@ -27,6 +27,14 @@ VMAX_MAX = 1000
 #: the observables, nsos.simulate.CSV_COLUMNS)
 POINT_COLUMNS = ("L", "N", "rho", "vmax", "p", "q", "steps", "discard")
 
+#: The boundaries of a point (``boundary``): the paper's ring, or the open road between an entrance
+#: at cell 0 and an exit past cell L - 1, empty at t = 0 (docs/model.md, "The open road")
+BOUNDARIES = ("ring", "open")
+#: the fields only the open road takes (its entry and exit probabilities; None on the ring), and
+#: the point's columns of an open-road table (``Params.columns``; nsos.openroad.OPEN_COLUMNS)
+OPEN_FIELDS = ("alpha", "beta")
+OPEN_POINT_COLUMNS = ("L", "vmax", "p", "q", "alpha", "beta", "steps", "discard")
+
 
 #: The point as every kernel receives it (:meth:`Params.kernel_point`): the 32-bit thresholds
 #: (:func:`threshold`) of the random braking ``p`` and of the overtaking (lane-change) probability
@@ -51,6 +59,11 @@ FIELD_HELP = {
     "model": "nsos (default; q = 0: NS) or twolane, the road with a passing lane (docs/model.md, \"The two-lane "
              "road\"; its columns flow_driving ... order_passing are added)",
     **{e.name: e.help for e in EXTENSIONS.values()},
+    "boundary": "ring (default) or open: an entrance at cell 0 (rate --alpha) and an exit past cell L-1 (rate "
+                "--beta), the road empty at t = 0 (docs/model.md, \"The open road\"); one row per seed with flow "
+                "(bond current) and density (bulk occupation)",
+    "alpha": "open road: entry probability per step, in [0,1]",
+    "beta": "open road: exit probability per step, in [0,1]",
 }
 #: fields that ``nsos simulate`` does not take as flags (the workflow sets them)
 NOT_FLAGS = ("rmax",)
@@ -67,16 +80,19 @@ def n_vehicles(L: int, rho: float) -> int:
 
 @dataclass(frozen=True)
 class Params:
-    """One parameter point: ring length ``L``, density ``rho``, ``vmax``, braking ``p``, overtaking ``q``,
+    """One parameter point: length ``L``, density ``rho``, ``vmax``, braking ``p``, overtaking ``q``,
     ``steps`` time steps of which the last ``steps - discard`` are sampled, ``rmax`` for g(r), the
     reading ``rule`` of rule 2(II) (``nsos.readings.READINGS``, docs/model.md) and the ``model``
     (``nsos.variants.MODELS``: "nsos", or "twolane", the two-lane road, where rho = N/L < 2 vehicles
-    per road length, no reading applies and there is no g(r)), and the extension parameters
+    per road length, no reading applies and there is no g(r)), the extension parameters
     (EXTENSIONS): the ``start`` configuration (STARTS) and ``p0``, the braking probability of a
-    vehicle standing at the start of the step (None: p).  Validated on construction."""
+    vehicle standing at the start of the step (None: p), and the ``boundary`` (BOUNDARIES): the
+    ring, or the open road with entry ``alpha`` and exit ``beta``, which starts empty (``rho`` and
+    ``start`` None) and runs the one-lane model.  Validated on construction (ParameterError naming
+    the first bad value)."""
 
     L: int
-    rho: float
+    rho: float | None
     vmax: int
     p: float
     q: float
@@ -85,18 +101,36 @@ class Params:
     rmax: int = 0
     rule: str = DEFAULT
     model: str = DEFAULT_MODEL
-    start: str = "random"
+    start: str | None = None
     p0: float | None = None
+    boundary: str = "ring"
+    alpha: float | None = None
+    beta: float | None = None
 
     def __post_init__(self):
-        check_params(self.L, self.rho, self.vmax, self.p, self.q, self.steps, self.discard, self.rmax, self.model)
-        check_rule(self.rule, self.model)
-        for name, value in resolve_extensions(self.__dict__, self.model).items():
+        if self.boundary not in BOUNDARIES:
+            raise ParameterError(f"boundary={self.boundary!r} is invalid: boundary must be one of {', '.join(BOUNDARIES)}")
+        if self.boundary == "open":
+            check_open_point(self)
+            values = resolve_extensions(self.__dict__, None)
+            values["start"] = None  # the open road starts empty
+        else:
+            for name in OPEN_FIELDS:
+                if getattr(self, name) is not None:
+                    raise ParameterError(f"{name}={getattr(self, name)!r} applies only to boundary='open'")
+            check_params(self.L, self.rho, self.vmax, self.p, self.q, self.steps, self.discard, self.rmax, self.model)
+            check_rule(self.rule, self.model)
+            values = resolve_extensions(self.__dict__, self.model)
+        for name, value in values.items():
             object.__setattr__(self, name, value)
 
+    @property
+    def is_open(self) -> bool:
+        return self.boundary == "open"
+
     def kernel_point(self) -> KernelPoint:
-        """The point as the kernels receive it (KernelPoint; no open-road rates on the ring)."""
-        return kernel_point(self.p, self.q, **self.extensions())
+        """The point as the kernels receive it (KernelPoint; the open-road rates 0 on the ring)."""
+        return kernel_point(self.p, self.q, self.alpha or 0.0, self.beta or 0.0, **self.extensions())
 
     def extensions(self) -> dict:
         """The extension parameters that differ from the paper's model (EXTENSIONS), by name."""
@@ -109,6 +143,9 @@ class Params:
 
     @property
     def N(self) -> int:
+        """The number of vehicles on the ring (the open road has none fixed)."""
+        if self.is_open:
+            raise ParameterError("N is not a parameter of the open road: its vehicles enter and leave")
         return n_vehicles(self.L, self.rho)
 
     @property
@@ -116,13 +153,51 @@ class Params:
         return self.steps - self.discard
 
     def columns(self) -> dict:
-        """The point's part of a table row: POINT_COLUMNS, then the extension parameters where they
-        differ from the paper's model (:meth:`extensions`)."""
-        return {**{c: getattr(self, c) for c in POINT_COLUMNS}, **self.extensions()}
+        """The point's part of a table row: POINT_COLUMNS (the open road: OPEN_POINT_COLUMNS), then
+        the extension parameters where they differ from the paper's model (:meth:`extensions`)."""
+        names = OPEN_POINT_COLUMNS if self.is_open else POINT_COLUMNS
+        return {**{c: getattr(self, c) for c in names}, **self.extensions()}
 
     def stream(self, seed: int) -> tuple[np.uint64, np.uint64]:
-        """The xoroshiro128+ state of replica (point, seed) (:func:`stream_key`)."""
+        """The xoroshiro128+ state of replica (point, seed) (:func:`stream_key`, :func:`open_stream_key`)."""
+        if self.is_open:
+            return state_of(open_stream_key(self.L, self.vmax, self.p, self.q, self.alpha, self.beta, seed))
         return stream_state(self.L, self.N, self.vmax, self.p, self.q, seed)
+
+
+def _prob(name, val):
+    if not isinstance(val, (int, float, np.floating)) or isinstance(val, bool) or math.isnan(val) or not 0 <= val <= 1:
+        raise ParameterError(f"{name}={val!r} is invalid: {name} must lie in [0, 1]")
+
+
+def _int_at_least(name, val, lo):
+    if not _is_int(val) or val < lo:
+        raise ParameterError(f"{name}={val!r} is invalid: {name} must be an integer >= {lo}")
+
+
+def check_open_point(P: Params) -> None:
+    """ParameterError naming the first field of an open-road point outside its range, or set where
+    the open road takes none (``rho``, ``start``: it starts empty; ``rmax``; another model)."""
+    if P.model != DEFAULT_MODEL:
+        raise ParameterError(f"model={P.model!r} does not apply to the open road: it runs the {DEFAULT_MODEL} model "
+                             "(NS and NSOS on one lane)")
+    _int_at_least("vmax", P.vmax, 1)
+    _int_at_least("L", P.L, P.vmax + 2)
+    if P.rho is not None:
+        raise ParameterError(f"rho={P.rho!r} does not apply to the open road: it starts empty and its density "
+                             "follows from alpha and beta")
+    for name in ("p", "q", *OPEN_FIELDS):
+        _prob(name, getattr(P, name))
+    _int_at_least("steps", P.steps, 1)
+    _int_at_least("discard", P.discard, 0)
+    if P.discard >= P.steps:
+        raise ParameterError(f"discard={P.discard!r} is invalid: discard must be an integer in [0, steps-1]")
+    if P.rmax:
+        raise ParameterError(f"rmax={P.rmax!r} does not apply to the open road: g(r) (eq. 3) is the ring's")
+    if P.rule not in READINGS:  # the readings of rule 2(II); the two-lane road has no open version
+        raise ParameterError(f"rule={P.rule!r} is invalid on the open road: rule must be one of {', '.join(READINGS)}")
+    if P.start is not None:
+        raise ParameterError(f"start={P.start!r} does not apply to the open road: it starts empty")
 
 
 def _is_int(x) -> bool:
@@ -217,6 +292,15 @@ def stream_key(L: int, N: int, vmax: int, p: float, q: float, seed: int) -> str:
     if not _is_int(seed) or seed < 0:
         raise ParameterError(f"seed={seed!r} is invalid: seeds must be integers >= 0")
     return f"{MODEL_VERSION}|L={L}|N={N}|vmax={vmax}|p={float(p).hex()}|q={float(q).hex()}|seed={int(seed)}"
+
+
+def open_stream_key(L: int, vmax: int, p: float, q: float, alpha: float, beta: float, seed: int) -> str:
+    """What the random stream of an open-road replica is hashed from: its parameters and the seed
+    (as :func:`stream_key`, with the boundary rates in place of N)."""
+    if not _is_int(seed) or seed < 0:
+        raise ParameterError(f"seed={seed!r} is invalid: seeds must be integers >= 0")
+    return (f"{MODEL_VERSION}|open|L={L}|vmax={vmax}|p={float(p).hex()}|q={float(q).hex()}|"
+            f"alpha={float(alpha).hex()}|beta={float(beta).hex()}|seed={int(seed)}")
 
 
 def stream_state(L: int, N: int, vmax: int, p: float, q: float, seed: int) -> tuple[np.uint64, np.uint64]:

@@ -14,7 +14,7 @@ from dataclasses import dataclass, field, fields, replace
 
 from .costmodel import curve_cost_s, job_cost_s, kind
 from .grids import expand_grid, label
-from .params import EXTENSIONS, Params, n_vehicles
+from .params import EXTENSIONS, OPEN_FIELDS, Params, n_vehicles
 from .readings import DEFAULT
 from .variants import VARIANTS
 
@@ -54,10 +54,11 @@ class Curve:
         return VARIANTS[self.variant].rule
 
     def point(self) -> dict:
-        """Its simulation point: every field of nsos.params.Params but rho (a curve sweeps it) and the
-        extension parameters it leaves at their defaults, and ``g_every``; what a simulation job
-        receives (nsos.workflow.Workflow.point)."""
-        own = {f.name: getattr(self, f.name) for f in fields(Params) if f.name != "rho" and f.name not in EXTENSIONS}
+        """Its simulation point: every field of nsos.params.Params but rho (a curve sweeps it), the
+        boundary's (a curve is on the ring, the default) and the extension parameters it leaves at
+        their defaults, and ``g_every``; what a simulation job receives (nsos.workflow.Workflow.point)."""
+        skip = {"rho", "boundary", *OPEN_FIELDS, *EXTENSIONS}
+        own = {f.name: getattr(self, f.name) for f in fields(Params) if f.name not in skip}
         return {**own, **dict(self.extensions), "g_every": self.g_every}
 
     @property
