@@ -1,7 +1,8 @@
 """The counters of a ring replica, summed over a run (``observables.py`` builds the observables from
 them), and how one step adds to them: shared by every kernel of the ring and the two-lane road; and
 the fields of a loop detector's per-interval aggregate (docs/model.md, "Detectors"), shared by the
-ring's kernels (``detectors.py``, ``lanes.py``) and the open road's."""
+ring's kernels (``rules.py``, ``lanes.py``) and the open road's, with what a detector on the ring
+reads after a step (``record_ring``)."""
 
 from numba import njit
 
@@ -37,3 +38,26 @@ def count_step(counters, t, discard, vs, zeros, draws, successes):
         counters[C_SUCCESS] += successes
     elif t < discard:
         counters[C_VSUM_TRANSIENT] += vs
+
+
+@njit(inline="always")
+def record_ring(x, v, N, L, lut, acc, k):
+    """Add the ring's configuration after a step (positions x, speeds = displacements v) to interval
+    k of the detectors: a detector at site s counts the vehicles that crossed the bond (s - 1, s) in
+    the step (old position < s <= new position) by speed, the steps after which its cell is
+    occupied and those with a standing vehicle in it; ``lut[c]`` is the detector index of cell c
+    (-1: none), so a step costs O(N * vmax) whatever the number of detectors."""
+    for j in range(N):
+        xj = x[j]
+        vj = v[j]
+        d = lut[xj]
+        if d >= 0:
+            acc[k, d, D_OCC] += 1
+            acc[k, d, D_STOPPED] += vj == 0
+        for c in range(vj):  # the cells xj - vj + 1 .. xj were entered in this step
+            cell = xj - c
+            if cell < 0:
+                cell += L
+            d = lut[cell]
+            if d >= 0:
+                acc[k, d, D_PASS + vj - 1] += 1

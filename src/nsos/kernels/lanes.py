@@ -441,7 +441,7 @@ def _ahead_of(x, s, L):
 
 @njit(cache=True)
 def record_lanes(X, V, N, L, vmax, R, K, D, R_real, sites, first, wake, t, dacc, k):
-    """``detectors.record_ring`` for every replica r of every reading kk (lane kk*D + r) after a step
+    """``counters.record_ring`` for every replica r of every reading kk (lane kk*D + r) after a step
     (X: positions, V: velocities, i.e. the step's displacements, both in slot order): interval k of
     dacc[kk, r] (detectors, fields) gets the same counts, reading only the vehicles the step
     brought to each site.

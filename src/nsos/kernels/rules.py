@@ -16,7 +16,7 @@ import numpy as np
 from numba import njit, uint64
 
 from nsos.readings import READINGS  # absolute: benchmarks/ab_kernels.py loads this folder as a package of its own
-from .counters import C_PAIRS, N_COUNTERS, count_step
+from .counters import C_PAIRS, N_COUNTERS, count_step, record_ring
 from .decisions import brake_threshold, brakes, brakes_nothing, draws_nothing, overtakes
 from .stream import init_state, next_draw
 
@@ -240,11 +240,24 @@ def run_replica(L, N, vmax, kp, rule, steps, discard, s0, s1, rmax, g_every, cou
     ``g_every``-th sampled step) and, when ``series_every > 0``, ``series[k] = sum_j v_j(t)`` at
     t = k * series_every (t = 0, the start configuration, included).
     """
+    return run_observed(L, N, vmax, kp, rule, steps, discard, s0, s1, rmax, g_every, counters, gcount, series,
+                        series_every, np.empty(0, np.int64), 1, np.zeros((0, 0, 1), np.int64))
+
+
+@njit(cache=True)
+def run_observed(L, N, vmax, kp, rule, steps, discard, s0, s1, rmax, g_every, counters, gcount, series, series_every,
+                 lut, interval, acc):
+    """``run_replica`` with loop detectors: ``lut`` the detector index of each cell (-1: none), and
+    ``acc`` (intervals, detectors, counters.n_fields(vmax)) the aggregates of the sampled steps
+    t = discard + 1 .. discard + intervals * interval (``counters.record_ring``; no intervals: no
+    detectors).  The detectors only read the state: the stream, the steps and the other counters
+    are ``run_replica``'s."""
     x, v, scratch, s0, s1 = _initial_state(L, N, vmax, kp.start, s0, s1)
     for c in range(N_COUNTERS):
         counters[c] = 0
     if series_every > 0 and series.shape[0] > 0:
         series[0] = v.sum()  # the start's speeds (0 but for the homogeneous start)
+    nint = acc.shape[0]
     for t in range(1, steps + 1):
         # the step reports the adjacent pairs of the configuration it starts from (time t-1)
         s0, s1, vs, zeros, dr, ns = _step(L, N, vmax, kp, rule, x, v, scratch, s0, s1)
@@ -255,6 +268,10 @@ def run_replica(L, N, vmax, kp, rule, steps, discard, s0, s1, rmax, g_every, cou
             k = t // series_every
             if k < series.shape[0]:
                 series[k] = vs
+        if nint > 0 and t > discard:
+            k = (t - discard - 1) // interval
+            if k < nint:
+                record_ring(x, v, N, L, lut, acc, k)
     counters[C_PAIRS] += _count_pairs(x, N, L)  # the final configuration, t = steps
     return s0, s1
 
