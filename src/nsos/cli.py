@@ -313,6 +313,29 @@ def _cmd_render(a) -> int:
     return 0
 
 
+def _cmd_cluster(a) -> int:
+    import pandas as pd
+
+    from .theory import cluster_flow
+    from .theory.cluster import check_cluster
+
+    rhos = parse_rhos(a.rho)
+    try:
+        ns = [int(t) for t in a.n.split(",")]
+    except ValueError:
+        raise ParameterError(f"n={a.n!r} is invalid: expected a comma list of integers >= 1") from None
+    points = [(n, r) for n in ns for r in rhos]
+    for n, r in points:  # every point is checked before anything is computed or written
+        check_cluster(r, a.vmax, a.p, n)
+    rows = []
+    with progress(points, "nsos cluster: densities") as it:
+        for n, r in it:
+            st = cluster_flow(r, a.vmax, a.p, n, tol=a.tol, max_iter=a.max_iter)
+            rows.append({"rho": r, "vmax": a.vmax, "p": a.p, "n": n, "flow": st.flow, "iterations": st.iterations,
+                         "error": st.error, "converged": st.converged})
+    return _write_rows(pd.DataFrame(rows), a.out)
+
+
 def build_parser() -> argparse.ArgumentParser:
     from . import __version__
 
@@ -388,6 +411,19 @@ def build_parser() -> argparse.ArgumentParser:
     f.add_argument("--out", default=paths.FOLLOWUP, help="folder for the tables, followup.md and followup.json")
     f.add_argument("--figures", default=f"{paths.FIGURES}/followup", help="folder for the figures")
     f.set_defaults(func=_cmd_followup)
+
+    t = sub.add_parser("cluster", help="the NS fundamental diagram in the n-cluster approximation (docs/theory.md)")
+    t.add_argument("--rho", type=str, default="0.05:0.95:0.05", help="densities in (0,1]: a number, a comma list or "
+                   "start:stop:step (default 0.05:0.95:0.05)")
+    t.add_argument("--vmax", type=int, default=5, help="maximum velocity (>= 1)")
+    t.add_argument("--p", type=float, default=0.25, help="random braking probability in [0,1]")
+    t.add_argument("--n", type=str, default="1,2,3", help="cluster sizes, a comma list (default 1,2,3; n = 1: the "
+                   "site-oriented mean field)")
+    t.add_argument("--tol", type=float, default=1e-10, help="convergence: estimated distance of the cluster "
+                   "probabilities from the fixed point (docs/theory.md)")
+    t.add_argument("--max-iter", type=int, default=100_000, help="maps at most per density (then converged = False)")
+    t.add_argument("--out", type=str, required=True, help="CSV file to write, '-' for stdout")
+    t.set_defaults(func=_cmd_cluster)
 
     r = sub.add_parser("render", help="every figure and the report from published tables, without simulating")
     r.add_argument("--from", dest="source", default=paths.DOCS_RESULTS,

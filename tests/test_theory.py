@@ -1,0 +1,92 @@
+"""The n-cluster approximation of the NS model (nsos.theory, docs/theory.md) on its known answers:
+exact at vmax = 1 from n = 2 on, the site-oriented mean field's closed form at n = 1, vehicles
+conserved, p = 1 at rest, the vmax = 1 flow against the simulation, and at vmax = 2 a deviation from
+the simulation that shrinks with n, as Schreckenberg et al. (1995) report."""
+
+import math
+
+import numpy as np
+import pytest
+
+import nsos
+from nsos import cli
+from nsos.params import ParameterError
+from nsos.theory import cluster_flow, exact_flow_vmax1
+
+RHOS = (0.05, 0.2, 0.35, 0.5, 0.65, 0.9)
+
+
+@pytest.mark.parametrize("p", [0.1, 0.25, 0.5, 0.75])
+@pytest.mark.parametrize("n", [2, 3])
+def test_from_two_sites_on_the_clusters_are_exact_at_vmax_1(n, p):
+    """At vmax = 1 the stationary state is a Markov chain of the occupations (the 2-cluster measure),
+    so every n >= 2 has the exact flow [1 - sqrt(1 - 4(1-p) rho (1-rho))]/2 as its fixed point."""
+    for rho in RHOS:
+        st = cluster_flow(rho, 1, p, n, tol=1e-12)
+        assert st.converged and abs(st.flow - exact_flow_vmax1(rho, p)) < 1e-9, (rho, st)
+
+
+@pytest.mark.parametrize("vmax", [1, 3])
+def test_one_site_is_the_site_oriented_mean_field(vmax):
+    """n = 1, the product measure: at vmax = 1 a vehicle moves iff the cell ahead is empty (1 - rho)
+    and it does not brake (1 - p): J = (1 - p) rho (1 - rho) after one map.  At any vmax the map
+    conserves the vehicles (the occupied share stays rho) and p = 1 leaves every vehicle at rest."""
+    for rho in RHOS:
+        assert cluster_flow(rho, 1, 0.3, 1).flow == pytest.approx(0.7 * rho * (1 - rho), abs=1e-15)
+        for n in (1, 2):
+            st = cluster_flow(rho, vmax, 0.3, n)
+            assert abs(st.density() - rho) < 1e-12 and abs(st.P.sum() - 1) < 1e-12
+            assert cluster_flow(rho, vmax, 1.0, n).flow == 0.0
+
+
+def test_the_exact_vmax_1_flow_is_the_simulation_s():
+    """The closed form against the ring (L = 5000, 8 seeds): within 4σ of the seeds' mean."""
+    for rho, p in ((0.2, 0.25), (0.5, 0.5), (0.7, 0.1)):
+        fs = np.array([r.flow for r in nsos.simulate_batch(5000, [rho], range(8), 1, p, 0.0, 6000, 1000, threads=1)])
+        se = fs.std(ddof=1) / math.sqrt(len(fs))
+        assert abs(fs.mean() - exact_flow_vmax1(rho, p)) < 4 * se + 1e-12, (rho, p, fs.mean(), se)
+
+
+def test_at_vmax_2_the_deviation_from_the_simulation_shrinks_with_n():
+    """Schreckenberg et al. (1995): at vmax = 2 larger clusters approach the simulations.  Here
+    |f_n − f_sim| falls with n = 1, 2, 3 at rho = 0.2, 0.3, 0.5 (p = 0.25), and n = 3 and 4 are
+    within 0.01 (not monotonic beyond: at rho = 0.3 n = 4 overshoots by 1e-3, docs/theory.md)."""
+    for rho in (0.2, 0.3, 0.5):
+        fs = np.array([r.flow for r in nsos.simulate_batch(2000, [rho], range(8), 2, 0.25, 0.0, 6000, 2000, threads=1)])
+        dev = [abs(cluster_flow(rho, 2, 0.25, n).flow - fs.mean()) for n in (1, 2, 3, 4)]
+        assert dev[0] > dev[1] > dev[2] and max(dev[2:]) < 0.01, (rho, dev)
+
+
+def test_at_p_0_the_fixed_point_is_the_random_start_s_where_the_map_converges():
+    """p = 0 (docs/theory.md, "p → 0"): from the random start the 2-cluster map at vmax = 1 reaches
+    min(rho, 1 − rho), the deterministic model's flow from a random start, away from rho = 1/2;
+    at rho = 1/2 it slows down as the model's relaxation does and stops unconverged."""
+    for rho in (0.2, 0.3, 0.7):
+        st = cluster_flow(rho, 1, 0.0, 2, tol=1e-12)
+        assert st.converged and abs(st.flow - min(rho, 1 - rho)) < 1e-9
+    st = cluster_flow(0.5, 1, 0.0, 2, max_iter=2000)
+    assert not st.converged and st.iterations == 2000 and abs(st.flow - 0.5) < 1e-3
+
+
+@pytest.mark.parametrize("args,needle", [((0.3, 5, 0.25, 0), "n=0"), ((0.3, 0, 0.25, 1), "vmax=0"),
+                                         ((0.3, 5, 1.5, 1), "p=1.5"), ((0.0, 5, 0.25, 1), "rho=0.0"),
+                                         ((0.3, 5, 0.25, 4), "n=4 is too large at vmax=5")])
+def test_bad_input_is_named(args, needle, tmp_path, capsys):
+    with pytest.raises(ParameterError, match=needle):
+        cluster_flow(*args)
+    rho, vmax, p, n = args
+    out = tmp_path / "c.csv"
+    argv = ["cluster", "--rho", str(rho), "--vmax", str(vmax), "--p", str(p), "--n", str(n), "--out", str(out)]
+    assert cli.main(argv) == 2 and not out.exists() and needle in capsys.readouterr().err
+
+
+def test_the_cli_writes_one_row_per_cluster_size_and_density(tmp_path):
+    import pandas as pd
+
+    out = tmp_path / "c.csv"
+    assert cli.main(["cluster", "--vmax", "1", "--p", "0.5", "--n", "1,2", "--rho", "0.2,0.5", "--out", str(out)]) == 0
+    df = pd.read_csv(out)
+    assert list(df.columns) == ["rho", "vmax", "p", "n", "flow", "iterations", "error", "converged"]
+    assert len(df) == 4 and df["converged"].all()
+    two = df[df["n"] == 2]
+    assert np.allclose(two["flow"], [exact_flow_vmax1(r, 0.5) for r in two["rho"]], atol=1e-9)
