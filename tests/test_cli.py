@@ -160,14 +160,17 @@ def test_every_point_field_has_its_flag_and_its_meaning():
     as a flag of that name with that help (but the ones the workflow sets, NOT_FLAGS)."""
     from dataclasses import fields
 
-    from nsos.params import FIELD_HELP, NOT_FLAGS, Params
+    from nsos.params import FIELD_FLAGS, FIELD_HELP, NOT_FLAGS, Params
 
     names = [f.name for f in fields(Params)]
     assert set(FIELD_HELP) == set(names)
     sim = next(a for a in cli.build_parser()._subparsers._group_actions[0].choices.items() if a[0] == "simulate")[1]
     flags = {a.dest: a for a in sim._actions}
+    assert set(FIELD_FLAGS) == set(names) - set(NOT_FLAGS)
     for n in names:
         if n in NOT_FLAGS:
             assert n not in flags
         else:
-            assert flags[n].help == FIELD_HELP[n], n
+            typ, default, choices = FIELD_FLAGS[n]
+            assert flags[n].help == FIELD_HELP[n] and flags[n].type is typ and flags[n].default == default, n
+            assert (flags[n].choices or []) == list(choices), n

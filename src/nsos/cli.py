@@ -9,8 +9,8 @@ import sys
 
 from . import paths
 from .detection import MINUTE
-from .params import BOUNDARIES, EXTENSIONS, FIELD_HELP, OPEN_FIELDS, ParameterError, Params
-from .readings import DEFAULT, READINGS
+from .params import EXTENSIONS, FIELD_FLAGS, FIELD_HELP, ParameterError, Params
+from .readings import DEFAULT
 from .variants import DEFAULT_MODEL, MODELS
 
 
@@ -94,20 +94,17 @@ def progress(iterable, desc: str, total: int | None = None):
                 file=sys.stderr)
 
 
-def _add_point_args(p, defaults):
-    """The flags of a point's fields (nsos.params.FIELD_HELP says what each means)."""
-    h = FIELD_HELP
-    p.add_argument("--L", type=int, default=defaults.get("L", 1000), help=h["L"])
-    p.add_argument("--rho", type=str, default=None if "rho" not in defaults else defaults["rho"], help=h["rho"])
-    p.add_argument("--vmax", type=int, default=5, help=h["vmax"])
-    p.add_argument("--p", type=float, default=0.25, help=h["p"])
-    p.add_argument("--q", type=float, default=0.0, help=h["q"])
-    p.add_argument("--steps", type=int, default=defaults.get("steps", 20000), help=h["steps"])
-    p.add_argument("--rule", default=None, choices=READINGS, help=h["rule"])
-    # the extension parameters (nsos.params.EXTENSIONS): a flag each, unset meaning the paper's model
-    for e in EXTENSIONS.values():
-        p.add_argument(f"--{e.name}", type=e.type, default=None, help=h[e.name],
-                       **({"choices": e.choices} if e.choices else {}))
+#: the point flags of ``nsos spacetime`` (a small ring from a random start, no detectors or model choice)
+SPACETIME_FIELDS = ("L", "rho", "vmax", "p", "q", "steps", "rule", *EXTENSIONS)
+
+
+def _add_point_args(p, defaults, names=tuple(FIELD_FLAGS)):
+    """The flags of a point's fields ``names`` (nsos.params.FIELD_FLAGS: type, default, choices;
+    FIELD_HELP: what each means); ``defaults`` overrides the defaults of this command."""
+    for name in names:
+        typ, default, choices = FIELD_FLAGS[name]
+        p.add_argument(f"--{name}", type=typ, default=defaults.get(name, default), help=FIELD_HELP[name],
+                       **({"choices": list(choices)} if choices else {}))
 
 
 def _extensions(a) -> dict:
@@ -345,14 +342,10 @@ def build_parser() -> argparse.ArgumentParser:
 
     s = sub.add_parser("simulate", help="run seeds of a parameter point (or a rho sweep); one CSV row per (rho, seed)")
     _add_point_args(s, {})
-    s.add_argument("--discard", type=int, default=None, help=FIELD_HELP["discard"])
     s.add_argument("--seeds", type=str, default="0-9", help="seeds: N, N-M or a comma list (default 0-9)")
     s.add_argument("--out", type=str, required=True, help="CSV file to write, '-' for stdout")
     s.add_argument("--threads", type=int, default=None, help="numba threads (default: all cores)")
     s.add_argument("--extra", action="store_true", help="also write transient_velocity_sum, draws, successes")
-    s.add_argument("--boundary", default="ring", choices=BOUNDARIES, help=FIELD_HELP["boundary"])
-    for name in OPEN_FIELDS:
-        s.add_argument(f"--{name}", type=float, default=None, help=FIELD_HELP[name])
     s.add_argument("--detectors", default=None,
                    help="loop detectors at these cells (a comma list; the open road: 1 .. L-1): their per-interval "
                         "flow, speed, occupancy and local density go to --series-out (docs/model.md, \"Detectors\"); "
@@ -360,11 +353,10 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--interval", type=int, default=None,
                    help=f"detector aggregation interval in steps (default {MINUTE}: one minute at 1 step = 1 s)")
     s.add_argument("--series-out", default=None, help="CSV file for the detector series (with --detectors)")
-    s.add_argument("--model", default=DEFAULT_MODEL, choices=list(MODELS), help=FIELD_HELP["model"])
     s.set_defaults(func=_cmd_simulate)
 
     t = sub.add_parser("spacetime", help="print the Fig. 2 space-time diagram of a small ring")
-    _add_point_args(t, {"L": 30, "rho": "0.5", "steps": 30})
+    _add_point_args(t, {"L": 30, "rho": "0.5", "steps": 30}, SPACETIME_FIELDS)
     t.add_argument("--seed", type=int, default=1)
     t.add_argument("--discard", type=int, default=0, help="steps run before the rows shown")
     t.set_defaults(func=_cmd_spacetime)

@@ -68,6 +68,27 @@ FIELD_HELP = {
 #: fields that ``nsos simulate`` does not take as flags (the workflow sets them)
 NOT_FLAGS = ("rmax",)
 
+#: How ``nsos simulate`` takes each other field of :class:`Params`: its flag ``--<name>`` parses
+#: ``type`` (rho: the text of one density, a list or a grid), defaults to ``default`` (None: unset,
+#: the field's own default or, for discard, steps/2) and takes only ``choices`` where given; the
+#: CLI builds its point flags from this list (``cli._add_point_args``), the extension parameters
+#: from their declarations (EXTENSIONS).  tests/test_cli.py checks it covers every field.
+FIELD_FLAGS = {
+    "L": (int, 1000, ()),
+    "rho": (str, None, ()),
+    "vmax": (int, 5, ()),
+    "p": (float, 0.25, ()),
+    "q": (float, 0.0, ()),
+    "steps": (int, 20000, ()),
+    "discard": (int, None, ()),
+    "rule": (str, None, READINGS),
+    "model": (str, DEFAULT_MODEL, tuple(MODELS)),
+    "boundary": (str, "ring", BOUNDARIES),
+    "alpha": (float, None, ()),
+    "beta": (float, None, ()),
+    **{e.name: (e.type, None, e.choices) for e in EXTENSIONS.values()},
+}
+
 
 class ParameterError(ValueError):
     """A parameter outside its allowed range; the message names the parameter and the range."""
