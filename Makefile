@@ -6,7 +6,7 @@ SNAKEMAKE := $(VENV)/bin/snakemake
 export NUMBA_CACHE_DIR ?= $(CURDIR)/.numba_cache
 JOBS ?= 2
 
-.PHONY: venv test test-unit layers figures variants docs-variants followup docs-followup vdr docs-vdr figures-ci figures-from-tables docs-figures report lint format bench estimate calibrate clean
+.PHONY: venv test test-unit layers figures variants docs-variants followup docs-followup vdr docs-vdr theory docs-theory figures-ci figures-from-tables docs-figures report lint format bench estimate calibrate clean
 
 venv: $(VENV)/.installed
 
@@ -62,6 +62,16 @@ docs-vdr: vdr
 	mkdir -p docs/vdr
 	cp results/vdr/vdr.md results/vdr/vdr.json docs/vdr/
 	cp paper_figures/vdr/*.png docs/vdr/
+
+## make theory: the n-cluster approximation against all's fundamental diagrams (results/theory/, paper_figures/theory/)
+theory: venv
+	$(SNAKEMAKE) -j$(JOBS) theory
+
+## make docs-theory: the theory's comparison and figures copied under docs/theory (committed)
+docs-theory: theory
+	mkdir -p docs/theory
+	cp results/theory/theory.md results/theory/theory.csv docs/theory/
+	cp paper_figures/theory/*.png docs/theory/
 
 figures-ci: venv
 	$(SNAKEMAKE) -j$(JOBS) --configfile=config/ci.yaml all

@@ -54,6 +54,9 @@ vdr:
   bootstrap: 200
   lifetime: {grid: ["0.06:0.20:0.01"], steps: 20000, seeds: 32, every: 10}
 
+# --- the theory beside the simulations (chosen; `snakemake -j2 theory` after `all`, docs/theory/) ---
+theory: {n: [1, 2, 3], tol: 1.0e-10, max_iter: 3000}
+
 # --- density grids (chosen): numbers and "start:stop:step" segments (stop included) ---
 grids:
   fd: ["0.01:0.30:0.01", "0.32:0.96:0.04", 0.98]     # fundamental diagrams, S(rho), m(rho)

@@ -49,6 +49,7 @@ followup:   # snakemake -j2 --configfile config/ci.yaml followup: the study's ev
   calibration: {L: 100, L_extrapolate: [50, 100], steps: 4000, discard: 1000, seeds: 4, p: 0.25, q: [0.0, 0.5],
                 rules: [ns-failure], points: [[0.1, 0.6], [0.6, 0.1], [0.8, 0.9]]}
   criterion: {tau_max: 10}
+theory: {max_iter: 500}   # snakemake -j2 --configfile config/ci.yaml theory (after all)
 vdr:   # snakemake -j2 --configfile config/ci.yaml vdr: both parts, small
   L: 200
   p0: [0.75]

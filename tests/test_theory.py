@@ -4,6 +4,7 @@ conserved, p = 1 at rest, the vmax = 1 flow against the simulation, and at vmax 
 the simulation that shrinks with n, as Schreckenberg et al. (1995) report."""
 
 import math
+import re
 
 import numpy as np
 import pytest
@@ -90,3 +91,27 @@ def test_the_cli_writes_one_row_per_cluster_size_and_density(tmp_path):
     assert len(df) == 4 and df["converged"].all()
     two = df[df["n"] == 2]
     assert np.allclose(two["flow"], [exact_flow_vmax1(r, 0.5) for r in two["rho"]], atol=1e-9)
+
+
+def test_the_study_compares_each_curve_and_names_a_bad_config():
+    """study.curves takes the NS curves of Figs. 3 and 4 from the config; study.compare on a made-up
+    curve finds its largest deviation, leaves unconverged points out and names them."""
+    import pandas as pd
+
+    from nsos import config as nsconfig
+    from nsos.theory import study
+
+    cfg = nsconfig.load("config/ci.yaml", base="")
+    assert study.curves(cfg) == [(1, 0.0), (1, 0.25), (3, 0.0), (3, 0.25), (5, 0.0), (5, 0.25)]
+    cur = pd.DataFrame({"vmax": 2, "p": 0.25, "n": 1, "rho": [0.1, 0.2, 0.3], "flow_sim": [0.2, 0.3, 0.4],
+                        "flow_se": [0.01, 0.0, 0.02], "flow_theory": [0.19, 0.25, 0.9],
+                        "converged": [True, True, False], "iterations": 5, "error": 0.0})
+    row = study.compare(cur).iloc[0]
+    assert (row.points, row.unconverged, row.at_rho) == (2, 1, 0.2)
+    assert row.max_abs_dev == pytest.approx(0.05) and row.mean_dev == pytest.approx(-0.03) and row.max_z == pytest.approx(1.0)
+    assert study.sizes(5, {"n": [1, 3, 4]}) == [1, 3]  # n = 4 at vmax = 5 is refused, so skipped
+    for bad, needle in (({"n": [0], "tol": 1e-10, "max_iter": 10}, "theory.n="),
+                        ({"n": [1], "tol": 0, "max_iter": 10}, "theory.tol=0"),
+                        ({"n": [1], "tol": 1e-10, "max_iter": 2.5}, "theory.max_iter=2.5")):
+        with pytest.raises(ParameterError, match=re.escape(needle)):
+            study.check(bad)

@@ -255,6 +255,25 @@ def test_vdr_on_the_reduced_config(full_run):
     assert "Nothing to be done" in (lambda r: r.stdout + r.stderr)(smk(full_run, "-n", *CI, "all"))
 
 
+def test_theory_on_the_reduced_config(full_run):
+    """`theory` reads all's tables of Figs. 3 and 4: one curve job per NS curve, the comparison and
+    the two figures; at vmax = 1 the 2-cluster flow is the simulation's within 0.005 (exact up to
+    the ring's finite size) and the mean field's is not; `all` stays up to date."""
+    import pandas as pd
+
+    dry = smk(full_run, "-n", *CI, "theory").stdout
+    assert len(re.findall(r"^rule theory_curve_v\d+_p\S+:", dry, re.M)) == 6  # vmax 1, 3, 5 x p 0, 0.25
+    smk(full_run, "-j2", *CI, "theory")
+    cmp = pd.read_csv(full_run / "results/theory/theory.csv")
+    one = cmp[(cmp["vmax"] == 1) & (cmp["p"] == 0.25)].set_index("n")
+    assert one.loc[2, "max_abs_dev"] < 0.005 < one.loc[1, "max_abs_dev"] and one.loc[2, "unconverged"] == 0
+    text = (full_run / "results/theory/theory.md").read_text()
+    assert text.count("\n| ") == 2 + len(cmp) and "commit" in text
+    pngs = list((full_run / "paper_figures/theory").glob("*.png"))
+    assert len(pngs) == 2 and all(p.stat().st_size > 1000 for p in pngs)
+    assert "Nothing to be done" in (lambda r: r.stdout + r.stderr)(smk(full_run, "-n", *CI, "all"))
+
+
 def test_a_plot_key_reruns_only_its_figure(full_run):
     r = smk(full_run, "-n", *CI, "all")
     assert "Nothing to be done" in r.stdout + r.stderr

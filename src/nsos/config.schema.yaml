@@ -134,6 +134,15 @@ properties:
           stopped_max: {type: number, minimum: 0, maximum: 1, default: 0.05, description: "share of the steps with a standing vehicle on the detector above which the state is jammed (stop-and-go)"}
           sigmas: {type: number, exclusiveMinimum: 0, default: 4, description: "a point is decided when its bounds are cleared by this many standard errors over seeds"}
           tau_max: {type: integer, minimum: 1, default: 30, description: "largest lag of the autocorrelations (intervals)"}
+  theory:
+    type: object
+    description: "the `theory` target (not part of `all`; it reads all's tables of Figs. 3 and 4): the n-cluster approximation of the NS model at the densities of every NS curve (q = 0), against the simulated flow (docs/theory.md)"
+    default: {}
+    additionalProperties: false
+    properties:
+      n: {type: array, items: {type: integer, minimum: 1}, minItems: 1, uniqueItems: true, default: [1, 2, 3], description: "cluster sizes (n = 1: the site-oriented mean field); a size the approximation does not take at a curve's vmax (nsos.theory.cluster.MAX_STATES) is skipped there"}
+      tol: {type: number, exclusiveMinimum: 0, default: 1.0e-10, description: "convergence: the estimated distance of the cluster probabilities from the fixed point (docs/theory.md)"}
+      max_iter: {type: integer, minimum: 1, default: 3000, description: "maps at most per density; a density left unconverged (p = 0 near rho_c) is drawn hollow and left out of the comparison"}
   vdr:
     type: object
     description: "the `vdr` target (not part of `all`): slow-to-start (velocity-dependent randomization, Barlovic et al. 1998) — the hysteresis loop from the homogeneous and the jammed start, its window of metastability and the lifetime of the homogeneous state, under NS and under NSOS (docs/vdr.md)"

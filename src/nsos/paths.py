@@ -30,6 +30,10 @@ VDR = f"{RESULTS}/vdr"
 VDR_REPORT = f"{VDR}/vdr.md"
 VDR_JSON = f"{VDR}/vdr.json"
 VDR_PROVENANCE = f"{VDR}/provenance.json"
+#: the theory beside the simulations (snakemake -j2 theory): its curves, comparison and figures
+THEORY = f"{RESULTS}/theory"
+THEORY_REPORT = f"{THEORY}/theory.md"
+THEORY_TABLE = f"{THEORY}/theory.csv"
 
 #: the published copy of a run (make docs-figures, make docs-variants; nsos render reads it)
 DOCS = "docs"
@@ -40,6 +44,7 @@ DOCS_REPORT = f"{DOCS}/reproduction.md"
 DOCS_CLAIMS = f"{DOCS}/claims.json"
 DOCS_FOLLOWUP = f"{DOCS}/followup"
 DOCS_VDR = f"{DOCS}/vdr"
+DOCS_THEORY = f"{DOCS}/theory"
 
 
 def followup_table(name: str) -> str:
@@ -61,6 +66,17 @@ def vdr_table(name: str) -> str:
 
 def vdr_figure(name: str, ext: str) -> str:
     return f"{FIGURES}/vdr/{name}.{ext}"
+
+
+def theory_curve(vmax: int, p: float) -> str:
+    """The n-cluster flows at the densities of the simulated NS curve (vmax, p)."""
+    from .grids import label
+
+    return f"{THEORY}/curves/v{vmax}_p{label(p)}.csv"
+
+
+def theory_figure(name: str, ext: str) -> str:
+    return f"{FIGURES}/theory/{name}.{ext}"
 
 
 def variant(reading: str) -> str:

@@ -21,6 +21,8 @@ from . import costmodel, paths
 from .figures import FIGURES, Figure, plot_config, table_config
 from .followup import plots as followup_plots
 from .followup import study as followup_study
+from .theory import plots as theory_plots
+from .theory import study as theory_study
 from .vdr import plots as vdr_plots
 from .vdr import study as vdr_study
 from . import config as nsconfig
@@ -69,6 +71,8 @@ FOLLOWUP_PLOT_SOURCES = ("followup/plots.py", "followup/render.py", "plotting.py
 VDR_SOURCES = (*CORE_SOURCES, "grids.py", "vdr/study.py")
 VDR_REPORT_SOURCES = ("vdr/report.py", "vdr/study.py", "provenance.py")
 VDR_PLOT_SOURCES = ("vdr/plots.py", "plotting.py")
+THEORY_SOURCES = ("theory/cluster.py", "theory/study.py", "params.py")
+THEORY_PLOT_SOURCES = ("theory/plots.py", "plotting.py")
 
 
 def check_config(config: dict, figures) -> None:
@@ -143,6 +147,8 @@ class Workflow:
         self.vdr_hash = source_hash(*VDR_SOURCES)
         self.vdr_report_hash = source_hash(*VDR_REPORT_SOURCES)
         self.vdr_plot_hash = source_hash(*VDR_PLOT_SOURCES)
+        self.theory_hash = source_hash(*THEORY_SOURCES)
+        self.theory_plot_hash = source_hash(*THEORY_PLOT_SOURCES)
         try:
             followup_study.check(self.config["followup"])
         except ParameterError as e:
@@ -151,6 +157,10 @@ class Workflow:
             vdr_study.check(self.config["vdr"])
         except ParameterError as e:
             raise ConfigError(f"vdr: {e}") from None
+        try:
+            theory_study.check(self.config["theory"])
+        except ParameterError as e:
+            raise ConfigError(str(e)) from None
 
     # --- readings and their output prefixes ---------------------------------------------------
 
@@ -384,6 +394,24 @@ class Workflow:
         """`vdr`: its report, the report's JSON and its figures."""
         return [paths.VDR_REPORT, paths.VDR_JSON,
                 *(paths.vdr_figure(n, ext) for n in vdr_plots.NAMES for ext in ("pdf", "png"))]
+
+    # --- the theory beside the simulations (theory.smk) --------------------------------------------
+
+    def theory_curves(self) -> list[tuple[int, float, str]]:
+        """(vmax, p, its curve file) of every NS curve of Figs. 3 and 4 (nsos.theory.study.curves)."""
+        return [(v, p, paths.theory_curve(v, p)) for v, p in theory_study.curves(self.config)]
+
+    def theory_tables(self) -> list[str]:
+        """The main run's tables it reads (Figs. 3 and 4)."""
+        return [paths.table(name) for name in theory_study.FIGURES.values()]
+
+    def theory_figure_names(self) -> tuple:
+        return tuple(theory_plots.NAMES)
+
+    def theory_targets(self) -> list[str]:
+        """`theory`: its comparison (theory.md, theory.csv) and its figures."""
+        return [paths.THEORY_REPORT, paths.THEORY_TABLE,
+                *(paths.theory_figure(n, ext) for n in theory_plots.NAMES for ext in ("pdf", "png"))]
 
     def variants_targets(self) -> list[str]:
         cmp = self.twolane_compared()
