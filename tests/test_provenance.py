@@ -167,9 +167,11 @@ def test_progress_bar_only_on_a_terminal_and_same_results():
     assert b"nsos simulate: densities" in shown
 
 
-def test_published_followup_files_map_to_the_run():
+def test_published_study_files_map_to_the_run():
     from nsos import paths
 
     assert paths.run_path("docs/followup/cc.png") == "paper_figures/followup/cc.png"
     assert paths.run_path("docs/followup/followup.md") == "results/followup/followup.md"
     assert paths.run_path("docs/followup/followup.json") == "results/followup/followup.json"
+    assert paths.run_path("docs/theory/fig03_theory.png") == "paper_figures/theory/fig03_theory.png"
+    assert paths.run_path("docs/theory/theory.csv") == "results/theory/theory.csv"

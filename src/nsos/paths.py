@@ -159,7 +159,8 @@ def published(path: str, root: str = DOCS_RESULTS) -> str:
 
 def run_path(published_path: str) -> str | None:
     """The file of a run that a file of the published tree docs/ is a copy of (``make
-    docs-figures``, ``make docs-variants``, ``make docs-followup``), or None for a published file that no run writes."""
+    docs-figures``, ``make docs-variants``, ``make docs-followup``, ``make docs-vdr``, ``make
+    docs-theory``), or None for a published file that no run writes."""
     p = PurePosixPath(published_path)
     if p.parent.as_posix() == DOCS_FIGURES:
         return figure(p.stem, p.suffix[1:])
@@ -185,4 +186,9 @@ def run_path(published_path: str) -> str | None:
             return vdr_figure(p.stem, "png")
         if p.name in (PurePosixPath(VDR_REPORT).name, PurePosixPath(VDR_JSON).name):
             return f"{VDR}/{p.name}"
+    if p.parent.as_posix() == DOCS_THEORY:
+        if p.suffix == ".png":
+            return theory_figure(p.stem, "png")
+        if p.name in (PurePosixPath(THEORY_REPORT).name, PurePosixPath(THEORY_TABLE).name):
+            return f"{THEORY}/{p.name}"
     return None
