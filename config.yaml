@@ -55,7 +55,7 @@ vdr:
   lifetime: {grid: ["0.06:0.20:0.01"], steps: 20000, seeds: 32, every: 10}
 
 # --- the theory beside the simulations (chosen; `snakemake -j2 theory` after `all`, docs/theory/) ---
-theory: {n: [1, 2, 3], tol: 1.0e-10, max_iter: 3000}
+theory: {n: [1, 2, 3], n_overtaking: [1], tol: 1.0e-10, max_iter: 3000}
 
 # --- density grids (chosen): numbers and "start:stop:step" segments (stop included) ---
 grids:

@@ -87,7 +87,7 @@ def test_the_cli_writes_one_row_per_cluster_size_and_density(tmp_path):
     out = tmp_path / "c.csv"
     assert cli.main(["cluster", "--vmax", "1", "--p", "0.5", "--n", "1,2", "--rho", "0.2,0.5", "--out", str(out)]) == 0
     df = pd.read_csv(out)
-    assert list(df.columns) == ["rho", "vmax", "p", "n", "flow", "iterations", "error", "converged"]
+    assert list(df.columns) == ["rho", "vmax", "p", "q", "rule", "n", "flow", "iterations", "error", "converged"]
     assert len(df) == 4 and df["converged"].all()
     two = df[df["n"] == 2]
     assert np.allclose(two["flow"], [exact_flow_vmax1(r, 0.5) for r in two["rho"]], atol=1e-9)
@@ -102,16 +102,50 @@ def test_the_study_compares_each_curve_and_names_a_bad_config():
     from nsos.theory import study
 
     cfg = nsconfig.load("config/ci.yaml", base="")
-    assert study.curves(cfg) == [(1, 0.0), (1, 0.25), (3, 0.0), (3, 0.25), (5, 0.0), (5, 0.25)]
-    cur = pd.DataFrame({"vmax": 2, "p": 0.25, "n": 1, "rho": [0.1, 0.2, 0.3], "flow_sim": [0.2, 0.3, 0.4],
+    got = study.curves(cfg)
+    assert len(got) == 16 and (5, 0.25, 1.0) in got and (1, 0.0, 0.25) in got and (3, 0.25, 0.0) in got
+    cur = pd.DataFrame({"vmax": 2, "p": 0.25, "q": 0.0, "n": 1, "rho": [0.1, 0.2, 0.3], "flow_sim": [0.2, 0.3, 0.4],
                         "flow_se": [0.01, 0.0, 0.02], "flow_theory": [0.19, 0.25, 0.9],
                         "converged": [True, True, False], "iterations": 5, "error": 0.0})
     row = study.compare(cur).iloc[0]
     assert (row.points, row.unconverged, row.at_rho) == (2, 1, 0.2)
     assert row.max_abs_dev == pytest.approx(0.05) and row.mean_dev == pytest.approx(-0.03) and row.max_z == pytest.approx(1.0)
-    assert study.sizes(5, {"n": [1, 3, 4]}) == [1, 3]  # n = 4 at vmax = 5 is refused, so skipped
-    for bad, needle in (({"n": [0], "tol": 1e-10, "max_iter": 10}, "theory.n="),
-                        ({"n": [1], "tol": 0, "max_iter": 10}, "theory.tol=0"),
-                        ({"n": [1], "tol": 1e-10, "max_iter": 2.5}, "theory.max_iter=2.5")):
+    tc = {"n": [1, 3, 4], "n_overtaking": [1, 2, 3]}
+    assert study.sizes(5, 0.0, tc) == [1, 3] and study.sizes(5, 0.5, tc) == [1, 2]  # too large: skipped
+    ok = {"n": [1], "n_overtaking": [1], "tol": 1e-10, "max_iter": 10}
+    for bad, needle in (({**ok, "n": [0]}, "theory.n="), ({**ok, "n_overtaking": []}, "theory.n_overtaking="),
+                        ({**ok, "tol": 0}, "theory.tol=0"), ({**ok, "max_iter": 2.5}, "theory.max_iter=2.5")):
         with pytest.raises(ParameterError, match=re.escape(needle)):
             study.check(bad)
+
+
+def test_the_nsos_map_at_q_0_is_the_ns_map_and_conserves_the_vehicles():
+    """nsos_cluster_flow at q = 0 gives the NS map's flows (to 1e-12: the same sums in another
+    order), and at q > 0 the closed boundary keeps the occupied share at rho (n = 1: to 1e-8 at
+    q <= 0.5; at q = 1, where platoons of failed overtakers reach past the window, to 1e-4)."""
+    from nsos.theory import ns_cluster_flow, nsos_cluster_flow
+
+    for vmax, n in ((2, 2), (5, 1), (5, 2)):
+        for rho in (0.1, 0.5):
+            assert abs(nsos_cluster_flow(rho, vmax, 0.25, 0.0, n).flow - ns_cluster_flow(rho, vmax, 0.25, n).flow) < 1e-12
+    for q in (0.25, 0.5, 1.0):
+        st = cluster_flow(0.5, 5, 0.25, 1, q=q)
+        assert st.converged and abs(st.density() - 0.5) < (1e-8 if q <= 0.5 else 1e-4) and st.q == q
+        far = cluster_flow(0.5, 5, 0.25, 1, q=q, reach=15)  # the window's reach, 10 -> 15 cells
+        assert abs(far.flow - st.flow) < 1e-3, (q, far.flow, st.flow)
+
+
+def test_the_nsos_map_raises_the_jammed_flow_as_the_simulation_does():
+    """At rho = 0.5 (jammed), vmax = 5, p = 0.25: the simulated NSOS flow at q = 0.25, 0.5 lies above
+    the NS flow, and the n = 1 map's lies above the NS mean field's by at least 80 % of the
+    simulated rise; at q = 0.25 the deviation from the simulation shrinks from n = 1 to n = 2
+    (docs/theory.md)."""
+    ns_sim = np.array([r.flow for r in nsos.simulate_batch(1000, [0.5], range(8), 5, 0.25, 0.0, 4000, 1000, threads=1)])
+    ns_th = cluster_flow(0.5, 5, 0.25, 1).flow
+    for q in (0.25, 0.5):
+        sim = np.array([r.flow for r in nsos.simulate_batch(1000, [0.5], range(8), 5, 0.25, q, 4000, 1000, threads=1)])
+        th = cluster_flow(0.5, 5, 0.25, 1, q=q).flow
+        assert sim.mean() > ns_sim.mean() + 0.02 and th - ns_th > 0.8 * (sim.mean() - ns_sim.mean()), (q, th, sim.mean())
+        if q == 0.25:
+            two = cluster_flow(0.5, 5, 0.25, 2, q=q)
+            assert two.converged and abs(two.flow - sim.mean()) < abs(th - sim.mean()), (two.flow, th, sim.mean())

@@ -256,16 +256,18 @@ def test_vdr_on_the_reduced_config(full_run):
 
 
 def test_theory_on_the_reduced_config(full_run):
-    """`theory` reads all's tables of Figs. 3 and 4: one curve job per NS curve, the comparison and
+    """`theory` reads all's tables of Figs. 3 and 4: one curve job per curve, the comparison and
     the two figures; at vmax = 1 the 2-cluster flow is the simulation's within 0.005 (exact up to
     the ring's finite size) and the mean field's is not; `all` stays up to date."""
     import pandas as pd
 
     dry = smk(full_run, "-n", *CI, "theory").stdout
-    assert len(re.findall(r"^rule theory_curve_v\d+_p\S+:", dry, re.M)) == 6  # vmax 1, 3, 5 x p 0, 0.25
+    # Fig. 3: vmax 5 x p (0, 0.25) x q (0, 0.5, 1); Fig. 4: vmax (1, 3, 5) x 4 (p, q) pairs; 16 in all
+    assert len(re.findall(r"^rule theory_curve_v\d+_p\S+_q\S+:", dry, re.M)) == 16
     smk(full_run, "-j2", *CI, "theory")
     cmp = pd.read_csv(full_run / "results/theory/theory.csv")
-    one = cmp[(cmp["vmax"] == 1) & (cmp["p"] == 0.25)].set_index("n")
+    assert set(cmp[cmp["q"] > 0]["n"]) == {1} and set(cmp[cmp["q"] == 0]["n"]) == {1, 2, 3}
+    one = cmp[(cmp["vmax"] == 1) & (cmp["p"] == 0.25) & (cmp["q"] == 0)].set_index("n")
     assert one.loc[2, "max_abs_dev"] < 0.005 < one.loc[1, "max_abs_dev"] and one.loc[2, "unconverged"] == 0
     text = (full_run / "results/theory/theory.md").read_text()
     assert text.count("\n| ") == 2 + len(cmp) and "commit" in text

@@ -315,6 +315,7 @@ def _cmd_cluster(a) -> int:
 
     from .theory import cluster_flow
     from .theory.cluster import check_cluster
+    from .theory.overtaking import check_nsos
 
     rhos = parse_rhos(a.rho)
     try:
@@ -322,14 +323,17 @@ def _cmd_cluster(a) -> int:
     except ValueError:
         raise ParameterError(f"n={a.n!r} is invalid: expected a comma list of integers >= 1") from None
     points = [(n, r) for n in ns for r in rhos]
+    rule = a.rule or DEFAULT
     for n, r in points:  # every point is checked before anything is computed or written
         check_cluster(r, a.vmax, a.p, n)
+        if a.q != 0:
+            check_nsos(a.q, rule, 2 * a.vmax if a.reach is None else a.reach, n, a.vmax)
     rows = []
     with progress(points, "nsos cluster: densities") as it:
         for n, r in it:
-            st = cluster_flow(r, a.vmax, a.p, n, tol=a.tol, max_iter=a.max_iter)
-            rows.append({"rho": r, "vmax": a.vmax, "p": a.p, "n": n, "flow": st.flow, "iterations": st.iterations,
-                         "error": st.error, "converged": st.converged})
+            st = cluster_flow(r, a.vmax, a.p, n, q=a.q, rule=rule, reach=a.reach, tol=a.tol, max_iter=a.max_iter)
+            rows.append({"rho": r, "vmax": a.vmax, "p": a.p, "q": a.q, "rule": rule, "n": n, "flow": st.flow,
+                         "iterations": st.iterations, "error": st.error, "converged": st.converged})
     return _write_rows(pd.DataFrame(rows), a.out)
 
 
@@ -404,11 +408,16 @@ def build_parser() -> argparse.ArgumentParser:
     f.add_argument("--figures", default=f"{paths.FIGURES}/followup", help="folder for the figures")
     f.set_defaults(func=_cmd_followup)
 
-    t = sub.add_parser("cluster", help="the NS fundamental diagram in the n-cluster approximation (docs/theory.md)")
+    t = sub.add_parser("cluster", help="the NS/NSOS fundamental diagram in the n-cluster approximation (docs/theory.md)")
     t.add_argument("--rho", type=str, default="0.05:0.95:0.05", help="densities in (0,1]: a number, a comma list or "
                    "start:stop:step (default 0.05:0.95:0.05)")
     t.add_argument("--vmax", type=int, default=5, help="maximum velocity (>= 1)")
     t.add_argument("--p", type=float, default=0.25, help="random braking probability in [0,1]")
+    t.add_argument("--q", type=float, default=0.0, help="overtaking probability in [0,1] (default 0: the NS model; "
+                   "q > 0: the NSOS map, n <= 2 at vmax = 5)")
+    t.add_argument("--rule", default=None, choices=list(FIELD_FLAGS["rule"][2]), help=FIELD_HELP["rule"])
+    t.add_argument("--reach", type=int, default=None, help="q > 0: cells the window reaches beyond the NS map's "
+                   "(default 2 vmax; docs/theory.md)")
     t.add_argument("--n", type=str, default="1,2,3", help="cluster sizes, a comma list (default 1,2,3; n = 1: the "
                    "site-oriented mean field)")
     t.add_argument("--tol", type=float, default=1e-10, help="convergence: estimated distance of the cluster "

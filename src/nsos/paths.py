@@ -68,11 +68,9 @@ def vdr_figure(name: str, ext: str) -> str:
     return f"{FIGURES}/vdr/{name}.{ext}"
 
 
-def theory_curve(vmax: int, p: float) -> str:
-    """The n-cluster flows at the densities of the simulated NS curve (vmax, p)."""
-    from .grids import label
-
-    return f"{THEORY}/curves/v{vmax}_p{label(p)}.csv"
+def theory_curve(vmax: int, p: float, q: float) -> str:
+    """The n-cluster flows at the densities of the simulated curve (vmax, p, q)."""
+    return f"{THEORY}/curves/v{vmax}_p{float(p):g}_q{float(q):g}.csv"
 
 
 def theory_figure(name: str, ext: str) -> str:

@@ -397,9 +397,9 @@ class Workflow:
 
     # --- the theory beside the simulations (theory.smk) --------------------------------------------
 
-    def theory_curves(self) -> list[tuple[int, float, str]]:
-        """(vmax, p, its curve file) of every NS curve of Figs. 3 and 4 (nsos.theory.study.curves)."""
-        return [(v, p, paths.theory_curve(v, p)) for v, p in theory_study.curves(self.config)]
+    def theory_curves(self) -> list[tuple[int, float, float, str]]:
+        """(vmax, p, q, its curve file) of every curve of Figs. 3 and 4 (nsos.theory.study.curves)."""
+        return [(v, p, q, paths.theory_curve(v, p, q)) for v, p, q in theory_study.curves(self.config)]
 
     def theory_tables(self) -> list[str]:
         """The main run's tables it reads (Figs. 3 and 4)."""

@@ -1,5 +1,5 @@
 # Not part of `all`: the theory beside the simulations (config theory; docs/theory.md) — the
-# n-cluster approximation of the NS model at the densities of every NS curve of Figs. 3 and 4, read
+# n-cluster approximation of NS and NSOS at the densities of every curve of Figs. 3 and 4, read
 # from all's tables.  Its logic is nsos.theory's: one job per curve, one job the comparison
 # (theory.md, theory.csv), one job per figure.
 
@@ -18,23 +18,25 @@ rule warm_numba_theory:
         "../scripts/theory_warm.py"
 
 
-for _vmax, _p, _curve in WF.theory_curves():
+for _vmax, _p, _q, _curve in WF.theory_curves():
 
     rule:
         name:
-            f"theory_curve_v{_vmax}_p{_p:g}".replace(".", "_")
+            f"theory_curve_v{_vmax}_p{_p:g}_q{_q:g}".replace(".", "_")
         input:
             tables=WF.theory_tables(),
             warm=paths.warm_flag(WF.theory_hash, "theory"),
         output:
             _curve,
         log:
-            paths.log("theory", f"curve_v{_vmax}_p{_p:g}"),
+            paths.log("theory", f"curve_v{_vmax}_p{_p:g}_q{_q:g}"),
         conda:
             "../envs/nsos.yaml"
         params:
             vmax=_vmax,
             p=_p,
+            q=_q,
+            rule=config["rule"],
             theory=WF.study_config("theory"),
             code=WF.theory_hash,
         script:
@@ -43,7 +45,7 @@ for _vmax, _p, _curve in WF.theory_curves():
 
 rule theory_report:
     input:
-        curves=[c for _, _, c in WF.theory_curves()],
+        curves=[c for *_, c in WF.theory_curves()],
         provenance=paths.PROVENANCE,
     output:
         report=paths.THEORY_REPORT,
@@ -66,7 +68,7 @@ for _name in WF.theory_figure_names():
         name:
             f"theory_figure_{_name}"
         input:
-            curves=[c for _, _, c in WF.theory_curves()],
+            curves=[c for *_, c in WF.theory_curves()],
             provenance=paths.PROVENANCE,
         output:
             pdf=paths.theory_figure(_name, "pdf"),

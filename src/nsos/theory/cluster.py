@@ -162,7 +162,7 @@ def check_cluster(rho, vmax, p, n) -> None:
 
 @dataclass(frozen=True)
 class ClusterState:
-    """The n-cluster approximation's stationary state at (rho, vmax, p): its ``flow``, the
+    """The n-cluster approximation's stationary state at (rho, vmax, p, q): its ``flow``, the
     ``iterations`` of the map it took, the estimated distance ``error`` of the last iterate from
     the fixed point (max over the cluster probabilities) and whether it is below the tolerance
     (``converged``); ``P[s_0, ..., s_{n-1}]`` the cluster probabilities (0 empty, c a vehicle of
@@ -177,6 +177,9 @@ class ClusterState:
     error: float
     converged: bool
     P: np.ndarray = field(repr=False, compare=False)
+    #: overtaking and the reading of rule 2(II) (nsos.theory.overtaking; q = 0: the NS model)
+    q: float = 0.0
+    rule: str = "headway"
 
     def density(self) -> float:
         """The occupied share of a site (equals rho: the map conserves vehicles)."""
@@ -195,8 +198,8 @@ def random_start(rho: float, vmax: int, n: int) -> np.ndarray:
     return P
 
 
-def cluster_flow(rho: float, vmax: int, p: float, n: int, *, tol: float = 1e-10,
-                 max_iter: int = 100_000) -> ClusterState:
+def ns_cluster_flow(rho: float, vmax: int, p: float, n: int, *, tol: float = 1e-10,
+                    max_iter: int = 100_000) -> ClusterState:
     """The flow of the NS model at (rho, vmax, p) in the site-oriented n-cluster approximation
     (n = 1: the site-oriented mean field; docs/theory.md).  The map is iterated from
     :func:`random_start` until the distance to the fixed point, estimated from two successive
@@ -219,11 +222,6 @@ def cluster_flow(rho: float, vmax: int, p: float, n: int, *, tol: float = 1e-10,
             break
     return ClusterState(float(rho), int(vmax), float(p), int(n), float(flow), it, error, error < tol,
                         P.reshape((vmax + 1,) * n))
-
-
-def fundamental_diagram(rhos, vmax: int, p: float, n: int, **kw) -> list[ClusterState]:
-    """:func:`cluster_flow` at each density of ``rhos``."""
-    return [cluster_flow(r, vmax, p, n, **kw) for r in rhos]
 
 
 def exact_flow_vmax1(rho: float, p: float) -> float:

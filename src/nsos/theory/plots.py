@@ -1,6 +1,7 @@
-"""The theory figures (paper_figures/theory/, docs/theory.md): the simulated NS fundamental diagrams
-of Figs. 3 and 4 with their σ, and the n-cluster flows at the same densities (hollow where the map
-did not converge)."""
+"""The theory figures (paper_figures/theory/, docs/theory.md): the simulated fundamental diagrams of
+Figs. 3 and 4 with their σ, and at the same densities the n-cluster flow of the largest cluster
+size computed for each curve (the NS map at q = 0, the NSOS map above; hollow where the map did
+not converge)."""
 
 from __future__ import annotations
 
@@ -11,39 +12,39 @@ import pandas as pd
 from ..plotting import SYMBOL, band, palette, subtitle
 
 #: the figures: name -> (the paper's figure whose curves it draws, its caption)
-NAMES = {"fig03_theory": (3, "Fig. 3's NS curves (vmax = 5) and the n-cluster approximation"),
-         "fig04_theory": (4, "Fig. 4's NS curves per vmax and the n-cluster approximation")}
+NAMES = {"fig03_theory": (3, "Fig. 3's curves (vmax = 5, per p) and the n-cluster approximation"),
+         "fig04_theory": (4, "Fig. 4's curves (per vmax) and the n-cluster approximation")}
 
 
-def _panel(ax, cur: pd.DataFrame, vmax: int, ps, colors):
-    for p, color in zip(ps, colors):
-        c = cur[(cur["vmax"] == vmax) & np.isclose(cur["p"], p)]
-        if not len(c):
-            continue
-        sim = c.drop_duplicates("rho").sort_values("rho")
-        band(ax, sim["rho"], sim["flow_sim"], sim["flow_se"], label=f"simulation, p = {p:g}", color=color, ms=2)
-        for n, ls in zip(sorted(c["n"].unique()), ("--", "-.", ":", (0, (1, 3)), (0, (5, 2)))):
-            t = c[c["n"] == n].sort_values("rho")
-            ax.plot(t["rho"], t["flow_theory"], ls=ls, color=color, lw=1.0, label=f"n = {n}, p = {p:g}")
-            bad = t[~t["converged"].astype(bool)]
-            ax.plot(bad["rho"], bad["flow_theory"], "o", mfc="none", color=color, ms=3)
-    ax.set_xlabel(SYMBOL["rho"])
+def _curve(ax, c: pd.DataFrame, label: str, color):
+    sim = c.drop_duplicates("rho").sort_values("rho")
+    band(ax, sim["rho"], sim["flow_sim"], sim["flow_se"], label=f"simulation, {label}", color=color, ms=2)
+    n = int(c["n"].max())
+    t = c[c["n"] == n].sort_values("rho")
+    ax.plot(t["rho"], t["flow_theory"], ls="--", color=color, lw=1.0, label=f"n = {n}, {label}")
+    bad = t[~t["converged"].astype(bool)]
+    ax.plot(bad["rho"], bad["flow_theory"], "o", mfc="none", color=color, ms=3)
 
 
 def draw(name: str, cur: pd.DataFrame):
     number, _ = NAMES[name]
-    ps = sorted(cur["p"].unique())
-    colors = palette(len(ps))
     if number == 3:
-        vmaxes = [int(cur["vmax"].max())]
+        vmax = int(cur["vmax"].max())
+        sel = cur[cur["vmax"] == vmax]
+        panels = [(f"vmax = {vmax}, p = {p:g}", sel[np.isclose(sel["p"], p)], "q") for p in sorted(sel["p"].unique())]
     else:
-        vmaxes = sorted(int(v) for v in cur["vmax"].unique())
-    fig, axes = plt.subplots(1, len(vmaxes), figsize=(3.2 * len(vmaxes), 3.0), sharey=True, squeeze=False)
-    for k, (ax, vmax) in enumerate(zip(axes[0], vmaxes)):
-        _panel(ax, cur, vmax, ps, colors)
-        subtitle(ax, "abcdefgh"[k], f"vmax = {vmax}, q = 0")
+        panels = [(f"vmax = {v}", cur[cur["vmax"] == v], "pq") for v in sorted(cur["vmax"].unique())]
+    fig, axes = plt.subplots(1, len(panels), figsize=(3.2 * len(panels), 3.0), sharey=True, squeeze=False)
+    for k, (ax, (title, sel, by)) in enumerate(zip(axes[0], panels)):
+        keys = sorted({(float(r.p), float(r.q)) for r in sel[["p", "q"]].drop_duplicates().itertuples()},
+                      key=lambda pq: (pq[1], pq[0]) if by == "q" else pq)
+        for (p, q), color in zip(keys, palette(len(keys))):
+            c = sel[np.isclose(sel["p"], p) & np.isclose(sel["q"], q)]
+            _curve(ax, c, f"q = {q:g}" if by == "q" else f"p = {p:g}, q = {q:g}", color)
+        subtitle(ax, "abcdefgh"[k], title)
+        ax.set_xlabel(SYMBOL["rho"])
+        ax.legend(fontsize=4.5)
     axes[0][0].set_ylabel(SYMBOL["f"])
-    axes[0][0].legend(fontsize=5)
     return fig
 
 

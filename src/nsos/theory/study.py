@@ -1,9 +1,10 @@
 """The cluster approximations against the main run's fundamental diagrams (``snakemake -j2 theory``,
-docs/theory.md): for every NS curve (q = 0) of Figs. 3 and 4, the n-cluster flows at the curve's
-own densities beside the simulated flow and its σ, and per (vmax, p, n) the largest deviation.
+docs/theory.md): for every curve of Figs. 3 and 4, the n-cluster flows at the curve's own
+densities beside the simulated flow and its σ (the NS map at q = 0 with the sizes ``theory.n``,
+the NSOS map under the main run's reading at q > 0 with ``theory.n_overtaking``), and per
+(vmax, p, q, n) the largest deviation.
 
 It simulates nothing: it reads the tables of ``all`` (results/tables/fig03_*.csv, fig04_*.csv).
-A theory of NSOS is not part of it, so its q > 0 curves are drawn for reference only.
 """
 
 from __future__ import annotations
@@ -14,86 +15,92 @@ import numpy as np
 import pandas as pd
 
 from ..params import ParameterError
-from .cluster import check_cluster, cluster_flow
+from .cluster import check_cluster
+from .overtaking import check_nsos, cluster_flow
 
 #: the figures whose tables it reads: number -> table name
 FIGURES = {3: "fig03_fundamental_q", 4: "fig04_fundamental_vmax"}
 
 #: its table of one curve, and of the comparison
-CURVE_COLUMNS = ["vmax", "p", "n", "rho", "flow_sim", "flow_se", "flow_theory", "converged", "iterations", "error"]
+CURVE_COLUMNS = ["vmax", "p", "q", "n", "rho", "flow_sim", "flow_se", "flow_theory", "converged", "iterations", "error"]
 COMPARE_COLUMNS = ["vmax", "p", "q", "n", "points", "unconverged", "max_abs_dev", "at_rho", "mean_dev", "max_z"]
 
 
 def check(tc: dict) -> None:
     """ParameterError naming a bad key of the config's ``theory`` section."""
-    ns = tc.get("n", [])
-    if not ns or any(not isinstance(n, int) or isinstance(n, bool) or n < 1 for n in ns):
-        raise ParameterError(f"theory.n={ns!r} is invalid: a list of cluster sizes, integers >= 1")
+    for key in ("n", "n_overtaking"):
+        ns = tc.get(key, [])
+        if not ns or any(not isinstance(n, int) or isinstance(n, bool) or n < 1 for n in ns):
+            raise ParameterError(f"theory.{key}={ns!r} is invalid: a list of cluster sizes, integers >= 1")
     for key in ("tol", "max_iter"):
         v = tc.get(key)
         if not isinstance(v, (int, float)) or isinstance(v, bool) or not v > 0 or (key == "max_iter" and v != int(v)):
             raise ParameterError(f"theory.{key}={v!r} is invalid: a positive number" + (" (an integer)" if key == "max_iter" else ""))
 
 
-def curves(config: dict) -> list[tuple[int, float]]:
-    """The NS curves (vmax, p) of Figs. 3 and 4 in the config (their q = 0 curves), each once, sorted."""
-    out = set()
+def curves(config: dict) -> list[tuple[int, float, float]]:
+    """The curves (vmax, p, q) of Figs. 3 and 4 in the config, each once, sorted."""
     f3, f4 = config["figures"]["fig03"], config["figures"]["fig04"]
-    if 0.0 in [float(q) for q in f3["q"]]:
-        out |= {(int(config["vmax"]), float(p)) for p in f3["p"]}
-    out |= {(int(v), float(p)) for v in f4["vmax"] for p, q in f4["pq"] if float(q) == 0.0}
+    out = {(int(config["vmax"]), float(p), float(q)) for p in f3["p"] for q in f3["q"]}
+    out |= {(int(v), float(p), float(q)) for v in f4["vmax"] for p, q in f4["pq"]}
     return sorted(out)
 
 
-def sizes(vmax: int, tc: dict) -> list[int]:
-    """The cluster sizes of ``theory.n`` the approximation takes at this vmax (nsos.theory.cluster.MAX_STATES)."""
+def sizes(vmax: int, q: float, tc: dict) -> list[int]:
+    """The cluster sizes the approximation takes at (vmax, q): ``theory.n`` for the NS map,
+    ``theory.n_overtaking`` for the NSOS map, less those too large at this vmax."""
     out = []
-    for n in tc["n"]:
+    for n in tc["n"] if q == 0 else tc["n_overtaking"]:
         try:
             check_cluster(0.5, vmax, 0.5, n)
+            if q > 0:
+                check_nsos(q, "headway", 2 * vmax, n, vmax)
         except ParameterError:
             continue
         out.append(n)
     return out
 
 
-def ns_rows(table: pd.DataFrame, vmax: int, p: float) -> pd.DataFrame:
-    """The simulated NS curve (q = 0) at (vmax, p) of a figure table, by density."""
-    t = table[(table["vmax"] == vmax) & np.isclose(table["p"], p) & (table["q"] == 0)]
+def curve_rows(table: pd.DataFrame, vmax: int, p: float, q: float) -> pd.DataFrame:
+    """The simulated curve (vmax, p, q) of a figure table, by density."""
+    t = table[(table["vmax"] == vmax) & np.isclose(table["p"], p) & np.isclose(table["q"], q)]
     return t.sort_values("rho")
 
 
-def run_curve(tables: dict[str, pd.DataFrame], vmax: int, p: float, tc: dict, log=None) -> pd.DataFrame:
-    """The theory at every density of the simulated NS curve (vmax, p): CURVE_COLUMNS, one row per
-    (n, rho).  ``tables``: the figure tables by name (FIGURES); the curve is taken from the first that
-    has it (Fig. 3 before Fig. 4: their points are the same simulations)."""
-    sim = next((ns_rows(tables[name], vmax, p) for name in FIGURES.values()
-                if name in tables and len(ns_rows(tables[name], vmax, p))), None)
+def run_curve(tables: dict[str, pd.DataFrame], vmax: int, p: float, q: float, tc: dict, rule: str,
+              log=None) -> pd.DataFrame:
+    """The theory at every density of the simulated curve (vmax, p, q) under the reading ``rule``:
+    CURVE_COLUMNS, one row per (n, rho).  ``tables``: the figure tables by name (FIGURES); the curve
+    is taken from the first that has it (Fig. 3 before Fig. 4: their points are the same
+    simulations)."""
+    sim = next((curve_rows(tables[name], vmax, p, q) for name in FIGURES.values()
+                if name in tables and len(curve_rows(tables[name], vmax, p, q))), None)
     if sim is None:
-        raise ParameterError(f"vmax={vmax}, p={p}: no NS curve (q = 0) in the tables {sorted(tables)}")
+        raise ParameterError(f"vmax={vmax}, p={p}, q={q}: no such curve in the tables {sorted(tables)}")
     rows = []
-    for n in sizes(vmax, tc):
+    for n in sizes(vmax, q, tc):
         for r in sim.itertuples():
-            st = cluster_flow(float(r.rho), vmax, p, n, tol=float(tc["tol"]), max_iter=int(tc["max_iter"]))
-            rows.append({"vmax": vmax, "p": p, "n": n, "rho": float(r.rho), "flow_sim": float(r.flow_mean),
+            st = cluster_flow(float(r.rho), vmax, p, n, q=q, rule=rule, tol=float(tc["tol"]),
+                              max_iter=int(tc["max_iter"]))
+            rows.append({"vmax": vmax, "p": p, "q": q, "n": n, "rho": float(r.rho), "flow_sim": float(r.flow_mean),
                          "flow_se": float(r.flow_se), "flow_theory": st.flow, "converged": st.converged,
                          "iterations": st.iterations, "error": st.error})
         if log:
-            log(f"vmax={vmax} p={p:g} n={n}: {len(sim)} densities")
+            log(f"vmax={vmax} p={p:g} q={q:g} n={n}: {len(sim)} densities")
     return pd.DataFrame(rows, columns=CURVE_COLUMNS)
 
 
 def compare(curves_df: pd.DataFrame) -> pd.DataFrame:
-    """Per (vmax, p, n): the converged points, the largest |f_theory − f_sim| and where, the mean
+    """Per (vmax, p, q, n): the converged points, the largest |f_theory − f_sim| and where, the mean
     signed deviation, and the largest |z| = |Δ| / σ_sim (σ_sim > 0 only)."""
     rows = []
-    for (vmax, p, n), g in curves_df.groupby(["vmax", "p", "n"], sort=True):
+    for (vmax, p, q, n), g in curves_df.groupby(["vmax", "p", "q", "n"], sort=True):
         ok = g[g["converged"]]
         dev = ok["flow_theory"] - ok["flow_sim"]
         k = dev.abs().idxmax() if len(ok) else None
         se = ok["flow_se"]
         z = (dev[se > 0].abs() / se[se > 0]).max() if (se > 0).any() else math.nan
-        rows.append({"vmax": int(vmax), "p": float(p), "q": 0.0, "n": int(n), "points": len(ok),
+        rows.append({"vmax": int(vmax), "p": float(p), "q": float(q), "n": int(n), "points": len(ok),
                      "unconverged": int(len(g) - len(ok)), "max_abs_dev": float(dev.abs().max()) if len(ok) else math.nan,
                      "at_rho": float(ok.loc[k, "rho"]) if k is not None else math.nan,
                      "mean_dev": float(dev.mean()) if len(ok) else math.nan, "max_z": float(z)})
@@ -103,8 +110,9 @@ def compare(curves_df: pd.DataFrame) -> pd.DataFrame:
 def markdown(cmp: pd.DataFrame, tc: dict, record: dict | None = None) -> str:
     """results/theory/theory.md: the comparison table and how it was made."""
     out = ["# The n-cluster approximation against the simulated fundamental diagrams", "",
-           "Generated by `snakemake -j2 theory` from the NS curves (q = 0) of the main run's Figs. 3 and 4 "
-           "(docs/theory.md).  Per (vmax, p) and cluster size n: the densities where the map converged "
+           "Generated by `snakemake -j2 theory` from the curves of the main run's Figs. 3 and 4 (docs/theory.md: "
+           "the NS map at q = 0, the NSOS map under the run's reading of rule 2(II) above).  Per (vmax, p, q) "
+           "and cluster size n: the densities where the map converged "
            f"(tol = {tc['tol']:g}, at most {tc['max_iter']} maps), the largest |f_theory − f_sim| and its "
            "density, the mean signed deviation, and the largest |Δ|/σ_sim.", "",
            "| vmax | p | q | n | points | unconverged | max abs dev | at rho | mean dev | max z |",
