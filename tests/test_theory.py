@@ -149,3 +149,34 @@ def test_the_nsos_map_raises_the_jammed_flow_as_the_simulation_does():
         if q == 0.25:
             two = cluster_flow(0.5, 5, 0.25, 2, q=q)
             assert two.converged and abs(two.flow - sim.mean()) < abs(th - sim.mean()), (two.flow, th, sim.mean())
+
+
+def _synthetic(peaks_sim, peaks_th, rise_sim, rise_th):
+    """Made-up curves at vmax = 5: triangles peaking at peaks[(p, q)], q > 0 lifted by rise above the peak."""
+    import pandas as pd
+
+    rows = []
+    for (p, q), ps in peaks_sim.items():
+        for rho in np.round(np.arange(0.05, 0.96, 0.05), 2):
+            def tri(peak, lift):
+                return (rho / peak if rho <= peak else (1 - rho) / (1 - peak)) * 0.5 + (lift if q > 0 and rho > 0.3 else 0)
+            rows.append({"vmax": 5, "p": p, "q": q, "n": 1, "rho": rho, "flow_sim": tri(ps, rise_sim), "flow_se": 1e-3,
+                         "flow_theory": tri(peaks_th[(p, q)], rise_th), "converged": True, "iterations": 1, "error": 0.0})
+    return pd.DataFrame(rows)
+
+
+def test_the_theory_claims_verdicts_on_made_up_curves():
+    """T2: peaks that move with p only give "reproduced"; moving with q in the theory only, "partly".
+    T1: a rise of 20σ in both gives "reproduced", a theory falling where the simulation rises "not
+    reproduced"; the ablation row at rho = 0.5 is the map's own (passing alone a part of the rise)."""
+    from nsos.theory import study
+
+    fixed = {(0.0, 0.0): 0.15, (0.0, 0.5): 0.15, (0.25, 0.0): 0.25, (0.25, 0.5): 0.25}
+    moving = {(0.0, 0.0): 0.15, (0.0, 0.5): 0.45, (0.25, 0.0): 0.25, (0.25, 0.5): 0.55}
+    assert study.transition_verdict(_synthetic(fixed, fixed, 0.02, 0.02), 5)["verdict"] == "reproduced"
+    assert study.transition_verdict(_synthetic(fixed, moving, 0.02, 0.02), 5)["verdict"] == "partly"
+    up = study.rise_verdict(_synthetic(fixed, fixed, 0.02, 0.02), 5, "headway")
+    assert up["verdict"] == "reproduced" and all(r["agree"] == 1.0 for r in up["curves"])
+    assert study.rise_verdict(_synthetic(fixed, fixed, 0.02, -0.02), 5, "headway")["verdict"] == "not reproduced"
+    t = {(r["p"], r["q"]): r for r in up["terms"]}
+    assert 0 < t[(0.25, 0.5)]["passing"] < t[(0.25, 0.5)]["rise"]

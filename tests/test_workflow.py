@@ -270,7 +270,10 @@ def test_theory_on_the_reduced_config(full_run):
     one = cmp[(cmp["vmax"] == 1) & (cmp["p"] == 0.25) & (cmp["q"] == 0)].set_index("n")
     assert one.loc[2, "max_abs_dev"] < 0.005 < one.loc[1, "max_abs_dev"] and one.loc[2, "unconverged"] == 0
     text = (full_run / "results/theory/theory.md").read_text()
-    assert text.count("\n| ") == 2 + len(cmp) and "commit" in text
+    table = text.split("## The authors' theory claims")[0]
+    assert table.count("\n| ") == 2 + len(cmp) and "commit" in table
+    verdicts = re.findall(r"^\| [^|]+ \| \*\*([a-z ]+)\*\* \|", text, re.M)
+    assert len(verdicts) == 2 and set(verdicts) <= {"reproduced", "partly", "not reproduced", "unresolved"}
     pngs = list((full_run / "paper_figures/theory").glob("*.png"))
     assert len(pngs) == 2 and all(p.stat().st_size > 1000 for p in pngs)
     assert "Nothing to be done" in (lambda r: r.stdout + r.stderr)(smk(full_run, "-n", *CI, "all"))

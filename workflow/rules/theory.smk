@@ -57,6 +57,8 @@ rule theory_report:
         "../envs/nsos.yaml"
     params:
         theory=WF.study_config("theory"),
+        vmax=config["vmax"],
+        rule=config["rule"],
         code=WF.theory_hash,
     script:
         "../scripts/theory_report.py"

@@ -124,3 +124,108 @@ def markdown(cmp: pd.DataFrame, tc: dict, record: dict | None = None) -> str:
         out += ["", f"The simulated tables: nsos {record.get('versions', {}).get('nsos', '?')}, commit "
                     f"{str(record.get('commit', '?'))[:12]}."]
     return "\n".join(out + [""])
+
+
+# --- the authors' two theory claims (arXiv:1806.02047, abstract), as verdicts -------------------
+
+#: the density of the ablation: the jammed branch, where the rise is largest (docs/theory.md)
+ABLATION_RHO = 0.5
+
+
+def _ns_peak(c: pd.DataFrame, col: str) -> float:
+    """The density of the largest flow of a curve (grid maximum)."""
+    return float(c.loc[c[col].idxmax(), "rho"])
+
+
+def rise_verdict(cur: pd.DataFrame, vmax: int, rule: str, sigmas: float = 3.0) -> dict:
+    """Claim T1: "overtaking raises the flow above the density of maximal flow" — does the n = 1 map
+    reproduce the rise the simulation shows, and which term of rule 2 carries it?  For every (p, q > 0)
+    at ``vmax``: above the NS curve's maximum, the densities where the simulated f(q) − f(0) exceeds
+    ``sigmas`` σ, and the share of them where the map's f_1(q) − f_1(0) has its sign.  Reproduced
+    where every (p, q) has the sign at ≥ 90 % of them, partly where some have it at ≥ 50 %.  The term:
+    the map's rise at rho = ABLATION_RHO under the ns-failure reading (its failure branch is NS's,
+    so only passing differs) as a share of the rise under ``rule``."""
+    from ..report.verdicts import NOT, OK, PARTLY
+    from .overtaking import cluster_flow as flow
+
+    one = cur[(cur["vmax"] == vmax) & (cur["n"] == 1)]
+    rows, shares = [], []
+    for p in sorted(one["p"].unique()):
+        base = one[np.isclose(one["p"], p) & (one["q"] == 0)].set_index("rho")
+        if not len(base):
+            continue
+        peak = _ns_peak(base.reset_index(), "flow_sim")
+        for q in sorted(x for x in one[np.isclose(one["p"], p)]["q"].unique() if x > 0):
+            c = one[np.isclose(one["p"], p) & np.isclose(one["q"], q)].set_index("rho")
+            common = [r for r in c.index if r > peak and r in base.index and c.loc[r, "converged"] and base.loc[r, "converged"]]
+            d_sim = np.array([c.loc[r, "flow_sim"] - base.loc[r, "flow_sim"] for r in common])
+            se = np.array([math.hypot(c.loc[r, "flow_se"], base.loc[r, "flow_se"]) for r in common])
+            d_th = np.array([c.loc[r, "flow_theory"] - base.loc[r, "flow_theory"] for r in common])
+            real = np.abs(d_sim) > sigmas * se
+            agree = float(np.mean(np.sign(d_th[real]) == np.sign(d_sim[real]))) if real.any() else math.nan
+            rows.append({"p": float(p), "q": float(q), "densities": int(real.sum()), "agree": agree,
+                         "rises": int((d_sim[real] > 0).sum())})
+            r0, ns = ABLATION_RHO, flow(ABLATION_RHO, vmax, p, 1).flow
+            shares.append({"p": float(p), "q": float(q), "rise": flow(r0, vmax, p, 1, q=q, rule=rule).flow - ns,
+                           "passing": flow(r0, vmax, p, 1, q=q, rule="ns-failure").flow - ns})
+    ok = [r for r in rows if r["densities"]]
+    if not ok:
+        verdict, why = NOT, "no density above the NS maximum where the simulated rise exceeds its σ band"
+    elif all(r["agree"] >= 0.9 for r in ok):
+        verdict, why = OK, "the map's rise has the simulation's sign at ≥ 90 % of the jammed densities for every (p, q)"
+    elif any(r["agree"] >= 0.5 for r in ok):
+        verdict, why = PARTLY, "the map's rise has the simulation's sign at ≥ 50 % of the jammed densities for some (p, q) only"
+    else:
+        verdict, why = NOT, "the map's rise has the opposite sign at most jammed densities"
+    return {"claim": "overtaking raises the flow above the density of maximal flow (the theory says why)",
+            "verdict": verdict, "reason": why, "curves": rows, "terms": shares}
+
+
+def transition_verdict(cur: pd.DataFrame, vmax: int) -> dict:
+    """Claim T2: "the influence on the transition density is dominated by p" — the density of
+    maximal flow rho*(p, q) (grid maximum) moves more with p (at fixed q) than with q (at fixed p),
+    in the simulation and in the map (n = 1, the size every q has).  Reproduced where both say so,
+    partly where only one does, not reproduced where neither."""
+    from ..report.verdicts import NOT, OK, PARTLY
+
+    one = cur[(cur["vmax"] == vmax) & (cur["n"] == 1)]
+    peaks = {}
+    for (p, q), c in one.groupby(["p", "q"]):
+        c = c[c["converged"]]
+        if len(c):
+            peaks[(float(p), float(q))] = (_ns_peak(c, "flow_sim"), _ns_peak(c, "flow_theory"))
+    ps = sorted({p for p, _ in peaks})
+    qs = sorted({q for _, q in peaks})
+    out = {}
+    for k, name in ((0, "simulation"), (1, "theory")):
+        by_q = [max(peaks[(p, q)][k] for q in qs if (p, q) in peaks) - min(peaks[(p, q)][k] for q in qs if (p, q) in peaks)
+                for p in ps]
+        by_p = [max(peaks[(p, q)][k] for p in ps if (p, q) in peaks) - min(peaks[(p, q)][k] for p in ps if (p, q) in peaks)
+                for q in qs if sum((p, q) in peaks for p in ps) > 1]
+        out[name] = {"spread_over_q": max(by_q) if by_q else math.nan, "spread_over_p": max(by_p) if by_p else math.nan}
+    says = {n: v["spread_over_p"] > v["spread_over_q"] for n, v in out.items()}
+    verdict = OK if all(says.values()) else PARTLY if any(says.values()) else NOT
+    why = "; ".join(f"{n}: rho* spreads {v['spread_over_p']:.3g} over p, {v['spread_over_q']:.3g} over q"
+                    for n, v in out.items())
+    return {"claim": "the transition density's dependence on overtaking is dominated by p",
+            "verdict": verdict, "reason": why, "peaks": {f"p={p:g},q={q:g}": v for (p, q), v in sorted(peaks.items())},
+            **out}
+
+
+def claims_markdown(claims: list[dict]) -> str:
+    """The verdicts' section of theory.md."""
+    out = ["", "## The authors' theory claims (arXiv:1806.02047, abstract)", "",
+           "| claim | verdict | reason |", "| --- | --- | --- |"]
+    out += [f"| {c['claim']} | **{c['verdict']}** | {c['reason']} |" for c in claims]
+    rise = next((c for c in claims if "terms" in c), None)
+    if rise and rise["curves"]:
+        out += ["", "Claim T1 per curve: above the NS curve's maximum, the densities where the simulated "
+                "f(q) − f(0) exceeds 3σ, how many of them rise, and the share where the n = 1 map's rise has "
+                "the same sign:", "", "| p | q | densities | rising | same sign |", "| --- | --- | --- | --- | --- |"]
+        out += [f"| {r['p']:g} | {r['q']:g} | {r['densities']} | {r['rises']} | {r['agree']:.0%} |" for r in rise["curves"]]
+    if rise and rise["terms"]:
+        out += ["", f"The rise at rho = {ABLATION_RHO:g} in the n = 1 map, and the part of it that remains when a "
+                "failed overtaker moves as an ordinary vehicle (the ns-failure reading: only passing differs "
+                "from NS):", "", "| p | q | rise | by passing alone |", "| --- | --- | --- | --- |"]
+        out += [f"| {t['p']:g} | {t['q']:g} | {t['rise']:+.4f} | {t['passing']:+.4f} |" for t in rise["terms"]]
+    return "\n".join(out + [""])
