@@ -62,6 +62,53 @@ def _site(vmax, n, p, w, sym, d, out, flag, S, pw):
     return 0, o1, f1, p, 0, o2, f2, 1.0 - p
 
 
+@njit(inline="always")
+def chain_weights(P, n, S):
+    """The digit weights of a cluster index (``pw[j] = S**(n-1-j)``, site 0 the most significant)
+    and the (n−1)-site marginals P_k of the right n − 1 sites, for the chain read right to left:
+    P(s_w | the k symbols to its right) = P_n(s_w, ctx) / P_k(ctx)."""
+    nc = S ** (n - 1)
+    pw = np.empty(n, np.int64)
+    for j in range(n):
+        pw[j] = S ** (n - 1 - j)
+    Pk = np.zeros(nc)
+    for a in range(P.shape[0]):
+        Pk[a % nc] += P[a]
+    return pw, Pk
+
+
+@njit(inline="always")
+def chain_symbol(P, Pk, ctx, sym, w, W, k, S):
+    """The weight of symbol ``sym`` at window position ``w`` after the context ``ctx`` (the k
+    symbols to its right) and the context it leaves: the rightmost k sites are the start block,
+    whose symbols are the context's own digits (weight 1: the block came at P_k), every other site
+    is one step of the chain."""
+    nc = S**k
+    if w >= W - k:
+        return (1.0 if (ctx // S ** (k - 1 - (w - (W - k)))) % S == sym else 0.0), ctx
+    a = sym * nc + ctx
+    return P[a] / Pk[ctx], a // S
+
+
+@njit(inline="always")
+def cluster_marginals(cur, no, pw):
+    """The n-site marginals and the flow from the final partial sums (..., placed symbols, flag)."""
+    flat = cur.reshape((-1, no, 2))
+    new = np.zeros(no)
+    flow = 0.0
+    for r in range(flat.shape[0]):
+        for out in range(no):
+            for fl in range(2):
+                x = flat[r, out, fl]
+                if x == 0.0:
+                    continue
+                new[out] += x
+                c0 = out // pw[0]
+                if c0 > 0:
+                    flow += x * (c0 - 1 + fl)
+    return new, flow
+
+
 @njit(cache=True)
 def _advance(P, n, vmax, p):
     """One NS step of the n-cluster measure ``P`` (flat, S**n, S = vmax + 1): the n-site marginals
@@ -71,47 +118,19 @@ def _advance(P, n, vmax, p):
     W = n + 2 * vmax
     nc = S**k
     no = S**n
-    pw = np.empty(n, np.int64)
-    for j in range(n):
-        pw[j] = S ** (n - 1 - j)
-    # the chain read right to left: P(s_w | the k symbols to its right) = P_n(s_w, ctx) / P_k(ctx)
-    Pk = np.zeros(nc)
-    for a in range(no):
-        Pk[a % nc] += P[a]
+    pw, Pk = chain_weights(P, n, S)
     cur = np.zeros((nc, vmax + 1, no, 2))
-    # the rightmost k sites: their joint probability, processed one by one (right to left)
-    for ctx in range(nc):
-        if Pk[ctx] == 0.0:
-            continue
-        part = np.zeros((vmax + 1, no, 2))
-        part[vmax, 0, 0] = Pk[ctx]  # beyond the window: a free road as far as any vehicle looks
-        for m in range(k - 1, -1, -1):  # ctx digit m is window position W - k + m
-            sym = (ctx // S ** (k - 1 - m)) % S
-            w = W - k + m
-            nxt = np.zeros((vmax + 1, no, 2))
-            for d in range(vmax + 1):
-                for out in range(no):
-                    for fl in range(2):
-                        x = part[d, out, fl]
-                        if x == 0.0:
-                            continue
-                        d1, o1, f1, q1, d2, o2, f2, q2 = _site(vmax, n, p, w, sym, d, out, fl, S, pw)
-                        nxt[d1, o1, f1] += x * q1
-                        if q2 > 0.0:
-                            nxt[d2, o2, f2] += x * q2
-            part = nxt
-        cur[ctx] = part
-    for w in range(W - k - 1, -1, -1):
+    for ctx in range(nc):  # the start block at its joint probability; beyond it a free road
+        cur[ctx, vmax, 0, 0] = Pk[ctx]
+    for w in range(W - 1, -1, -1):
         nxt = np.zeros((nc, vmax + 1, no, 2))
         for ctx in range(nc):
             if Pk[ctx] == 0.0:
                 continue
             for sym in range(S):
-                a = sym * nc + ctx
-                t = P[a] / Pk[ctx]
+                t, ctx2 = chain_symbol(P, Pk, ctx, sym, w, W, k, S)
                 if t == 0.0:
                     continue
-                ctx2 = a // S  # the new site first, the rightmost of ctx dropped
                 for d in range(vmax + 1):
                     for out in range(no):
                         for fl in range(2):
@@ -123,20 +142,7 @@ def _advance(P, n, vmax, p):
                             if q2 > 0.0:
                                 nxt[ctx2, d2, o2, f2] += x * t * q2
         cur = nxt
-    new = np.zeros(no)
-    flow = 0.0
-    for ctx in range(nc):
-        for d in range(vmax + 1):
-            for out in range(no):
-                for fl in range(2):
-                    x = cur[ctx, d, out, fl]
-                    if x == 0.0:
-                        continue
-                    new[out] += x
-                    c0 = out // pw[0]
-                    if c0 > 0:
-                        flow += x * (c0 - 1 + fl)
-    return new, flow
+    return cluster_marginals(cur, no, pw)
 
 
 def n_states(n: int, vmax: int) -> int:

@@ -32,7 +32,7 @@ from numba import njit
 
 from ..params import ParameterError
 from ..readings import DEFAULT, READINGS
-from .cluster import ClusterState, check_cluster, ns_cluster_flow, random_start
+from .cluster import ClusterState, chain_weights, cluster_marginals, chain_symbol, check_cluster, ns_cluster_flow, random_start
 
 #: the largest partial-sum array the map may hold (floats): n = 2 at vmax = 5 holds 82 944
 MAX_STATES = 200_000
@@ -50,12 +50,7 @@ def _advance_nsos(P, n, vmax, p, q, rule, reach, pi, hist):
     nc = S**k
     no = S**n
     D = vmax + 2  # the gap's cap: beyond it no decision and no e' depends on it
-    pw = np.empty(n, np.int64)
-    for j in range(n):
-        pw[j] = S ** (n - 1 - j)
-    Pk = np.zeros(nc)
-    for a in range(no):
-        Pk[a % nc] += P[a]
+    pw, Pk = chain_weights(P, n, S)
     shape = (nc, D + 1, vmax + 1, 2, 2, no, 2)
     cur = np.zeros(shape)
     # the partial sums start with the rightmost k sites at their joint probability, the run of
@@ -78,19 +73,9 @@ def _advance_nsos(P, n, vmax, p, q, rule, reach, pi, hist):
             if Pk[ctx] == 0.0:
                 continue
             for sym in range(S):
-                if w >= W - k:
-                    # a site of the start block: its symbol is the context's digit
-                    m = w - (W - k)
-                    if (ctx // S ** (k - 1 - m)) % S != sym:
-                        continue
-                    t = 1.0
-                    ctx2 = ctx
-                else:
-                    a = sym * nc + ctx
-                    t = P[a] / Pk[ctx]
-                    if t == 0.0:
-                        continue
-                    ctx2 = a // S
+                t, ctx2 = chain_symbol(P, Pk, ctx, sym, w, W, k, S)
+                if t == 0.0:
+                    continue
                 for d in range(D + 1):
                     for vl in range(vmax + 1):
                         for s in range(2):
@@ -130,24 +115,7 @@ def _advance_nsos(P, n, vmax, p, q, rule, reach, pi, hist):
                                             else:
                                                 _land(nxt, ctx2, x * pt, v2, 0, h, vl, s, i, n, vmax, out, fl, pw, hist)
         cur = nxt
-    new = np.zeros(no)
-    flow = 0.0
-
-    for ctx in range(nc):
-        for d in range(D + 1):
-            for vl in range(vmax + 1):
-                for s in range(2):
-                    for e in range(2):
-                        for out in range(no):
-                            for fl in range(2):
-                                x = cur[ctx, d, vl, s, e, out, fl]
-                                if x == 0.0:
-                                    continue
-                                new[out] += x
-                                c0 = out // pw[0]
-                                if c0 > 0:
-                                    flow += x * (c0 - 1 + fl)
-    return new, flow
+    return cluster_marginals(cur, no, pw)
 
 
 @njit(inline="always")
