@@ -32,7 +32,8 @@ from numba import njit
 
 from ..params import ParameterError
 from ..readings import DEFAULT, READINGS
-from .cluster import ClusterState, chain_weights, cluster_marginals, chain_symbol, check_cluster, ns_cluster_flow, random_start
+from .cluster import (ClusterState, chain_symbol, chain_weights, check_cluster, cluster_marginals, ns_cluster_flow,
+                      random_start)
 
 #: the largest partial-sum array the map may hold (floats): n = 2 at vmax = 5 holds 82 944
 MAX_STATES = 200_000
