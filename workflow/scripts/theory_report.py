@@ -12,7 +12,8 @@ cmp = study.compare(cur)
 write_csv(cmp, sm.output.table)
 claims = [study.rise_verdict(cur, int(sm.params.vmax), sm.params.rule), study.transition_verdict(cur, int(sm.params.vmax))]
 with atomic_path(sm.output.report) as tmp:
-    tmp.write_text(study.markdown(cmp, dict(sm.params.theory), provenance.load(sm.input.provenance))
+    tmp.write_text(study.markdown(cmp, dict(sm.params.theory), provenance.load(sm.input.provenance),
+                                  provenance.collect(dict(sm.params.theory)))
                    + study.claims_markdown(claims))
 with open(sm.log[0], "w") as log:
     print(f"wrote {sm.output.report}, {sm.output.table}: {len(cmp)} rows", file=log)
