@@ -14,12 +14,13 @@ import math
 import numpy as np
 import pandas as pd
 
+from ..figures import figure
 from ..params import ParameterError
 from .cluster import check_cluster
 from .overtaking import check_nsos, cluster_flow
 
-#: the figures whose tables it reads: number -> table name
-FIGURES = {3: "fig03_fundamental_q", 4: "fig04_fundamental_vmax"}
+#: the figures whose tables it reads: number -> table name (the registry's, nsos.figures)
+FIGURES = {n: figure(n).name for n in (3, 4)}
 
 #: its table of one curve, and of the comparison
 CURVE_COLUMNS = ["vmax", "p", "q", "n", "rho", "flow_sim", "flow_se", "flow_theory", "converged", "iterations", "error"]
