@@ -183,12 +183,15 @@ def test_variants_on_the_reduced_config(full_run):
     cfg = yaml.safe_load((full_run / "config/ci.yaml").read_text())
     two = cfg["variants"]["twolane"]
     computed = report.claims_within(set(two["figures"]))
+    # vdr's figures come from config.yaml (--configfile merges ci.yaml into it)
+    vdr = report.claims_within(set(yaml.safe_load((full_run / "config.yaml").read_text())["variants"]["vdr"]["figures"]))
     names = ["headway", *cfg["variants"]["names"]]
     assert names == ["headway", "gap", "ns-failure", "twolane", "vdr"]
-    assert len(rows) == 12  # a verdict per variant, on the two-lane road where it simulates the figures
+    assert len(rows) == 12  # a verdict per variant where it simulates the claim's figures
     for line in rows:
         n = int(line.split("|")[1])
-        assert line.count("**") == 2 * (len(names) - (n not in computed)) and ("not computed" in line) == (n not in computed)
+        missing = (n not in computed) + (n not in vdr)
+        assert line.count("**") == 2 * (len(names) - missing) and line.count("not computed") == missing, line
     assert "| " + " | ".join(names) + " |" in text and "## The flow at the largest q" in text
     assert "- **vdr**: slow-to-start" in text
     assert "## The one-lane abstraction against the two-lane road" in text
