@@ -140,7 +140,7 @@ def markdown(cmp: pd.DataFrame, tc: dict, record: dict | None = None, own: dict 
 ABLATION_RHO = 0.5
 
 
-def _ns_peak(c: pd.DataFrame, col: str) -> float:
+def _peak(c: pd.DataFrame, col: str) -> float:
     """The density of the largest flow of a curve (grid maximum)."""
     return float(c.loc[c[col].idxmax(), "rho"])
 
@@ -162,7 +162,7 @@ def rise_verdict(cur: pd.DataFrame, vmax: int, rule: str, sigmas: float = 3.0) -
         base = one[np.isclose(one["p"], p) & (one["q"] == 0)].set_index("rho")
         if not len(base):
             continue
-        peak = _ns_peak(base.reset_index(), "flow_sim")
+        peak = _peak(base.reset_index(), "flow_sim")
         for q in sorted(x for x in one[np.isclose(one["p"], p)]["q"].unique() if x > 0):
             c = one[np.isclose(one["p"], p) & np.isclose(one["q"], q)].set_index("rho")
             common = [r for r in c.index if r > peak and r in base.index and c.loc[r, "converged"] and base.loc[r, "converged"]]
@@ -201,7 +201,7 @@ def transition_verdict(cur: pd.DataFrame, vmax: int) -> dict:
     for (p, q), c in one.groupby(["p", "q"]):
         c = c[c["converged"]]
         if len(c):
-            peaks[(float(p), float(q))] = (_ns_peak(c, "flow_sim"), _ns_peak(c, "flow_theory"))
+            peaks[(float(p), float(q))] = (_peak(c, "flow_sim"), _peak(c, "flow_theory"))
     ps = sorted({p for p, _ in peaks})
     qs = sorted({q for _, q in peaks})
     out = {}
