@@ -8,7 +8,8 @@ seeds: 8
 seeds_per_job: 4
 threads: 1
 rule: headway
-variants: {names: [gap, ns-failure, twolane, vdr], figures: [3, 5, 12, 14], twolane: {seeds: 4, figures: [3, 4, 5, 6, 7, 8], compare: 7}}
+variants: {names: [gap, ns-failure, twolane, vdr], figures: [3, 5, 12, 14], twolane: {seeds: 4, figures: [3, 4, 5, 6, 7, 8], compare: 7},
+           vdr: {figures: [3, 5, 12, 14]}}   # its own curves are the slow part of the reduced `variants`
 grids:
   fd: ["0.02:0.30:0.04", "0.40:0.90:0.25"]
   near: ["0.10:0.22:0.02"]

@@ -24,6 +24,7 @@ import yaml
 from nsos import cli, figures, report
 from nsos import config as nsconfig
 from nsos.followup import study
+from nsos.workflow import Workflow
 
 pytestmark = pytest.mark.workflow
 
@@ -107,16 +108,29 @@ BAD_CONFIGS = [
 ]
 
 
-@pytest.mark.parametrize("patch,key", BAD_CONFIGS)
-def test_bad_config_is_rejected_before_any_job(tmp_path, patch, key):
-    wd = make_copy(tmp_path / "wf")
-    cfg = yaml.safe_load((wd / "config/ci.yaml").read_text())
+def patched_ci(patch: dict) -> dict:
+    cfg = yaml.safe_load((REPO / "config/ci.yaml").read_text())
     for k, v in patch.items():
         if isinstance(v, dict) and isinstance(cfg.get(k), dict):
             cfg[k].update(v)
         else:
             cfg[k] = v
-    (wd / "config.yaml").write_text(yaml.safe_dump(cfg))  # the bad config is the only one read
+    return cfg
+
+
+@pytest.mark.parametrize("patch,key", BAD_CONFIGS)
+def test_bad_config_is_named_by_the_workflows_check(patch, key):
+    """What the Snakefile runs on its config (workflow/rules/common.smk) rejects each bad config,
+    naming the key; the test below shows the Snakefile turning that into an exit before any job."""
+    with pytest.raises(ValueError, match=re.escape(key)):
+        Workflow(nsconfig.validate(patched_ci(patch)))
+
+
+# one case of each kind of check: the schema, a cross-key check of nsos.workflow, the figure registry's
+@pytest.mark.parametrize("patch,key", [BAD_CONFIGS[0], BAD_CONFIGS[5], BAD_CONFIGS[-1]])
+def test_bad_config_is_rejected_before_any_job(tmp_path, patch, key):
+    wd = make_copy(tmp_path / "wf")
+    (wd / "config.yaml").write_text(yaml.safe_dump(patched_ci(patch)))  # the bad config is the only one read
     r = smk(wd, "-j1", "all", check=False, timeout=300)
     assert r.returncode != 0
     assert key in r.stdout + r.stderr
@@ -183,8 +197,9 @@ def test_variants_on_the_reduced_config(full_run):
     cfg = yaml.safe_load((full_run / "config/ci.yaml").read_text())
     two = cfg["variants"]["twolane"]
     computed = report.claims_within(set(two["figures"]))
-    # vdr's figures come from config.yaml (--configfile merges ci.yaml into it)
-    vdr = report.claims_within(set(yaml.safe_load((full_run / "config.yaml").read_text())["variants"]["vdr"]["figures"]))
+    # vdr's p0 comes from config.yaml, into which --configfile merges ci.yaml's figures
+    vdr = report.claims_within(set(cfg["variants"]["vdr"]["figures"]))
+    assert nsconfig.load(str(REPO / "config/ci.yaml"), base=str(REPO / "config.yaml"))["variants"]["vdr"]["p0"] > 0
     names = ["headway", *cfg["variants"]["names"]]
     assert names == ["headway", "gap", "ns-failure", "twolane", "vdr"]
     assert len(rows) == 12  # a verdict per variant where it simulates the claim's figures
@@ -325,7 +340,9 @@ def test_tables_bit_identical_for_any_job_layout(tmp_path):
 
 def test_kill_9_then_rerun_loses_nothing(tmp_path):
     wd = make_copy(tmp_path / "wf")
-    cmd = [SNAKEMAKE, "-j2", *CI, "all"]
+    # the tables of Figs. 3 and 4: a third of the reduced workflow's simulations, no figure to draw
+    targets = [figures.figure(n).table_path for n in (3, 4)]
+    cmd = [SNAKEMAKE, "-j2", *CI, *targets]
     p = subprocess.Popen(cmd, cwd=wd, env=env(), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
                          start_new_session=True)
     sim = wd / "results/sim"
@@ -340,10 +357,12 @@ def test_kill_9_then_rerun_loses_nothing(tmp_path):
         assert len(d) > 0 and d["seed"].notna().all()
     # a job whose output appeared just before the kill, but whose end snakemake had not yet
     # recorded, is unfinished for snakemake (rerun-incomplete redoes it); every other one is done
-    plan = smk(wd, "-n", *CI, "all").stdout
+    plan = smk(wd, "-n", *CI, *targets).stdout
     todo = set(re.findall(r"output: (results/sim/\S+\.csv)", plan))
     done = {f: f.stat().st_mtime_ns for f in existing if str(f.relative_to(wd)) not in todo}
     assert done, "nothing finished before the kill"
-    smk(wd, "-j2", *CI, "all")
+    assert todo, "the kill came after the last simulation"
+    smk(wd, "-j2", *CI, *targets)
     assert all(f.stat().st_mtime_ns == t for f, t in done.items()), "finished jobs were redone"
-    assert len(list((wd / "paper_figures").glob("*.png"))) == len(figures.FIGURES)
+    for t in targets:
+        assert len(pd.read_csv(wd / t)) > 0, t

@@ -254,3 +254,30 @@ def test_a_study_param_does_not_depend_on_the_key_order_of_its_file():
     b = {"pts": [{"x": 2, "y": 1}], "seeds": 3, "ring": {"series": {"p": 0.25, "q": [0.0]}, "steps": 10, "L": 300}}
     assert repr(nsconfig.canonical(a)) == repr(nsconfig.canonical(b))
     assert nsconfig.canonical(a) == a and list(nsconfig.canonical(a)) == ["pts", "ring", "seeds"]
+
+
+@pytest.mark.parametrize("key", ["L", "vmax", "steps", "discard"])
+def test_the_schema_takes_a_points_integer_keys_from_params(key):
+    """The config keys named after a point's integer fields have the type and range that
+    nsos.params validates (nsos.fields.INT_RANGES): a value params refuses, the schema refuses,
+    naming the key; where the workflow asks for more (L >= 10, steps >= 2) it only narrows them."""
+    from nsos.fields import INT_RANGES
+
+    lo, hi = INT_RANGES[key]
+    prop = nsconfig.schema()["properties"][key]
+    assert prop["type"] == "integer" and prop["minimum"] >= lo and prop.get("maximum") == hi
+    for bad in ([hi + 1] if hi is not None else []) + [lo - 1, 2.5]:
+        with pytest.raises(nsconfig.ConfigError, match=rf"config key '{key}' is invalid"):
+            _cfg(**{key: bad})
+
+
+def test_the_workflow_reads_the_figure_registries_without_importing_pyplot():
+    """Every snakemake invocation imports nsos.workflow (common.smk); the study figure registries it
+    reads sit beside their drawing code, which imports pyplot and seaborn only when it draws."""
+    import subprocess
+    import sys
+
+    code = ("import sys, nsos.workflow; from nsos.followup import plots; plots.figure('phase'); "
+            "print(sorted(m for m in ('matplotlib.pyplot', 'seaborn') if m in sys.modules))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    assert out.strip() == "[]"

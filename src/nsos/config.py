@@ -14,6 +14,7 @@ from pathlib import Path
 import yaml
 
 from .extensions import EXTENSIONS
+from .fields import INT_RANGES
 from .readings import DEFAULT, READINGS
 from .variants import VARIANTS
 
@@ -27,11 +28,17 @@ class ConfigError(ValueError):
 
 
 def schema() -> dict:
-    """The schema, with the readings of rule 2(II) (nsos.readings) as the enums of ``rule``,
+    """The schema, with the types and ranges of the point's integer fields (nsos.params.INT_RANGES)
+    for the keys of the same names, the readings of rule 2(II) (nsos.readings) as the enums of ``rule``,
     the follow-up study's readings, the variants (nsos.variants) as the enum of ``variants.names``,
     and the extension parameters a variant takes from its section (nsos.extensions): they are
     listed in one place only."""
     s = yaml.safe_load(SCHEMA_FILE.read_text())
+    for name, (lo, hi) in INT_RANGES.items():  # a point's integer fields: their type and range are params'
+        key = s["properties"][name]
+        key.update(type="integer", minimum=max(key.get("minimum", lo), lo))
+        if hi is not None:
+            key["maximum"] = hi
     s["properties"]["rule"]["enum"] = list(READINGS)
     v = s["properties"]["variants"]["properties"]
     v["names"]["items"]["enum"] = [r for r in VARIANTS if r != DEFAULT]

@@ -17,10 +17,11 @@ definitions:
         - {type: number, exclusiveMinimum: 0, maximum: 1}
         - {type: string, pattern: "^[0-9.]+:[0-9.]+:[0-9.]+$"}
 properties:
-  L: {type: integer, minimum: 10, maximum: 2000000, default: 1000, description: "ring length (cells) of the stationary runs (at most nsos.params.L_MAX)"}
-  vmax: {type: integer, minimum: 1, maximum: 1000, default: 5, description: "maximum velocity (at most nsos.params.VMAX_MAX)"}
-  steps: {type: integer, minimum: 2, default: 20000, description: "time steps per stationary run"}
-  discard: {type: integer, minimum: 0, default: 10000, description: "unsampled first steps (< steps)"}
+  # L, vmax, steps, discard: type and range from nsos.params.INT_RANGES (nsos.config.schema); a minimum here is the workflow's own, stricter one
+  L: {minimum: 10, default: 1000, description: "ring length (cells) of the stationary runs (at most nsos.params.L_MAX)"}
+  vmax: {default: 5, description: "maximum velocity (at most nsos.params.VMAX_MAX)"}
+  steps: {minimum: 2, default: 20000, description: "time steps per stationary run"}
+  discard: {default: 10000, description: "unsampled first steps (< steps)"}
   seeds: {type: integer, minimum: 2, default: 100, description: "random initial configurations per point"}
   seeds_per_job: {type: integer, minimum: 1, default: 128, description: "seeds of one curve run by one simulation job, advanced together as SoA lanes (the kernel speed depends on it, docs/performance.md); the results do not depend on it"}
   rule: {type: string, default: headway, description: "reading of rule 2(II)'s failure branch for `all` (docs/model.md); one of nsos.readings.READINGS, which nsos.config adds to this schema as the enum"}

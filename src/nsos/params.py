@@ -11,17 +11,13 @@ from dataclasses import dataclass
 import numpy as np
 
 from .extensions import EXTENSIONS, STARTS, Extension  # noqa: F401 (STARTS, Extension: part of this API)
+from .fields import INT_RANGES, L_MAX, VMAX_MAX  # noqa: F401 (L_MAX, VMAX_MAX: part of this API)
 from .readings import DEFAULT, READINGS
 from .variants import DEFAULT_MODEL, MODELS
 
 #: Bumped whenever the dynamics or the random stream change: part of every stream key and of the
 #: workflow's rerun trigger, so old tables are never mixed with new ones.
 MODEL_VERSION = "nsos-1"
-
-
-#: Upper bounds that keep the kernels' int32 state and per-step sums (at most L * vmax) exact.
-L_MAX = 2_000_000
-VMAX_MAX = 1000
 
 #: The point's columns of every simulation table, in order (``Params.columns``; then the seed and
 #: the observables, nsos.simulate.CSV_COLUMNS)
@@ -225,13 +221,20 @@ def _is_int(x) -> bool:
     return isinstance(x, (int, np.integer)) and not isinstance(x, bool)
 
 
+def _check_int(name, val):
+    """ParameterError unless ``val`` is an integer in the field's INT_RANGES."""
+    lo, hi = INT_RANGES[name]
+    if not _is_int(val) or val < lo or (hi is not None and val > hi):
+        raise ParameterError(f"{name}={val!r} is invalid: {name} must be an integer "
+                             + (f">= {lo}" if hi is None else f"in [{lo}, {hi}]"))
+
+
 def check_params(L, rho, vmax, p, q, steps, discard, rmax=0, model=DEFAULT_MODEL):
     """Raise ParameterError for the first parameter outside its range (``model``: nsos.variants.MODELS)."""
     if model not in MODELS:
         raise ParameterError(f"model={model!r} is invalid: model must be one of {', '.join(MODELS)}")
     M = MODELS[model]
-    if not _is_int(L) or not (2 <= L <= L_MAX):
-        raise ParameterError(f"L={L!r} is invalid: L must be an integer in [2, {L_MAX}]")
+    _check_int("L", L)
     top = M.rho_max
     if (not isinstance(rho, (int, float, np.floating)) or math.isnan(rho)
             or not (0 < rho < top if M.rho_open else 0 < rho <= top)):
@@ -239,13 +242,11 @@ def check_params(L, rho, vmax, p, q, steps, discard, rmax=0, model=DEFAULT_MODEL
                              + (f"(0, {top:g}) for the {M.name} model ({M.doc})" if M.rho_open else f"(0, {top:g}]"))
     if n_vehicles(L, rho) < 1:
         raise ParameterError(f"rho={rho!r} is invalid: rho*L rounds to 0 vehicles for L={L}; need rho >= {0.5 / L:g}")
-    if not _is_int(vmax) or not (1 <= vmax <= VMAX_MAX):
-        raise ParameterError(f"vmax={vmax!r} is invalid: vmax must be an integer in [1, {VMAX_MAX}]")
+    _check_int("vmax", vmax)
     for name, val in (("p", p), ("q", q)):
         if not isinstance(val, (int, float, np.floating)) or math.isnan(val) or not (0 <= val <= 1):
             raise ParameterError(f"{name}={val!r} is invalid: {name} must lie in [0, 1]")
-    if not _is_int(steps) or steps < 1:
-        raise ParameterError(f"steps={steps!r} is invalid: steps must be an integer >= 1")
+    _check_int("steps", steps)
     if not _is_int(discard) or discard < 0 or discard >= steps:
         raise ParameterError(f"discard={discard!r} is invalid: discard must be an integer in [0, steps-1] = [0, {steps - 1}]")
     if not _is_int(rmax) or rmax < 0 or rmax >= L:

@@ -2,17 +2,35 @@
 
 from __future__ import annotations
 
+import importlib
 from dataclasses import dataclass
 from typing import Callable
 
-import matplotlib
+import numpy as np
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-import seaborn as sns  # noqa: E402
+from .io import atomic_path
 
-from .io import atomic_path  # noqa: E402
+
+class _OnFirstUse:
+    """A module imported when one of its attributes is first read.  The study modules declare their
+    figure registries beside their drawing code, and the Snakefile and the CLI read the registries
+    without drawing: pyplot and seaborn (with scipy.stats) take over a second to import, which every
+    workflow invocation would pay."""
+
+    def __init__(self, name: str):
+        self._name = name
+
+    def __getattr__(self, attr):
+        if self._name == "matplotlib.pyplot":
+            import matplotlib
+
+            matplotlib.use("Agg")  # no display: files only
+        module = importlib.import_module(self._name)
+        return getattr(module, attr)
+
+
+plt = _OnFirstUse("matplotlib.pyplot")
+sns = _OnFirstUse("seaborn")
 
 SYMBOL = {"rho": r"$\rho$", "f": r"$f$", "S": r"$S$", "m": r"$m$", "tau": r"$\tau$", "r": r"$r$",
           "g": r"$g(r)$", "xi": r"$\xi$", "q": r"$q$", "L": r"$L$"}

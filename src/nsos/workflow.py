@@ -48,7 +48,7 @@ def source_hash(*names: str) -> str:
 
 #: what the simulations' results depend on: each model's kernels (nsos.variants.Model.sources) and the
 #: API they share, so that an edit of one model's kernel reruns only that model's simulations
-_API_SOURCES = ("readings.py", "extensions.py", "variants.py", "params.py", "simulate.py", "observables.py")
+_API_SOURCES = ("readings.py", "extensions.py", "fields.py", "variants.py", "params.py", "simulate.py", "observables.py")
 
 
 def model_sources(model: str) -> tuple[str, ...]:
@@ -71,7 +71,7 @@ FOLLOWUP_PLOT_SOURCES = ("followup/plots.py", "followup/render.py", "plotting.py
 VDR_SOURCES = (*CORE_SOURCES, "grids.py", "vdr/study.py")
 VDR_REPORT_SOURCES = ("vdr/report.py", "vdr/study.py", "provenance.py")
 VDR_PLOT_SOURCES = ("vdr/plots.py", "plotting.py")
-THEORY_SOURCES = ("theory/cluster.py", "theory/overtaking.py", "theory/study.py", "params.py", "readings.py")
+THEORY_SOURCES = ("theory/cluster.py", "theory/overtaking.py", "theory/study.py", "fields.py", "params.py", "readings.py")
 THEORY_PLOT_SOURCES = ("theory/plots.py", "plotting.py")
 
 

@@ -4,7 +4,7 @@ the fields of a loop detector's per-interval aggregate (docs/model.md, "Detector
 ring's kernels (``rules.py``, ``lanes.py``) and the open road's, with what a detector on the ring
 reads after a step (``record_ring``)."""
 
-from numba import njit
+from numba import int64, njit
 
 C_VSUM = 0  # sum of v_j(t) over the sampled steps                         -> flow, eq. (f)
 C_VSUM_TRANSIENT = 1  # sum of v_j(t) over 1 <= t < discard                 -> relaxation, eq. (2)
@@ -25,19 +25,25 @@ def n_fields(vmax):
 
 
 @njit(inline="always")
+def step_sums(t, discard, vs, zeros, draws, successes):
+    """What step t adds to each counter, in the order of the C_* indices: its speed sum ``vs``,
+    draws and successes where t is sampled (t > discard; the speeds of 1 <= t < discard into the
+    transient sum), and ``zeros``, the adjacent pairs of the configuration it started from (time
+    t - 1), where t - 1 is sampled.  The final configuration's pairs (t = steps) are the caller's
+    to add.  A tuple rather than a counters array, so that a kernel holding many replicas' counters
+    adds them by index (an array view per replica and step costs the lanes' sparse rows a few %)."""
+    sampled = t > discard
+    return (int64(vs) if sampled else int64(0), int64(vs) if t < discard else int64(0),
+            int64(zeros) if t - 1 > discard else int64(0), int64(draws) if sampled else int64(0),
+            int64(successes) if sampled else int64(0))
+
+
+@njit(inline="always")
 def count_step(counters, t, discard, vs, zeros, draws, successes):
-    """Step t's sums into ``counters``: its speed sum ``vs``, draws and successes where t is sampled
-    (t > discard; the speeds of 1 <= t < discard into the transient sum), and ``zeros``, the adjacent
-    pairs of the configuration it started from (time t - 1), where t - 1 is sampled.  The final
-    configuration's pairs (t = steps) are the caller's to add."""
-    if t - 1 > discard:
-        counters[C_PAIRS] += zeros
-    if t > discard:
-        counters[C_VSUM] += vs
-        counters[C_DRAWS] += draws
-        counters[C_SUCCESS] += successes
-    elif t < discard:
-        counters[C_VSUM_TRANSIENT] += vs
+    """Step t's sums (:func:`step_sums`) into one replica's ``counters``."""
+    add = step_sums(t, discard, vs, zeros, draws, successes)
+    for c in range(N_COUNTERS):
+        counters[c] += add[c]
 
 
 @njit(inline="always")

@@ -38,7 +38,7 @@ from numba import njit, prange, types, uint64
 from numba.extending import overload
 
 from nsos.vector_width import vector_bytes
-from .counters import C_PAIRS, C_VSUM, C_VSUM_TRANSIENT, D_OCC, D_PASS, D_STOPPED, N_COUNTERS, count_step
+from .counters import C_PAIRS, C_VSUM, C_VSUM_TRANSIENT, D_OCC, D_PASS, D_STOPPED, N_COUNTERS, step_sums
 from .decisions import (FLAG_BRAKE, FLAG_OVERTAKER, brake_bit, brakes, brakes_nothing, draws_nothing, flag_byte,
                         is_overtaker, slow_to_start)
 from .rules import RULE_GAP, RULE_NS_FAILURE
@@ -719,7 +719,9 @@ def _run_lanes(I, per_vector, L, N, vmax, kp, rules, steps, discard, S0in, S1in,
         for k in range(K):
             for r in range(R_real):
                 lane = k * D + r
-                count_step(counters[k, r], t, discard, vs[lane], zeros[lane], draws[r], nsucc[lane])
+                add = step_sums(t, discard, vs[lane], zeros[lane], draws[r], nsucc[lane])
+                for c in range(N_COUNTERS):
+                    counters[k, r, c] += add[c]
         if nint > 0 and t > discard and (t - discard - 1) // interval < nint:
             record_lanes(X, V, N, L, vmax, R, K, D, R_real, sites, first, wake, t, dacc,
                          (t - discard - 1) // interval)

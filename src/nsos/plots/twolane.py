@@ -3,9 +3,8 @@
 (d) the share of vehicles on the passing lane, the paper's premise that overtakers "frequently
 return to the original lane" (docs/model.md, "The two-lane road")."""
 
-import matplotlib.pyplot as plt
 
-from ..plotting import SYMBOL, band, fmt, palette, subtitle
+from ..plotting import SYMBOL, band, fmt, palette, plt, subtitle
 
 source = "plots/twolane.py"
 

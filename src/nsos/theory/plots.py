@@ -5,11 +5,10 @@ not converge)."""
 
 from __future__ import annotations
 
-import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 
-from ..plotting import SYMBOL, band, palette, subtitle
+from ..plotting import SYMBOL, band, palette, plt, subtitle
 
 #: the figures: name -> (the paper's figure whose curves it draws, its caption)
 NAMES = {"fig03_theory": (3, "Fig. 3's curves (vmax = 5, per p) and the n-cluster approximation"),

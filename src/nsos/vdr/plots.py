@@ -9,11 +9,10 @@
 
 from __future__ import annotations
 
-import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 
-from ..plotting import SYMBOL, StudyFigure, band, find_figure, fmt, palette, subtitle
+from ..plotting import SYMBOL, StudyFigure, band, find_figure, fmt, palette, plt, subtitle
 from ..readings import DEFAULT, READINGS
 
 
