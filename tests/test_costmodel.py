@@ -90,6 +90,27 @@ def test_compare_tells_identical_and_different_runs(tmp_path):
     diff = subprocess.run([sys.executable, "-m", "nsos", "compare", str(tmp_path / "a"), str(tmp_path / "b")],
                           capture_output=True, text=True)
     assert diff.returncode == 1 and "differ: results/tables/x.csv" in diff.stdout
+    # a fit's last digits (docs/model.md, "Across machines"): equal to CLOSE_RTOL, told apart
+    (tmp_path / "b/results/tables/x.csv").write_text("rho,flow\n0.1,0.5000000000001\n")
+    close = subprocess.run([sys.executable, "-m", "nsos", "compare", str(tmp_path / "a"), str(tmp_path / "b")],
+                           capture_output=True, text=True)
+    assert close.returncode == 0 and "close: results/tables/x.csv (numbers within 2.0e-13 relative)" in close.stdout
+
+
+def test_close_tables_needs_the_same_rows_columns_and_text(tmp_path):
+    from nsos.provenance import close_tables
+
+    def t(name, text):
+        (tmp_path / f"{name}.csv").write_text(text)
+        return tmp_path / f"{name}.csv"
+
+    base = t("base", "rho,fit,kind\n0.1,1.0,one\n0.2,,two\n")
+    assert close_tables(base, t("same", "rho,fit,kind\n0.1,1.0000000001,one\n0.2,,two\n")) == pytest.approx(1e-10)
+    assert close_tables(base, t("far", "rho,fit,kind\n0.1,1.001,one\n0.2,,two\n")) is None
+    assert close_tables(base, t("nan", "rho,fit,kind\n0.1,1.0,one\n0.2,3.0,two\n")) is None
+    assert close_tables(base, t("text", "rho,fit,kind\n0.1,1.0,one\n0.2,,three\n")) is None
+    assert close_tables(base, t("rows", "rho,fit,kind\n0.1,1.0,one\n")) is None
+    assert close_tables(base, t("cols", "rho,fit\n0.1,1.0\n0.2,\n")) is None
 
 
 def test_a_plan_costs_what_the_model_says():

@@ -87,6 +87,22 @@ def test_report_carries_the_stamp_in_its_first_lines(tmp_path):
     assert provenance.same_output(a, b) and a.read_text() != b.read_text()
 
 
+def test_every_provenance_line_of_a_report_is_stripped(tmp_path):
+    """The study reports (vdr, theory) state their provenance on REPORT_PREFIX lines too, anywhere
+    in the file: two runs of other commits compare equal, a changed number does not."""
+    from nsos.theory import study
+
+    body = "# title\n\n{}\n\n| a |\n| --- |\n| {} |\n\n{}\n"
+    stamp = lambda c: provenance.REPORT_PREFIX + provenance.stamp({**RECORD, "commit": c})  # noqa: E731
+    a, b, c = tmp_path / "a.md", tmp_path / "b.md", tmp_path / "c.md"
+    a.write_text(body.format(stamp("0123abc"), 1, stamp("0123abc")))
+    b.write_text(body.format(stamp("4567def"), 1, stamp("89abcde")))
+    c.write_text(body.format(stamp("0123abc"), 2, stamp("0123abc")))
+    assert provenance.same_output(a, b) and not provenance.same_output(a, c)
+    tail = study.markdown(pd.DataFrame(columns=["vmax"]), {"tol": 1e-10, "max_iter": 5}, RECORD, RECORD)
+    assert tail.splitlines()[-1].startswith(provenance.REPORT_PREFIX + "the simulated tables: nsos")
+
+
 def test_collect_records_the_run():
     rec = provenance.collect({"L": 10})
     assert set(rec) == {"commit", "dirty", "versions", "config_sha256", "config"}

@@ -253,17 +253,20 @@ def _cmd_calibrate(a) -> int:
 
 
 def _cmd_compare(a) -> int:
-    from .provenance import compare_published, compare_trees
+    from .provenance import CLOSE_RTOL, compare_published, compare_trees
 
     for d in (a.a, a.b):
         if not os.path.isdir(d):
             raise ParameterError(f"folder={d!r} is invalid: not a directory")
     r = compare_published(a.b, a.a) if a.published else compare_trees(a.a, a.b)
+    for f, d in r["close"]:
+        print(f"close: {f} (numbers within {d:.1e} relative)")
     for kind in ("differ", "only_a", "only_b"):
         for f in r[kind]:
             print(f"{kind}: {f}")
-    print(f"{len(r['same'])} files identical apart from provenance, {len(r['differ'])} differ, "
-          f"{len(r['only_a'])} only in {a.a}, {len(r['only_b'])} only in {a.b}")
+    print(f"{len(r['same'])} files identical apart from provenance, {len(r['close'])} tables equal to "
+          f"{CLOSE_RTOL:g} relative, {len(r['differ'])} differ, {len(r['only_a'])} only in {a.a}, "
+          f"{len(r['only_b'])} only in {a.b}")
     return 0 if not (r["differ"] or r["only_a"] or r["only_b"]) else 1
 
 

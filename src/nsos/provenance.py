@@ -117,13 +117,18 @@ def _strip_pdf(data: bytes) -> bytes:
 
 
 def _strip_text(data: bytes) -> bytes:
-    """Without the provenance line and the blank line that follows it."""
+    """Without the provenance lines (REPORT_PREFIX: every report states its provenance on such a
+    line) and the blank line that follows each."""
     lines = data.split(b"\n")
-    for i, line in enumerate(lines):
+    out, skip_blank = [], False
+    for line in lines:
         if line.startswith(REPORT_PREFIX.encode()):
-            del lines[i:i + (2 if i + 1 < len(lines) and not lines[i + 1] else 1)]
-            break
-    return b"\n".join(lines)
+            skip_blank = True
+            continue
+        if not (skip_blank and not line):
+            out.append(line)
+        skip_blank = False
+    return b"\n".join(out)
 
 
 def _strip_json(data: bytes) -> bytes:
@@ -147,6 +152,52 @@ def same_output(a, b) -> bool:
     return strip(a.read_bytes(), a.suffix) == strip(b.read_bytes(), b.suffix)
 
 
+#: the relative difference below which two tables count as numerically equal (``close_tables``): the
+#: fits through LAPACK differ in their last digits between machines (docs/model.md, "Across machines")
+CLOSE_RTOL = 1e-9
+
+
+def close_tables(a, b, rtol: float = CLOSE_RTOL) -> float | None:
+    """The largest relative difference between two CSV tables that have the same columns, rows and
+    non-numeric cells and whose numbers differ by at most ``rtol`` relative (NaN where the other
+    has NaN); None where they differ otherwise."""
+    import numpy as np
+    import pandas as pd
+
+    try:
+        x, y = (pd.read_csv(f, comment="#") for f in (a, b))
+    except (ValueError, pd.errors.ParserError):
+        return None
+    if list(x.columns) != list(y.columns) or x.shape != y.shape:
+        return None
+    worst = 0.0
+    for c in x.columns:
+        u, v = x[c], y[c]
+        if u.dtype.kind in "fiu" and v.dtype.kind in "fiu":
+            u, v = u.to_numpy(float), v.to_numpy(float)
+            if not (np.isnan(u) == np.isnan(v)).all():
+                return None
+            ok = ~np.isnan(u)
+            d = np.abs(u[ok] - v[ok]) / np.maximum(np.maximum(np.abs(u[ok]), np.abs(v[ok])), np.finfo(float).tiny)
+            worst = max(worst, float(d.max(initial=0.0)))
+        elif not (u.astype(str) == v.astype(str)).all():
+            return None
+    return worst if worst <= rtol else None
+
+
+def _classify(pairs) -> dict:
+    """{"same", "close", "differ"} of (relative path, file a, file b): "close" holds (path, the
+    largest relative difference) of the CSV tables that differ only within CLOSE_RTOL."""
+    out = {"same": [], "close": [], "differ": []}
+    for rel, fa, fb in pairs:
+        if same_output(fa, fb):
+            out["same"].append(rel)
+            continue
+        d = close_tables(fa, fb) if Path(fa).suffix == ".csv" else None
+        (out["differ"].append(rel) if d is None else out["close"].append((rel, d)))
+    return out
+
+
 def png_text(data: bytes) -> dict:
     """The tEXt entries of a PNG (for tests and readers)."""
     out, i = {}, 8
@@ -163,7 +214,7 @@ def png_text(data: bytes) -> dict:
 def compare_published(run, root=".") -> dict:
     """Compare the published tree ``root``/docs with the outputs of the run in ``run`` (as
     :func:`compare_trees`; "only_a": published files the run did not write)."""
-    same, differ, missing = [], [], []
+    pairs, missing = [], []
     for f in sorted(Path(root, paths.DOCS).rglob("*")):
         rel = f.relative_to(root).as_posix()
         target = paths.run_path(rel) if f.is_file() and f.name != "provenance.json" else None
@@ -172,14 +223,16 @@ def compare_published(run, root=".") -> dict:
         if not (Path(run) / target).is_file():
             missing.append(rel)
         else:
-            (same if same_output(f, Path(run) / target) else differ).append(rel)
-    return {"same": same, "differ": differ, "only_a": missing, "only_b": []}
+            pairs.append((rel, f, Path(run) / target))
+    return {**_classify(pairs), "only_a": missing, "only_b": []}
 
 
 def compare_trees(a, b, patterns=(f"{paths.RESULTS}/**/*", f"{paths.FIGURES}/**/*"), skip=("numba_cache", "benchmarks")) -> dict:
     """Compare the outputs of two runs (checkouts or copies ``a`` and ``b``) file by file with
-    :func:`same_output`: {"same": [...], "differ": [...], "only_a": [...], "only_b": [...]} of paths
-    relative to the roots.  The provenance record itself and the folders ``skip`` are left out."""
+    :func:`same_output`: {"same": [...], "close": [(path, relative difference)], "differ": [...],
+    "only_a": [...], "only_b": [...]} of paths relative to the roots (``close``: tables equal to
+    CLOSE_RTOL, :func:`close_tables`).  The provenance record itself and the folders ``skip`` are
+    left out."""
     def files(root):
         root = Path(root)
         out = set()
@@ -191,7 +244,5 @@ def compare_trees(a, b, patterns=(f"{paths.RESULTS}/**/*", f"{paths.FIGURES}/**/
         return out
 
     fa, fb = files(a), files(b)
-    both = sorted(fa & fb)
-    same = [f for f in both if same_output(Path(a) / f, Path(b) / f)]
-    return {"same": same, "differ": [f for f in both if f not in set(same)], "only_a": sorted(fa - fb),
-            "only_b": sorted(fb - fa)}
+    r = _classify((f, Path(a) / f, Path(b) / f) for f in sorted(fa & fb))
+    return {**r, "only_a": sorted(fa - fb), "only_b": sorted(fb - fa)}

@@ -16,6 +16,7 @@ import pandas as pd
 
 from ..figures import figure
 from ..params import ParameterError
+from ..provenance import REPORT_PREFIX
 from .cluster import check_cluster
 from .overtaking import check_nsos, cluster_flow
 
@@ -124,13 +125,13 @@ def markdown(cmp: pd.DataFrame, tc: dict, record: dict | None = None, own: dict 
                    f"{r.at_rho:g} | {r.mean_dev:+.4f} | {r.max_z:.3g} |")
     tail = []
     if record:
-        tail.append(f"The simulated tables: nsos {record.get('versions', {}).get('nsos', '?')}, commit "
-                    f"{str(record.get('commit', '?'))[:12]}.")
+        tail.append(f"the simulated tables: nsos {record.get('versions', {}).get('nsos', '?')}, commit "
+                    f"{str(record.get('commit', '?'))[:12]}")
     if own:
-        tail.append(f"The theory: nsos {own.get('versions', {}).get('nsos', '?')}, commit "
-                    f"{str(own.get('commit', '?'))[:12]}{' (dirty)' if own.get('dirty') else ''}.")
+        tail.append(f"the theory: nsos {own.get('versions', {}).get('nsos', '?')}, commit "
+                    f"{str(own.get('commit', '?'))[:12]}{' (dirty)' if own.get('dirty') else ''}")
     if tail:
-        out += ["", " ".join(tail)]
+        out += ["", f"{REPORT_PREFIX}{'; '.join(tail)}"]
     return "\n".join(out + [""])
 
 

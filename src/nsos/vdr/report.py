@@ -22,6 +22,7 @@ import numpy as np
 import pandas as pd
 
 from ..grids import expand_grid
+from ..provenance import REPORT_PREFIX
 from .study import grid_step
 
 #: the verdict kinds (nsos.report's)
@@ -210,7 +211,7 @@ SECTION_TITLES = {"control": "The control: p = 0, where the window is exact",
 
 def markdown(sections: dict, vc: dict, stamp: str) -> str:
     lines = ["# Slow-to-start under overtaking: the study's verdicts", "",
-             f"<!-- {stamp} -->", "",
+             f"{REPORT_PREFIX}{stamp}", "",
              f"L = {vc['L']}, vmax = {vc['vmax']}, p = {vc['p']:g}, p0 ∈ {{{', '.join(f'{x:g}' for x in vc['p0'])}}}, "
              f"{vc['seeds']} seeds per point, steps {vc['discard']}–{vc['steps']} sampled; a density is metastable "
              f"where the homogeneous start's flow exceeds the jammed start's by more than {vc['sigmas']:g}σ "
