@@ -28,13 +28,13 @@ class ConfigError(ValueError):
 
 
 def schema() -> dict:
-    """The schema, with the types and ranges of the point's integer fields (nsos.params.INT_RANGES)
+    """The schema, with the types and ranges of the point's integer fields (nsos.fields.INT_RANGES)
     for the keys of the same names, the readings of rule 2(II) (nsos.readings) as the enums of ``rule``,
     the follow-up study's readings, the variants (nsos.variants) as the enum of ``variants.names``,
     and the extension parameters a variant takes from its section (nsos.extensions): they are
     listed in one place only."""
     s = yaml.safe_load(SCHEMA_FILE.read_text())
-    for name, (lo, hi) in INT_RANGES.items():  # a point's integer fields: their type and range are params'
+    for name, (lo, hi) in INT_RANGES.items():  # a point's integer fields: their type and range are nsos.fields'
         key = s["properties"][name]
         key.update(type="integer", minimum=max(key.get("minimum", lo), lo))
         if hi is not None:

@@ -17,7 +17,7 @@ definitions:
         - {type: number, exclusiveMinimum: 0, maximum: 1}
         - {type: string, pattern: "^[0-9.]+:[0-9.]+:[0-9.]+$"}
 properties:
-  # L, vmax, steps, discard: type and range from nsos.params.INT_RANGES (nsos.config.schema); a minimum here is the workflow's own, stricter one
+  # L, vmax, steps, discard: type and range from nsos.fields.INT_RANGES (nsos.config.schema); a minimum here is the workflow's own, stricter one
   L: {minimum: 10, default: 1000, description: "ring length (cells) of the stationary runs (at most nsos.params.L_MAX)"}
   vmax: {default: 5, description: "maximum velocity (at most nsos.params.VMAX_MAX)"}
   steps: {minimum: 2, default: 20000, description: "time steps per stationary run"}

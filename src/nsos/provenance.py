@@ -165,7 +165,7 @@ def close_tables(a, b, rtol: float = CLOSE_RTOL) -> float | None:
     import pandas as pd
 
     try:
-        x, y = (pd.read_csv(f, comment="#") for f in (a, b))
+        x, y = (pd.read_csv(f) for f in (a, b))
     except (ValueError, pd.errors.ParserError):
         return None
     if list(x.columns) != list(y.columns) or x.shape != y.shape:

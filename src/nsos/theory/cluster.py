@@ -91,6 +91,27 @@ def chain_symbol(P, Pk, ctx, sym, w, W, k, S):
 
 
 @njit(inline="always")
+def chain_steps(P, Pk, w, W, k, S):
+    """The steps of the chain into window position ``w`` that carry weight, in the order (context,
+    symbol): ``moves[j] = (ctx, sym, ctx2)`` and ``weights[j]`` (:func:`chain_symbol`) for
+    j < m; returns (moves, weights, m).  Every cluster map walks the window through these."""
+    nc = S**k
+    moves = np.empty((nc * S, 3), np.int64)
+    weights = np.empty(nc * S)
+    m = 0
+    for ctx in range(nc):
+        if Pk[ctx] == 0.0:
+            continue
+        for sym in range(S):
+            t, ctx2 = chain_symbol(P, Pk, ctx, sym, w, W, k, S)
+            if t != 0.0:
+                moves[m, 0], moves[m, 1], moves[m, 2] = ctx, sym, ctx2
+                weights[m] = t
+                m += 1
+    return moves, weights, m
+
+
+@njit(inline="always")
 def cluster_marginals(cur, no, pw):
     """The n-site marginals and the flow from the final partial sums (..., placed symbols, flag)."""
     flat = cur.reshape((-1, no, 2))
@@ -124,23 +145,20 @@ def _advance(P, n, vmax, p):
         cur[ctx, vmax, 0, 0] = Pk[ctx]
     for w in range(W - 1, -1, -1):
         nxt = np.zeros((nc, vmax + 1, no, 2))
-        for ctx in range(nc):
-            if Pk[ctx] == 0.0:
-                continue
-            for sym in range(S):
-                t, ctx2 = chain_symbol(P, Pk, ctx, sym, w, W, k, S)
-                if t == 0.0:
-                    continue
-                for d in range(vmax + 1):
-                    for out in range(no):
-                        for fl in range(2):
-                            x = cur[ctx, d, out, fl]
-                            if x == 0.0:
-                                continue
-                            d1, o1, f1, q1, d2, o2, f2, q2 = _site(vmax, n, p, w, sym, d, out, fl, S, pw)
-                            nxt[ctx2, d1, o1, f1] += x * t * q1
-                            if q2 > 0.0:
-                                nxt[ctx2, d2, o2, f2] += x * t * q2
+        moves, weights, m = chain_steps(P, Pk, w, W, k, S)
+        for j in range(m):
+            ctx, sym, ctx2 = moves[j, 0], moves[j, 1], moves[j, 2]
+            t = weights[j]
+            for d in range(vmax + 1):
+                for out in range(no):
+                    for fl in range(2):
+                        x = cur[ctx, d, out, fl]
+                        if x == 0.0:
+                            continue
+                        d1, o1, f1, q1, d2, o2, f2, q2 = _site(vmax, n, p, w, sym, d, out, fl, S, pw)
+                        nxt[ctx2, d1, o1, f1] += x * t * q1
+                        if q2 > 0.0:
+                            nxt[ctx2, d2, o2, f2] += x * t * q2
         cur = nxt
     return cluster_marginals(cur, no, pw)
 

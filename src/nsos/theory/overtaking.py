@@ -32,7 +32,7 @@ from numba import njit
 
 from ..params import ParameterError
 from ..readings import DEFAULT, READINGS
-from .cluster import (ClusterState, chain_symbol, chain_weights, check_cluster, cluster_marginals, ns_cluster_flow,
+from .cluster import (ClusterState, chain_steps, chain_weights, check_cluster, cluster_marginals, ns_cluster_flow,
                       random_start)
 
 #: the largest partial-sum array the map may hold (floats): n = 2 at vmax = 5 holds 82 944
@@ -70,51 +70,48 @@ def _advance_nsos(P, n, vmax, p, q, rule, reach, pi, hist):
                         cur[ctx, d, vl, s, e, 0, 0] = Pk[ctx] * pd * pi[vl, s, e]
     for w in range(W - 1, -1, -1):
         nxt = np.zeros(shape)
-        for ctx in range(nc):
-            if Pk[ctx] == 0.0:
-                continue
-            for sym in range(S):
-                t, ctx2 = chain_symbol(P, Pk, ctx, sym, w, W, k, S)
-                if t == 0.0:
-                    continue
-                for d in range(D + 1):
-                    for vl in range(vmax + 1):
-                        for s in range(2):
-                            for e in range(2):
-                                for out in range(no):
-                                    for fl in range(2):
-                                        x = cur[ctx, d, vl, s, e, out, fl]
-                                        if x == 0.0:
+        moves, weights, m = chain_steps(P, Pk, w, W, k, S)
+        for jm in range(m):
+            ctx, sym, ctx2 = moves[jm, 0], moves[jm, 1], moves[jm, 2]
+            t = weights[jm]
+            for d in range(D + 1):
+                for vl in range(vmax + 1):
+                    for s in range(2):
+                        for e in range(2):
+                            for out in range(no):
+                                for fl in range(2):
+                                    x = cur[ctx, d, vl, s, e, out, fl]
+                                    if x == 0.0:
+                                        continue
+                                    x *= t
+                                    if sym == 0:
+                                        nxt[ctx2, min(d + 1, D), vl, s, e, out, fl] += x
+                                        continue
+                                    i = w - vmax
+                                    v1 = sym  # class sym - 1, accelerated (at most vmax)
+                                    h = d + 1
+                                    rc = h + vl
+                                    # (velocity, success, probability) of the outcomes
+                                    for typ in range(2):
+                                        pt = (1.0 - q) if typ == 0 else q
+                                        if pt == 0.0:
                                             continue
-                                        x *= t
-                                        if sym == 0:
-                                            nxt[ctx2, min(d + 1, D), vl, s, e, out, fl] += x
+                                        if typ == 1 and v1 > rc and s == 0 and e == 0:
+                                            _land(nxt, ctx2, x * pt, rc + 1, 1, h, vl, s, i, n, vmax, out, fl, pw, hist)
                                             continue
-                                        i = w - vmax
-                                        v1 = sym  # class sym - 1, accelerated (at most vmax)
-                                        h = d + 1
-                                        rc = h + vl
-                                        # (velocity, success, probability) of the outcomes
-                                        for typ in range(2):
-                                            pt = (1.0 - q) if typ == 0 else q
-                                            if pt == 0.0:
-                                                continue
-                                            if typ == 1 and v1 > rc and s == 0 and e == 0:
-                                                _land(nxt, ctx2, x * pt, rc + 1, 1, h, vl, s, i, n, vmax, out, fl, pw, hist)
-                                                continue
-                                            if typ == 0:
-                                                v2 = min(v1, d)
-                                            elif rule == 2:
-                                                v2 = min(h - 1, v1)
-                                            else:
-                                                v2 = max(0, min(rc - (1 + s) - (1 if rule == 1 else 0), v1))
-                                            if v2 > 0 and p > 0.0:
-                                                _land(nxt, ctx2, x * pt * p, v2 - 1, 0, h, vl, s, i, n, vmax, out, fl, pw, hist)
-                                                if p < 1.0:
-                                                    _land(nxt, ctx2, x * pt * (1.0 - p), v2, 0, h, vl, s, i, n, vmax, out,
-                                                          fl, pw, hist)
-                                            else:
-                                                _land(nxt, ctx2, x * pt, v2, 0, h, vl, s, i, n, vmax, out, fl, pw, hist)
+                                        if typ == 0:
+                                            v2 = min(v1, d)
+                                        elif rule == 2:
+                                            v2 = min(h - 1, v1)
+                                        else:
+                                            v2 = max(0, min(rc - (1 + s) - (1 if rule == 1 else 0), v1))
+                                        if v2 > 0 and p > 0.0:
+                                            _land(nxt, ctx2, x * pt * p, v2 - 1, 0, h, vl, s, i, n, vmax, out, fl, pw, hist)
+                                            if p < 1.0:
+                                                _land(nxt, ctx2, x * pt * (1.0 - p), v2, 0, h, vl, s, i, n, vmax, out,
+                                                      fl, pw, hist)
+                                        else:
+                                            _land(nxt, ctx2, x * pt, v2, 0, h, vl, s, i, n, vmax, out, fl, pw, hist)
         cur = nxt
     return cluster_marginals(cur, no, pw)
 
