@@ -17,6 +17,7 @@ import pandas as pd
 from ..figures import figure
 from ..params import ParameterError
 from ..provenance import REPORT_PREFIX
+from ..readings import DEFAULT
 from .cluster import check_cluster
 from .overtaking import check_nsos, cluster_flow
 
@@ -56,7 +57,7 @@ def sizes(vmax: int, q: float, tc: dict) -> list[int]:
         try:
             check_cluster(0.5, vmax, 0.5, n)
             if q > 0:
-                check_nsos(q, "headway", 2 * vmax, n, vmax)
+                check_nsos(q, DEFAULT, 2 * vmax, n, vmax)  # the size limit, the same for every reading
         except ParameterError:
             continue
         out.append(n)
@@ -164,6 +165,7 @@ def rise_verdict(cur: pd.DataFrame, vmax: int, rule: str, sigmas: float = 3.0) -
         if not len(base):
             continue
         peak = _peak(base.reset_index(), "flow_sim")
+        ns = flow(ABLATION_RHO, vmax, p, 1).flow
         for q in sorted(x for x in one[np.isclose(one["p"], p)]["q"].unique() if x > 0):
             c = one[np.isclose(one["p"], p) & np.isclose(one["q"], q)].set_index("rho")
             common = [r for r in c.index if r > peak and r in base.index and c.loc[r, "converged"] and base.loc[r, "converged"]]
@@ -174,7 +176,7 @@ def rise_verdict(cur: pd.DataFrame, vmax: int, rule: str, sigmas: float = 3.0) -
             agree = float(np.mean(np.sign(d_th[real]) == np.sign(d_sim[real]))) if real.any() else math.nan
             rows.append({"p": float(p), "q": float(q), "densities": int(real.sum()), "agree": agree,
                          "rises": int((d_sim[real] > 0).sum())})
-            r0, ns = ABLATION_RHO, flow(ABLATION_RHO, vmax, p, 1).flow
+            r0 = ABLATION_RHO
             shares.append({"p": float(p), "q": float(q), "rise": flow(r0, vmax, p, 1, q=q, rule=rule).flow - ns,
                            "passing": flow(r0, vmax, p, 1, q=q, rule="ns-failure").flow - ns})
     ok = [r for r in rows if r["densities"]]
