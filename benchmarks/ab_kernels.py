@@ -38,7 +38,7 @@ cases = [("NS", 0.0, 0.25), ("NSOS", 0.25, 0.25)] if len(sys.argv) < 4 else [(sy
 def point_args(mod, p, q):
     """The point as this version of the kernels takes it: one KernelPoint, or (older kernels) the
     thresholds of p and q."""
-    if "kp" in inspect.signature(mod.run_group.py_func).parameters:
+    if "kp" in inspect.signature(getattr(mod.run_group, "py_func", mod.run_group)).parameters:
         return (kernel_point(p, q),)
     return (threshold(p), threshold(q))
 

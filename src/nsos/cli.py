@@ -351,7 +351,7 @@ def build_parser() -> argparse.ArgumentParser:
     _add_point_args(s, {})
     s.add_argument("--seeds", type=str, default="0-9", help="seeds: N, N-M or a comma list (default 0-9)")
     s.add_argument("--out", type=str, required=True, help="CSV file to write, '-' for stdout")
-    s.add_argument("--threads", type=int, default=None, help="numba threads (default: all cores)")
+    s.add_argument("--threads", type=int, default=None, help="threads (default: all cores)")
     s.add_argument("--extra", action="store_true", help="also write transient_velocity_sum, draws, successes")
     s.add_argument("--detectors", default=None,
                    help="loop detectors at these cells (a comma list; the open road: 1 .. L-1): their per-interval "

@@ -34,7 +34,7 @@ def detect_seeds(L: int, rho: float, vmax: int, p: float, q: float, steps: int, 
                  **extensions) -> list[tuple[Result, DetectorSeries]]:
     """:func:`detect` for each of ``seeds`` (in their order): the seeds advance together in
     structure-of-arrays groups of at most ``lanes_max`` replicas, the groups spread over ``threads``
-    numba threads (default: numba's setting); each replica's result is the same in any grouping."""
+    threads (default: numba's thread count); each replica's result is the same in any grouping."""
     P = Params(L, rho, vmax, p, q, steps, discard, 0, rule, **extensions)
     sites = check_detectors(sites, interval, L, steps - discard)
     seeds = [int(s) for s in seeds]

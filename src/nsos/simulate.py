@@ -133,7 +133,7 @@ def simulate_batch(L: int, rhos: Iterable[float], seeds: Iterable[int], vmax: in
     """Every (rho, seed) pair (rho-major order) in one numba call (:func:`run_points`).
 
     The seeds of one density advance together in structure-of-arrays groups of at most ``lanes``
-    replicas (``kernels.run_group``), the groups spread over ``threads`` numba threads.  Each
+    replicas (``kernels.run_group``), the groups spread over ``threads`` threads.  Each
     replica owns its random stream, so the results are bit-identical to calling :func:`simulate`
     for each pair, for any ``threads`` and ``lanes``.  ``model="twolane"``: the two-lane road, one
     replica per numba task (``kernels.twolane.run_batch``), equally bit-identical to :func:`simulate`.
@@ -170,8 +170,8 @@ def _check_count(name, val):
 
 def group_width(n_seeds: int, n_points: int, lanes: int, threads: int | None, lanes_name: str = "lanes") -> int:
     """Replicas per structure-of-arrays group when ``n_seeds`` seeds of each of ``n_points`` points
-    run on ``threads`` numba threads (set here; None: numba's setting), at most ``lanes`` per group:
-    enough groups to keep every thread busy, each as wide as possible (wider = faster)."""
+    run on ``threads`` threads (numba's thread count, set here; None: numba's setting), at most
+    ``lanes`` per group: enough groups to keep every thread busy, each as wide as possible (wider = faster)."""
     _check_count(lanes_name, lanes)
     import numba
 

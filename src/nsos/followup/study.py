@@ -96,7 +96,7 @@ def ring_cases(fc: dict) -> list[str]:
 
 def run_ring_case(fc: dict, case_id: str, threads: int | None = None) -> dict[str, pd.DataFrame]:
     """The ring tables (RING_COLUMNS) of one case of ``ring_cases``: every seed of a density in one
-    structure-of-arrays call (nsos.detect.detect_seeds, on ``threads`` numba threads)."""
+    structure-of-arrays call (nsos.detect.detect_seeds, on ``threads`` threads)."""
     curves = {cid: rest for cid, *rest in _ring_curves(fc)}
     if case_id not in curves:
         raise ParameterError(f"case={case_id!r} is invalid: one of {', '.join(curves)}")

@@ -33,8 +33,11 @@ int32), the 64-bit random stream in a loop of its own, loads instead of gathers,
 movement fused into the backward overtaking pass.  docs/performance.md has the numbers.
 """
 
+from concurrent.futures import ThreadPoolExecutor
+
+import numba
 import numpy as np
-from numba import njit, prange, types, uint64
+from numba import njit, types, uint64
 from numba.extending import overload
 
 from nsos.vector_width import vector_bytes
@@ -118,7 +121,6 @@ def _per_lane_impl(a, off, r):
     return lambda a, off, r: a
 
 
-@njit(inline="always")
 def fits_int16(L, vmax):
     """True when every position, intermediate and per-step sum of a run fits int16."""
     return 3 * L + 2 * vmax + 1 <= INT16_MAX and L * vmax <= INT16_MAX
@@ -543,7 +545,18 @@ def _count_in(a, b):
     return b - a + 1 if b >= a else 0
 
 
-@njit(cache=True)
+def lane_type(L, vmax):
+    """The lanes' integer type of a run: int16 where every value fits (``fits_int16``), else int32.
+    Chosen here, before numba, so that a process compiles only the width it runs (each entry point's
+    compilation holds all the code it calls: both widths in one function would double it)."""
+    return np.int16 if fits_int16(L, vmax) else np.int32
+
+
+def lanes_per_vector(I):
+    """How many lanes of the integer type I a vector of VECTOR_BYTES holds."""
+    return VECTOR_BYTES // np.dtype(I).itemsize
+
+
 def run_group(L, N, vmax, kp, rule, steps, discard, S0in, S1in, rmax, g_every, counters, gcount):
     """Run R = len(S0in) replicas of the point ``kp`` (``params.KernelPoint``) together from its start
     configuration under the reading ``rule`` of rule 2(II);
@@ -553,7 +566,7 @@ def run_group(L, N, vmax, kp, rule, steps, discard, S0in, S1in, rmax, g_every, c
     either way.
 
     g(r) is accumulated every ``g_every``-th sampled step (1: every step, as in eq. 3).
-    The lanes hold int16 where every value fits (``fits_int16``), twice the lanes per vector.
+    The lanes hold int16 where every value fits (``lane_type``), twice the lanes per vector.
     """
     c = np.zeros((1,) + counters.shape, np.int64)
     g = np.zeros((1,) + gcount.shape, np.int64)
@@ -563,7 +576,6 @@ def run_group(L, N, vmax, kp, rule, steps, discard, S0in, S1in, rmax, g_every, c
     return last
 
 
-@njit(cache=True)
 def run_readings(L, N, vmax, kp, rules, steps, discard, S0in, S1in, rmax, g_every, counters, gcount):
     """``run_group`` for the same R = len(S0in) replicas under each reading rules[k] at once:
     counters[k, r, :], gcount[k, r, :] are replica r's under rules[k], bit-identical to
@@ -572,31 +584,23 @@ def run_readings(L, N, vmax, kp, rules, steps, discard, S0in, S1in, rmax, g_ever
     them), and the rows are K times wider (per update, a row's fixed cost shrinks;
     docs/performance.md).  At q = 0 every reading is the NS model: it
     runs once and the counters are copied."""
-    sites = np.zeros(0, np.int64)
+    I = lane_type(L, vmax)
+    sites = np.zeros(0, np.int64)  # no detectors
     dacc = np.zeros((counters.shape[0], counters.shape[1], 0, 0, 0), np.int64)
-    return _run(L, N, vmax, kp, rules, steps, discard, S0in, S1in, rmax, g_every, counters, gcount, sites, 1, dacc)
+    return _run_lanes(I, lanes_per_vector(I), L, N, vmax, kp, rules, steps, discard, S0in, S1in,
+                      rmax, g_every, counters, gcount, sites, 1, dacc)
 
 
-@njit(cache=True)
 def run_detected(L, N, vmax, kp, rules, steps, discard, S0in, S1in, sites, interval, counters, dacc):
     """``run_readings`` without g(r), with loop detectors at ``sites`` (distinct cells) aggregating
     every ``interval`` sampled steps: dacc[k, r] (intervals, detectors, counters.n_fields(vmax)) is
     replica r's under rules[k], bit-identical to the ``acc`` of ``detectors.run_ring`` (the
     specification; ``record_lanes``), counters[k, r] to run_readings'.  Every step is simulated
     (no early stop: the detectors read each one)."""
+    I = lane_type(L, vmax)
     gcount = np.zeros((counters.shape[0], counters.shape[1], 1), np.int64)
-    return _run(L, N, vmax, kp, rules, steps, discard, S0in, S1in, 0, 1, counters, gcount, sites, interval, dacc)
-
-
-@njit(cache=True)
-def _run(L, N, vmax, kp, rules, steps, discard, S0in, S1in, rmax, g_every, counters, gcount, sites, interval,
-         dacc):
-    """``_run_lanes`` in the narrowest integer type that holds the run."""
-    if fits_int16(L, vmax):
-        return _run_lanes(np.int16, VECTOR_BYTES // 2, L, N, vmax, kp, rules, steps, discard, S0in, S1in, rmax,
-                          g_every, counters, gcount, sites, interval, dacc)
-    return _run_lanes(np.int32, VECTOR_BYTES // 4, L, N, vmax, kp, rules, steps, discard, S0in, S1in, rmax,
-                      g_every, counters, gcount, sites, interval, dacc)
+    return _run_lanes(I, lanes_per_vector(I), L, N, vmax, kp, rules, steps, discard, S0in, S1in,
+                      0, 1, counters, gcount, sites, interval, dacc)
 
 
 @njit(cache=True)
@@ -613,7 +617,7 @@ def _group_width(R_real, K, per_vector, random):
     return (R_real + unit - 1) // unit * unit
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def _run_lanes(I, per_vector, L, N, vmax, kp, rules, steps, discard, S0in, S1in, rmax, g_every, counters,
                gcount, sites, interval, dacc):
     """run_readings (and run_detected: detectors at ``sites``, dacc[k, r] with dacc.shape[2] > 0
@@ -753,42 +757,64 @@ def _run_lanes(I, per_vector, L, N, vmax, kp, rules, steps, discard, S0in, S1in,
     return last
 
 
-@njit(cache=True, parallel=True)
+def _over_groups(starts, run):
+    """run(i, a, b) for each group i of replicas starts[i]:starts[i+1], side by side on numba's
+    thread count (``numba.get_num_threads``; ``simulate.group_width`` sets it).  Python threads
+    around the nogil ``_run_lanes``: a prange loop would compile the whole kernel twice more
+    (its task and its caller), for every integer type and reading argument."""
+    G = len(starts) - 1
+    workers = min(G, numba.get_num_threads())
+    if workers <= 1:
+        for i in range(G):
+            run(i, int(starts[i]), int(starts[i + 1]))
+        return
+    with ThreadPoolExecutor(max_workers=workers) as pool:
+        for f in [pool.submit(run, i, int(starts[i]), int(starts[i + 1])) for i in range(G)]:
+            f.result()
+
+
 def run_batch(L, Ns, starts, vmax, kp, rules, steps, discard, s0s, s1s, rmax, g_every):
     """Many groups of replicas in one call: group i is replicas starts[i]:starts[i+1], all with
     Ns[i] vehicles, advanced together under every reading of ``rules`` (an array, or one reading
-    as an integer) by ``run_readings``; one prange task per group.
+    as an integer) by ``run_readings``; the groups run side by side (``_over_groups``).
 
     Each replica has its own stream, so its result is the same in any batch, group and thread
     count.  Returns (counters[K, R, N_COUNTERS], gcount[K, R, rmax+1]) for all R = starts[-1]
     replicas under each of the K = len(rules) readings.
     """
-    G = Ns.shape[0]
-    R = starts[G]
-    K = _n_readings(rules)
+    K = np.size(rules)
+    R = int(starts[-1])
     counters = np.zeros((K, R, N_COUNTERS), np.int64)
     gcount = np.zeros((K, R, rmax + 1), np.int64)
-    for i in prange(G):
-        a = starts[i]
-        b = starts[i + 1]
-        run_readings(L, Ns[i], vmax, kp, rules, steps, discard, s0s[a:b], s1s[a:b], rmax, g_every,
-                     counters[:, a:b], gcount[:, a:b])
+
+    def group(i, a, b):
+        # each group's own contiguous arrays: a slice [:, a:b] has another numba type, which would
+        # compile the kernel once more
+        c = np.zeros((K, b - a, N_COUNTERS), np.int64)
+        g = np.zeros((K, b - a, rmax + 1), np.int64)
+        run_readings(L, int(Ns[i]), vmax, kp, rules, steps, discard, s0s[a:b], s1s[a:b], rmax, g_every, c, g)
+        counters[:, a:b] = c
+        gcount[:, a:b] = g
+
+    _over_groups(starts, group)
     return counters, gcount
 
 
-@njit(cache=True, parallel=True)
 def run_batch_detected(L, N, starts, vmax, kp, rules, steps, discard, s0s, s1s, sites, interval, nint):
     """``run_batch`` of one density (every group has N vehicles) with loop detectors
     (``run_detected``): returns (counters[K, R, N_COUNTERS], dacc[K, R, nint, len(sites),
     counters.n_fields(vmax)]), each replica's the same in any batch, group and thread count."""
-    G = starts.shape[0] - 1
-    R = starts[G]
-    K = _n_readings(rules)
+    K = np.size(rules)
+    R = int(starts[-1])
     counters = np.zeros((K, R, N_COUNTERS), np.int64)
-    dacc = np.zeros((K, R, nint, sites.shape[0], D_PASS + vmax), np.int64)
-    for i in prange(G):
-        a = starts[i]
-        b = starts[i + 1]
-        run_detected(L, N, vmax, kp, rules, steps, discard, s0s[a:b], s1s[a:b], sites, interval, counters[:, a:b],
-                     dacc[:, a:b])
+    dacc = np.zeros((K, R, nint, len(sites), D_PASS + vmax), np.int64)
+
+    def group(i, a, b):
+        c = np.zeros((K, b - a, N_COUNTERS), np.int64)
+        d = np.zeros((K, b - a, nint, len(sites), D_PASS + vmax), np.int64)
+        run_detected(L, N, vmax, kp, rules, steps, discard, s0s[a:b], s1s[a:b], sites, interval, c, d)
+        counters[:, a:b] = c
+        dacc[:, a:b] = d
+
+    _over_groups(starts, group)
     return counters, dacc
