@@ -9,7 +9,8 @@ times per point (L = 1000, vmax = 5, 100 lanes, rho = 0.1, 0.17, 0.5), and the m
 paired time ratios B/A is printed with both minima and whether the counters agree bit for bit.
 RMAX=150 (G_EVERY=10 by default) times the runs with g(r), as the workflow samples it.
 READINGS=1,2 times run_readings instead, the readings (indices into nsos.readings.READINGS) of a variants
-job in one group.
+job in one group.  SITES=0,250,500,750 times run_detected instead (loop detectors at those cells,
+one-minute intervals, as the follow-up study's ring); RHOS=0.03,0.1 sets the densities.
 """
 import sys, os, time, shutil, importlib, inspect, statistics, tempfile, atexit
 import numpy as np
@@ -32,6 +33,8 @@ steps = int(os.environ.get("STEPS", "1000")); L = 1000; lanes = 100
 readings = np.array([int(k) for k in os.environ["READINGS"].split(",")], np.int64) if os.environ.get("READINGS") else None
 K = 1 if readings is None else len(readings)
 rmax = int(os.environ.get("RMAX", "0")); g_every = int(os.environ.get("G_EVERY", "10"))  # RMAX=150: with g(r)
+sites = np.array([int(x) for x in os.environ["SITES"].split(",")], np.int64) if os.environ.get("SITES") else None
+rhos = [float(x) for x in os.environ.get("RHOS", "0.1,0.17,0.5").split(",")]
 cases = [("NS", 0.0, 0.25), ("NSOS", 0.25, 0.25)] if len(sys.argv) < 4 else [(sys.argv[3], float(sys.argv[4]), float(sys.argv[5]))]
 
 
@@ -44,7 +47,7 @@ def point_args(mod, p, q):
 
 
 for name, q, p in cases:
-    for rho in (0.1, 0.17, 0.5):
+    for rho in rhos:
         N = n_vehicles(L, rho)
         st = [stream_state(L, N, 5, p, q, s) for s in range(lanes)]
         s0 = np.array([a for a, _ in st], np.uint64); s1 = np.array([b for _, b in st], np.uint64)
@@ -54,7 +57,13 @@ for name, q, p in cases:
             for key, mod in (("a", ka), ("b", kb)):
                 c = np.zeros((K, lanes, mod.N_COUNTERS), np.int64); g = np.zeros((K, lanes, rmax + 1), np.int64)
                 t = time.perf_counter()
-                if readings is None:
+                if sites is not None:
+                    nint = (steps - steps // 2) // 60
+                    d = np.zeros((1, lanes, nint, len(sites), mod.lanes.D_PASS + 5), np.int64)
+                    mod.lanes.run_detected(L, N, 5, *point_args(mod, p, q), 0, steps, steps // 2, s0, s1, sites, 60,
+                                           c, d)
+                    g = d
+                elif readings is None:
                     mod.run_group(L, N, 5, *point_args(mod, p, q), 0, steps, steps // 2, s0, s1, rmax, g_every, c[0],
                                   g[0])
                 else:

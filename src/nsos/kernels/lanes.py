@@ -442,7 +442,7 @@ def _ahead_of(x, s, L):
 
 
 @njit(cache=True)
-def record_lanes(X, V, N, L, vmax, R, K, D, R_real, sites, first, wake, t, dacc, k):
+def record_lanes(X, V, N, L, vmax, R, K, D, R_real, sites, first, wake, awake, t, dacc, k):
     """``counters.record_ring`` for every replica r of every reading kk (lane kk*D + r) after a step
     (X: positions, V: velocities, i.e. the step's displacements, both in slot order): interval k of
     dacc[kk, r] (detectors, fields) gets the same counts, reading only the vehicles the step
@@ -465,42 +465,49 @@ def record_lanes(X, V, N, L, vmax, R, K, D, R_real, sites, first, wake, t, dacc,
     slot does not move while nothing crosses)."""
     for d in range(sites.shape[0]):
         s = sites[d]
+        # the lanes to look at, listed without a branch (whether a lane is awake is random data: a
+        # branch on it would be mispredicted about as often as it is taken)
+        n = 0
         for kk in range(K):
             for r in range(R_real):
                 lane = kk * D + r
-                if t < wake[d, lane]:
-                    continue
-                j = first[d, lane]
+                awake[n] = lane
+                n += t >= wake[d, lane]
+        for i in range(n):
+            lane = awake[i]
+            kk = lane // D
+            r = lane - kk * D
+            j = first[d, lane]
+            dj = _ahead_of(X[j * R + lane], s, L)
+            db = dj
+            for _ in range(N - 1):
+                jb = j - 1 if j > 0 else N - 1
+                db = _ahead_of(X[jb * R + lane], s, L)
+                if db >= dj:
+                    break
+                j = jb
+                dj = db
+            first[d, lane] = j
+            # empty site: the nearest vehicle behind is L - db cells away (db: its distance
+            # ahead, when the walk stopped at it; N = 1: the vehicle itself)
+            behind = L - db if dj > 0 and db > dj else 1
+            wake[d, lane] = t + (behind + vmax - 1) // vmax
+            vj = V[j * R + lane]
+            if dj == 0:
+                dacc[kk, r, k, d, D_OCC] += 1
+                dacc[kk, r, k, d, D_STOPPED] += vj == 0
+            c = 0  # the crossers counted, the slots first .. first + c - 1
+            while c < N and dj < vj:
+                dacc[kk, r, k, d, D_PASS + vj - 1] += 1
+                c += 1
+                j = j + 1 if j + 1 < N else 0
                 dj = _ahead_of(X[j * R + lane], s, L)
-                db = dj
-                for _ in range(N - 1):
-                    jb = j - 1 if j > 0 else N - 1
-                    db = _ahead_of(X[jb * R + lane], s, L)
-                    if db >= dj:
-                        break
-                    j = jb
-                    dj = db
-                first[d, lane] = j
-                # empty site: the nearest vehicle behind is L - db cells away (db: its distance
-                # ahead, when the walk stopped at it; N = 1: the vehicle itself)
-                behind = L - db if dj > 0 and db > dj else 1
-                wake[d, lane] = t + (behind + vmax - 1) // vmax
                 vj = V[j * R + lane]
-                if dj == 0:
-                    dacc[kk, r, k, d, D_OCC] += 1
-                    dacc[kk, r, k, d, D_STOPPED] += vj == 0
-                c = 0  # the crossers counted, the slots first .. first + c - 1
-                while c < N and dj < vj:
+            if c + 1 < N:  # slot j did not cross; the one after it, if a crosser overtook it
+                j = j + 1 if j + 1 < N else 0
+                vj = V[j * R + lane]
+                if _ahead_of(X[j * R + lane], s, L) < vj:
                     dacc[kk, r, k, d, D_PASS + vj - 1] += 1
-                    c += 1
-                    j = j + 1 if j + 1 < N else 0
-                    dj = _ahead_of(X[j * R + lane], s, L)
-                    vj = V[j * R + lane]
-                if c + 1 < N:  # slot j did not cross; the one after it, if a crosser overtook it
-                    j = j + 1 if j + 1 < N else 0
-                    vj = V[j * R + lane]
-                    if _ahead_of(X[j * R + lane], s, L) < vj:
-                        dacc[kk, r, k, d, D_PASS + vj - 1] += 1
 
 
 #: steps between two looks for the invariant sets of the deterministic rules (``_settled``)
@@ -696,6 +703,7 @@ def _run_lanes(I, per_vector, L, N, vmax, kp, rules, steps, discard, S0in, S1in,
     # per lane and detector, the slot of the vehicle nearest at or ahead of the site (record_lanes)
     first = np.zeros((sites.shape[0], R), np.int64)
     wake = np.zeros((sites.shape[0], R), np.int64)  # and the first step it can change again
+    awake = np.zeros(R, np.int64)  # record_lanes' list of the lanes it looks at
     vs_inf = np.full(R, -1, np.int64)
     zeros_inf = np.zeros(R, np.int64)
     n_settled = 0
@@ -727,7 +735,7 @@ def _run_lanes(I, per_vector, L, N, vmax, kp, rules, steps, discard, S0in, S1in,
                 for c in range(N_COUNTERS):
                     counters[k, r, c] += add[c]
         if nint > 0 and t > discard and (t - discard - 1) // interval < nint:
-            record_lanes(X, V, N, L, vmax, R, K, D, R_real, sites, first, wake, t, dacc,
+            record_lanes(X, V, N, L, vmax, R, K, D, R_real, sites, first, wake, awake, t, dacc,
                          (t - discard - 1) // interval)
         if rmax > 0 and t > discard and (t - discard - 1) % g_every == 0:
             for k in range(K):
