@@ -262,3 +262,26 @@ def test_int32_lanes_equal_the_scalar_kernel(q):
     alone = {s: _key(simulate(L, 0.2, vmax, 0.25, q, 300, 100, s, rmax=8)) for s in range(5)}
     batch = simulate_batch(L, [0.2], range(5), vmax, 0.25, q, 300, 100, rmax=8, lanes=5)
     assert {r.seed: _key(r) for r in batch} == alone
+
+
+def test_every_lanes_entry_point_runs_one_compiled_kernel():
+    # the batch (threads around it), the group, several readings' group and the detectors all call
+    # lanes._run_lanes with the same argument types, so a process compiles (or loads) it once per
+    # integer width and reading argument; a slice or a literal argument would add a specialization
+    # (docs/performance.md, "The test suite")
+    from nsos.detect import detect_seeds
+    from nsos.kernels import lanes
+    from nsos.params import kernel_point
+
+    L, vmax = 300, 5
+    assert lanes.lane_type(L, vmax) is np.int16 and lanes.lane_type(400, 90) is np.int32
+    simulate_batch(L, [0.1, 0.2], range(6), vmax, 0.25, 0.25, 100, 50, threads=2, lanes=2)
+    simulate_readings(L, [0.1], range(2), vmax, 0.25, 0.25, 100, 50, rules=("gap", "ns-failure"))
+    known = set(lanes._run_lanes.signatures)
+    detect_seeds(L, 0.1, vmax, 0.25, 0.25, 200, 50, range(4), [0, 150], 30, threads=2)
+    s0, s1 = np.arange(1, 5, dtype=np.uint64), np.arange(11, 15, dtype=np.uint64)
+    c, g = np.zeros((4, lanes.N_COUNTERS), np.int64), np.zeros((4, 3), np.int64)
+    lanes.run_group(L, 30, vmax, kernel_point(0.25, 0.25), 0, 100, 50, s0, s1, 2, 1, c, g)
+    c, g = np.zeros((2, 4, lanes.N_COUNTERS), np.int64), np.zeros((2, 4, 3), np.int64)
+    lanes.run_readings(L, 30, vmax, kernel_point(0.25, 0.25), np.array([0, 2]), 100, 50, s0, s1, 2, 1, c, g)
+    assert set(lanes._run_lanes.signatures) == known
