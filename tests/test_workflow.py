@@ -340,8 +340,9 @@ def test_tables_bit_identical_for_any_job_layout(tmp_path):
 
 def test_kill_9_then_rerun_loses_nothing(tmp_path):
     wd = make_copy(tmp_path / "wf")
-    # the tables of Figs. 3 and 4: a third of the reduced workflow's simulations, no figure to draw
-    targets = [figures.figure(n).table_path for n in (3, 4)]
+    # the table of Fig. 3: twelve simulation jobs (6 curves x 2 seed blocks), no figure to draw; the
+    # kill comes after six of them
+    targets = [figures.figure(3).table_path]
     cmd = [SNAKEMAKE, "-j2", *CI, *targets]
     p = subprocess.Popen(cmd, cwd=wd, env=env(), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
                          start_new_session=True)

@@ -462,7 +462,8 @@ def record_lanes(X, V, N, L, vmax, R, K, D, R_real, sites, first, wake, awake, t
     A vehicle moves at most vmax cells a step, so when the site is empty and the nearest vehicle
     behind it is b cells away, nothing reaches the site before step t + ceil(b / vmax), and the
     steps until then add nothing: ``wake[d, lane]`` is the first step to look again (the nearest
-    slot does not move while nothing crosses)."""
+    slot does not move while nothing crosses); ``awake`` (R entries) is room for the list of the
+    lanes looked at."""
     for d in range(sites.shape[0]):
         s = sites[d]
         # the lanes to look at, listed without a branch (whether a lane is awake is random data: a
