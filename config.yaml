@@ -13,7 +13,7 @@ seeds: 100         # random initial configurations per point
 seeds_per_job: 128  # seeds of one curve simulated by one job = SoA lanes, whole 512-bit vectors (docs/performance.md); results do not
 plan_cores: 2      # cores the job layout is planned for (longer jobs are split; profiles/slurm: 64); results do not
 min_job_s: 30      # no split leaves jobs shorter than this (predicted seconds) on average; results do not
-threads: 1         # numba threads per simulation job (-j2 then runs two jobs at once)
+threads: 1         # threads per simulation job (numba's thread count; -j2 then runs two jobs at once)
 
 # --- the reading of rule 2(II) (docs/model.md) ---
 rule: headway      # for `all`; `snakemake -j2 variants` runs the others

@@ -176,7 +176,7 @@ properties:
           every: {type: integer, minimum: 1, default: 10, description: "the mean speed is looked at every this many steps (the time's resolution)"}
   plan_cores: {type: integer, minimum: 1, default: 2, description: "cores the job layout is planned for: a curve whose one job would run longer than the predicted total work / plan_cores is split into runs of densities (then seeds), so that the critical path shrinks with the cores (nsos estimate --cores K); the results do not depend on it"}
   min_job_s: {type: number, minimum: 0, default: 30, description: "no layout splits a curve into jobs shorter than this on average (seconds predicted by nsos.costmodel): a shorter job spends about as long starting (interpreter, imports, numba cache; seconds more on a cluster) as it saves; the results do not depend on it"}
-  threads: {type: integer, minimum: 1, default: 1, description: "numba threads of a simulation job (snakemake threads:)"}
+  threads: {type: integer, minimum: 1, default: 1, description: "threads of a simulation job: numba's thread count (snakemake threads:)"}
   grids:
     type: object
     description: "named density grids: lists of numbers and 'start:stop:step' segments (stop included)"
