@@ -225,3 +225,13 @@ def test_cli_followup_bad_config_exit_2_nothing_written(tmp_path, capsys):
     out = tmp_path / "out"
     assert cli.main(["followup", "--configfile", str(tmp_path / "bad.yaml"), "--out", str(out)]) == 2
     assert "detector site 300" in capsys.readouterr().err and not out.exists()
+
+
+def test_lanes_detectors_drop_the_incomplete_last_interval():
+    """Sampled steps that do not fill a last interval are not counted, by the lanes (which gather
+    an interval's counts apart and write them at its end) as by the specification."""
+    L, rho, vmax, p, q, sites = 200, 0.2, 5, 0.25, 0.5, (0, 100)
+    for seed, (_, series) in zip(range(3), detect_seeds(L, rho, vmax, p, q, 400, 100, range(3), sites, 70)):
+        _, acc = _scalar_counts(L, rho, vmax, p, q, 400, 100, seed, sites, 70, "headway")
+        assert series.counts.shape[0] == 300 // 70
+        np.testing.assert_array_equal(series.counts, acc)

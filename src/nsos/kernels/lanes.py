@@ -442,11 +442,11 @@ def _ahead_of(x, s, L):
 
 
 @njit(cache=True)
-def record_lanes(X, V, N, L, vmax, R, K, D, R_real, sites, first, wake, awake, t, dacc, k):
-    """``counters.record_ring`` for every replica r of every reading kk (lane kk*D + r) after a step
-    (X: positions, V: velocities, i.e. the step's displacements, both in slot order): interval k of
-    dacc[kk, r] (detectors, fields) gets the same counts, reading only the vehicles the step
-    brought to each site.
+def record_lanes(X, V, N, L, steps_to, R, K, D, R_real, sites, first, wake, awake, t, cur):
+    """``counters.record_ring`` for every replica r of every reading kk (lane kk*D + r) after step t
+    (X: positions, V: velocities, i.e. the step's displacements, both in slot order): the counts of
+    the current interval, cur[d, lane] (detectors, lanes, fields; ``_flush`` moves them to dacc at
+    the interval's end), reading only the vehicles the step brought to each site.
 
     The slots are in the cyclic order of the positions, so the vehicles that crossed the site's
     bond in this step (old cell < s <= new cell: distance ahead of s below the displacement) were
@@ -457,12 +457,15 @@ def record_lanes(X, V, N, L, vmax, R, K, D, R_real, sites, first, wake, awake, t
     from it while the slot behind is nearer (one slot per crosser; the nearest is the only slot of
     the cycle whose predecessor is farther).  From it the crossers are counted up to the first
     vehicle that did not cross, then the one after that; the nearest is the only one that can
-    stand on the site.  A step costs O(sites * (1 + crossers)) per replica, not O(N).
+    stand on the site (``_look``).  A step costs O(sites * (1 + crossers)) per replica, not O(N).
+    With at most one crosser, the common case, the walk is one slot at most and the crosser, if
+    any, is in the previous nearest's slot or the one behind it: both are tested, without a loop.
 
     A vehicle moves at most vmax cells a step, so when the site is empty and the nearest vehicle
     behind it is b cells away, nothing reaches the site before step t + ceil(b / vmax), and the
     steps until then add nothing: ``wake[d, lane]`` is the first step to look again (the nearest
-    slot does not move while nothing crosses); ``awake`` (R entries) is room for the list of the
+    slot does not move while nothing crosses; ``steps_to[b]`` = ceil(b / vmax), a table: a division
+    would cost more than the rest of a look); ``awake`` (R entries) is room for the list of the
     lanes looked at."""
     for d in range(sites.shape[0]):
         s = sites[d]
@@ -476,39 +479,78 @@ def record_lanes(X, V, N, L, vmax, R, K, D, R_real, sites, first, wake, awake, t
                 n += t >= wake[d, lane]
         for i in range(n):
             lane = awake[i]
-            kk = lane // D
-            r = lane - kk * D
             j = first[d, lane]
+            jb = j - 1 if j > 0 else N - 1
+            jbb = jb - 1 if jb > 0 else N - 1
             dj = _ahead_of(X[j * R + lane], s, L)
-            db = dj
-            for _ in range(N - 1):
-                jb = j - 1 if j > 0 else N - 1
-                db = _ahead_of(X[jb * R + lane], s, L)
-                if db >= dj:
-                    break
-                j = jb
-                dj = db
-            first[d, lane] = j
-            # empty site: the nearest vehicle behind is L - db cells away (db: its distance
-            # ahead, when the walk stopped at it; N = 1: the vehicle itself)
-            behind = L - db if dj > 0 and db > dj else 1
-            wake[d, lane] = t + (behind + vmax - 1) // vmax
+            db = _ahead_of(X[jb * R + lane], s, L)
+            dbb = _ahead_of(X[jbb * R + lane], s, L)
+            back = db < dj  # one crosser at least: the nearest slot is one further back
+            if (N < 3) | (back & (dbb < db)):  # two crossers or more (rare), or too few slots
+                _look(X, V, N, L, steps_to, R, s, d, lane, t, first, wake, cur)
+                continue
+            # at most one crosser: it is slot j - 1 (the nearest now) or, if it overtook the
+            # vehicle that was nearest, slot j; the other of the two did not cross
             vj = V[j * R + lane]
-            if dj == 0:
-                dacc[kk, r, k, d, D_OCC] += 1
-                dacc[kk, r, k, d, D_STOPPED] += vj == 0
-            c = 0  # the crossers counted, the slots first .. first + c - 1
-            while c < N and dj < vj:
-                dacc[kk, r, k, d, D_PASS + vj - 1] += 1
-                c += 1
-                j = j + 1 if j + 1 < N else 0
-                dj = _ahead_of(X[j * R + lane], s, L)
-                vj = V[j * R + lane]
-            if c + 1 < N:  # slot j did not cross; the one after it, if a crosser overtook it
-                j = j + 1 if j + 1 < N else 0
-                vj = V[j * R + lane]
-                if _ahead_of(X[j * R + lane], s, L) < vj:
-                    dacc[kk, r, k, d, D_PASS + vj - 1] += 1
+            vb = V[jb * R + lane]
+            cur[d, lane, D_PASS + vb - 1] += db < vb
+            cur[d, lane, D_PASS + vj - 1] += dj < vj
+            near = db if back else dj
+            behind = L - (dbb if back else db) if near > 0 else 1
+            first[d, lane] = jb if back else j
+            wake[d, lane] = t + steps_to[behind]
+            cur[d, lane, D_OCC] += near == 0
+            cur[d, lane, D_STOPPED] += (near == 0) & ((vb if back else vj) == 0)
+
+
+@njit(inline="always")
+def _look(X, V, N, L, steps_to, R, s, d, lane, t, first, wake, cur):
+    """record_lanes' look at one lane and site, for any number of crossers and slots."""
+    j = first[d, lane]
+    dj = _ahead_of(X[j * R + lane], s, L)
+    db = dj
+    for _ in range(N - 1):
+        jb = j - 1 if j > 0 else N - 1
+        db = _ahead_of(X[jb * R + lane], s, L)
+        if db >= dj:
+            break
+        j = jb
+        dj = db
+    first[d, lane] = j
+    # empty site: the nearest vehicle behind is L - db cells away (db: its distance
+    # ahead, when the walk stopped at it; N = 1: the vehicle itself)
+    behind = L - db if dj > 0 and db > dj else 1
+    wake[d, lane] = t + steps_to[behind]
+    vj = V[j * R + lane]
+    if dj == 0:
+        cur[d, lane, D_OCC] += 1
+        cur[d, lane, D_STOPPED] += vj == 0
+    c = 0  # the crossers counted, the slots first .. first + c - 1
+    while c < N and dj < vj:
+        cur[d, lane, D_PASS + vj - 1] += 1
+        c += 1
+        j = j + 1 if j + 1 < N else 0
+        dj = _ahead_of(X[j * R + lane], s, L)
+        vj = V[j * R + lane]
+    if c + 1 < N:  # slot j did not cross; the one after it, if a crosser overtook it
+        j = j + 1 if j + 1 < N else 0
+        vj = V[j * R + lane]
+        if _ahead_of(X[j * R + lane], s, L) < vj:
+            cur[d, lane, D_PASS + vj - 1] += 1
+
+
+@njit(cache=True)
+def _flush(cur, K, D, R_real, dacc, k):
+    """Interval k's counts of every replica and reading, from record_lanes' cur[d, lane] to
+    dacc[kk, r, k, d]; cur starts the next interval at 0.  Gathering an interval apart keeps the
+    counts a step touches together (sites x lanes x fields integers): in dacc, one replica's are
+    all its intervals away from the next replica's, a cache line or more each."""
+    for kk in range(K):
+        for r in range(R_real):
+            for d in range(cur.shape[0]):
+                for f in range(cur.shape[2]):
+                    dacc[kk, r, k, d, f] = cur[d, kk * D + r, f]
+    cur[:] = 0
 
 
 #: steps between two looks for the invariant sets of the deterministic rules (``_settled``)
@@ -705,6 +747,8 @@ def _run_lanes(I, per_vector, L, N, vmax, kp, rules, steps, discard, S0in, S1in,
     first = np.zeros((sites.shape[0], R), np.int64)
     wake = np.zeros((sites.shape[0], R), np.int64)  # and the first step it can change again
     awake = np.zeros(R, np.int64)  # record_lanes' list of the lanes it looks at
+    cur = np.zeros((sites.shape[0], R, dacc.shape[4]), np.int64)  # the current interval's counts
+    steps_to = (np.arange(L + 1) + vmax - 1) // vmax  # ceil(b / vmax), b = 0 .. L
     vs_inf = np.full(R, -1, np.int64)
     zeros_inf = np.zeros(R, np.int64)
     n_settled = 0
@@ -736,8 +780,9 @@ def _run_lanes(I, per_vector, L, N, vmax, kp, rules, steps, discard, S0in, S1in,
                 for c in range(N_COUNTERS):
                     counters[k, r, c] += add[c]
         if nint > 0 and t > discard and (t - discard - 1) // interval < nint:
-            record_lanes(X, V, N, L, vmax, R, K, D, R_real, sites, first, wake, awake, t, dacc,
-                         (t - discard - 1) // interval)
+            record_lanes(X, V, N, L, steps_to, R, K, D, R_real, sites, first, wake, awake, t, cur)
+            if (t - discard) % interval == 0:
+                _flush(cur, K, D, R_real, dacc, (t - discard - 1) // interval)
         if rmax > 0 and t > discard and (t - discard - 1) % g_every == 0:
             for k in range(K):
                 _accumulate_g(L, N, X, R, k * D, R_real, rmax, occ, acc, xr, gcount[k])
