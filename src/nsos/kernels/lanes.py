@@ -464,8 +464,8 @@ def record_lanes(X, V, N, L, steps_to, R, K, D, R_real, sites, first, wake, awak
     A vehicle moves at most vmax cells a step, so when the site is empty and the nearest vehicle
     behind it is b cells away, nothing reaches the site before step t + ceil(b / vmax), and the
     steps until then add nothing: ``wake[d, lane]`` is the first step to look again (the nearest
-    slot does not move while nothing crosses; ``steps_to[b]`` = ceil(b / vmax), a table: a division
-    would cost more than the rest of a look); ``awake`` (R entries) is room for the list of the
+    slot does not move while nothing crosses; ``steps_to[b]`` = ceil(b / vmax), a table lookup in
+    place of an integer division per look); ``awake`` (R entries) is room for the list of the
     lanes looked at."""
     for d in range(sites.shape[0]):
         s = sites[d]
