@@ -493,6 +493,7 @@ def record_lanes(X, V, N, L, steps_to, R, K, D, R_real, sites, first, wake, awak
             # vehicle that was nearest, slot j; the other of the two did not cross
             vj = V[j * R + lane]
             vb = V[jb * R + lane]
+            # (a standing vehicle, v = 0, adds db < 0 = 0 to the field before D_PASS: nothing)
             cur[d, lane, D_PASS + vb - 1] += db < vb
             cur[d, lane, D_PASS + vj - 1] += dj < vj
             near = db if back else dj
@@ -748,7 +749,7 @@ def _run_lanes(I, per_vector, L, N, vmax, kp, rules, steps, discard, S0in, S1in,
     wake = np.zeros((sites.shape[0], R), np.int64)  # and the first step it can change again
     awake = np.zeros(R, np.int64)  # record_lanes' list of the lanes it looks at
     cur = np.zeros((sites.shape[0], R, dacc.shape[4]), np.int64)  # the current interval's counts
-    steps_to = (np.arange(L + 1) + vmax - 1) // vmax  # ceil(b / vmax), b = 0 .. L
+    steps_to = (np.arange(L + 1 if nint > 0 else 0) + vmax - 1) // vmax  # ceil(b / vmax), b = 0 .. L
     vs_inf = np.full(R, -1, np.int64)
     zeros_inf = np.zeros(R, np.int64)
     n_settled = 0
