@@ -72,7 +72,8 @@ def _scalar_counts(L, rho, vmax, p, q, steps, discard, seed, sites, interval, ru
 
 # (L, rho, vmax, p, q, rule, extensions, sites): every reading and NS, slow-to-start and every start,
 # sites at the ring's seam (0, L-1) and closer together than vmax, one vehicle (N = 1), a full
-# ring, a tiny ring whose every cell is a site, and the follow-up study's layout
+# ring, a tiny ring whose every cell is a site, the fewest buckets of the lanes' queue (vmax = 1,
+# waits of up to L - 2 = 13 steps in 16 buckets) and the follow-up study's layout
 SPEC_CASES = [
     (50, 0.3, 5, 0.25, 0.5, "headway", {}, [0, 10, 49]),
     (50, 0.3, 5, 0.25, 0.5, "gap", {}, [0, 1, 2, 3, 49]),
@@ -87,6 +88,7 @@ SPEC_CASES = [
     (100, 0.2, 5, 0.0, 0.0, "headway", {"start": "homogeneous"}, [0, 5, 50]),
     (100, 0.3, 5, 0.2, 0.5, "ns-failure", {"p0": 0.7, "start": "homogeneous"}, [1, 98]),
     (20, 0.95, 5, 0.25, 0.5, "gap", {}, [0, 19]),
+    (15, 0.2, 1, 0.25, 0.5, "headway", {}, [0, 7, 14]),
     (1000, 0.15, 5, 0.25, 0.5, "headway", {}, [0, 250, 500, 750]),
 ]
 

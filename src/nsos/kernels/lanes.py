@@ -442,116 +442,153 @@ def _ahead_of(x, s, L):
 
 
 @njit(cache=True)
-def record_lanes(X, V, N, L, steps_to, R, K, D, R_real, sites, first, wake, awake, t, cur):
-    """``counters.record_ring`` for every replica r of every reading kk (lane kk*D + r) after step t
-    (X: positions, V: velocities, i.e. the step's displacements, both in slot order): the counts of
-    the current interval, cur[d, lane] (detectors, lanes, fields; ``_flush`` moves them to dacc at
+def _detector_queue(n_sites, R, K, D, R_real, n_fields, L, vmax, t0):
+    """The state of ``record_lanes``: (head, rec), every replica of every reading due at step t0.
+
+    rec[d, lane] is the record of site d in that lane: its n_fields counts of the current interval
+    (counters.D_OCC …), then the row offset j*R + lane of the slot j nearest at or ahead of the
+    site (slot 0 to begin with; any slot will do), then the link to the next record due at the
+    same step.  head[d, t % n_buckets] is the flat offset into rec of the first record due at step
+    t, -1 if none: a calendar queue, with more buckets than the longest wait of ceil(L / vmax)
+    steps, so that a record is never filed in the bucket being emptied."""
+    n_buckets = 1
+    while n_buckets <= (L + vmax - 1) // vmax:
+        n_buckets *= 2
+    head = np.full((n_sites, n_buckets), -1, np.int64)
+    rec = np.zeros((n_sites, R, n_fields + 2), np.int64)
+    for d in range(n_sites):
+        b = t0 & (n_buckets - 1)
+        for kk in range(K):
+            for r in range(R_real):
+                lane = kk * D + r
+                rec[d, lane, n_fields] = lane
+                rec[d, lane, n_fields + 1] = head[d, b]
+                head[d, b] = (d * R + lane) * (n_fields + 2)
+    return head, rec
+
+
+@njit(cache=True)
+def record_lanes(X, V, N, L, steps_to, R, sites, head, rec, t):
+    """``counters.record_ring`` for every replica and reading after step t (X: positions, V:
+    velocities, i.e. the step's displacements, both in slot order, lane = column): adds the step's
+    counts to the current interval's in rec (``_detector_queue``; ``_flush`` moves them to dacc at
     the interval's end), reading only the vehicles the step brought to each site.
 
     The slots are in the cyclic order of the positions, so the vehicles that crossed the site's
     bond in this step (old cell < s <= new cell: distance ahead of s below the displacement) were
     the last ones behind it and are now the first ones at or ahead of it; in between, only the
     last of them can have overtaken the first vehicle that was already ahead (an overtaker passes
-    only its leader).  ``first[d, lane]`` is the slot of the vehicle nearest at or ahead of site d
-    after the previous call (any slot before the first call): this step's is found by walking back
-    from it while the slot behind is nearer (one slot per crosser; the nearest is the only slot of
-    the cycle whose predecessor is farther).  From it the crossers are counted up to the first
-    vehicle that did not cross, then the one after that; the nearest is the only one that can
-    stand on the site (``_look``).  A step costs O(sites * (1 + crossers)) per replica, not O(N).
-    With at most one crosser, the common case, the walk is one slot at most and the crosser, if
-    any, is in the previous nearest's slot or the one behind it: both are tested, without a loop.
+    only its leader).  A record holds the slot nearest at or ahead of its site after the previous
+    look: this step's is found by walking back from it while the slot behind is nearer (one slot
+    per crosser; the nearest is the only slot of the cycle whose predecessor is farther).  From it
+    the crossers are counted up to the first vehicle that did not cross, then the one after that;
+    the nearest is the only one that can stand on the site (``_look``).  With at most one crosser,
+    the common case, the walk is one slot at most and the crosser, if any, is in the previous
+    nearest's slot or the one behind it: both are tested, without a loop or a branch.
 
     A vehicle moves at most vmax cells a step, so when the site is empty and the nearest vehicle
     behind it is b cells away, nothing reaches the site before step t + ceil(b / vmax), and the
-    steps until then add nothing: ``wake[d, lane]`` is the first step to look again (the nearest
-    slot does not move while nothing crosses; ``steps_to[b]`` = ceil(b / vmax), a table lookup in
-    place of an integer division per look); ``awake`` (R entries) is room for the list of the
-    lanes looked at."""
+    steps until then add nothing (the nearest slot does not move while nothing crosses): each look
+    files its record in the queue's bucket of that step (``steps_to[b]`` = ceil(b / vmax), a table
+    in place of a division), and a step looks only at the records of its own bucket.  A step
+    costs O(looks), not O(N) nor O(replicas), per site.  Offsets into flat views, unsigned, and
+    each lane's state in one record keep the look's code short (numba's wrap-around code for
+    signed indices and the base pointers of separate arrays would not fit the registers)."""
+    n_fields = np.int64(rec.shape[2]) - 2
+    at, link = n_fields, n_fields + 1  # the record's nearest slot and its link in the queue
+    mask = np.int64(head.shape[1]) - 1
+    hf = head.reshape(-1)
+    cf = rec.reshape(-1)
+    NR = N * R
+    few = N < 3
     for d in range(sites.shape[0]):
         s = sites[d]
-        # the lanes to look at, listed without a branch (whether a lane is awake is random data: a
-        # branch on it would be mispredicted about as often as it is taken)
-        n = 0
-        for kk in range(K):
-            for r in range(R_real):
-                lane = kk * D + r
-                awake[n] = lane
-                n += t >= wake[d, lane]
-        for i in range(n):
-            lane = awake[i]
-            j = first[d, lane]
-            jb = j - 1 if j > 0 else N - 1
-            jbb = jb - 1 if jb > 0 else N - 1
-            dj = _ahead_of(X[j * R + lane], s, L)
-            db = _ahead_of(X[jb * R + lane], s, L)
-            dbb = _ahead_of(X[jbb * R + lane], s, L)
-            back = db < dj  # one crosser at least: the nearest slot is one further back
-            if (N < 3) | (back & (dbb < db)):  # two crossers or more (rare), or too few slots
-                _look(X, V, N, L, steps_to, R, s, d, lane, t, first, wake, cur)
-                continue
-            # at most one crosser: it is slot j - 1 (the nearest now) or, if it overtook the
-            # vehicle that was nearest, slot j; the other of the two did not cross
-            vj = V[j * R + lane]
-            vb = V[jb * R + lane]
-            # (a standing vehicle, v = 0, adds db < 0 = 0 to the field before D_PASS: nothing)
-            cur[d, lane, D_PASS + vb - 1] += db < vb
-            cur[d, lane, D_PASS + vj - 1] += dj < vj
-            near = db if back else dj
-            behind = L - (dbb if back else db) if near > 0 else 1
-            first[d, lane] = jb if back else j
-            wake[d, lane] = t + steps_to[behind]
-            cur[d, lane, D_OCC] += near == 0
-            cur[d, lane, D_STOPPED] += (near == 0) & ((vb if back else vj) == 0)
+        hd = d * (mask + 1)
+        h = uint64(hd + (t & mask))
+        c = hf[h]
+        hf[h] = -1
+        while c >= 0:
+            after = cf[uint64(c + link)]
+            o = cf[uint64(c + at)]  # j*R + lane: the nearest slot j after the previous look
+            ob = o - R if o >= R else o + NR - R  # slot j - 1
+            obb = ob - R if ob >= R else ob + NR - R  # slot j - 2
+            dj = _ahead_of(X[uint64(o)], s, L)
+            db = _ahead_of(X[uint64(ob)], s, L)
+            dbb = _ahead_of(X[uint64(obb)], s, L)
+            back = np.int64(db < dj)  # one crosser at least: the nearest slot is one further back
+            if few | ((back != 0) & (dbb < db)):  # two crossers or more (rare), or too few slots
+                wake = _look(X, V, N, NR, L, steps_to, R, s, cf, c, at, t)
+            else:
+                # at most one crosser: it is slot j - 1 (the nearest now) or, if it overtook the
+                # vehicle that was nearest, slot j; the other of the two did not cross
+                vj = np.int64(V[uint64(o)])
+                vb = np.int64(V[uint64(ob)])
+                # (a standing vehicle, v = 0, adds db < 0 = 0 to the field before D_PASS: nothing)
+                cf[uint64(c + D_PASS - 1 + vb)] += db < vb
+                cf[uint64(c + D_PASS - 1 + vj)] += dj < vj
+                # the selects as arithmetic: whether a vehicle crossed is random data, a branch
+                # on it would be mispredicted about as often as it is taken
+                occ = np.int64(min(db, dj) == 0)
+                behind = (L - (db + (dbb - db) * back)) * (1 - occ) + occ  # 1: look again next step
+                cf[uint64(c + at)] = o + (ob - o) * back
+                wake = t + steps_to[uint64(behind)]
+                cf[uint64(c + D_OCC)] += occ
+                cf[uint64(c + D_STOPPED)] += occ & np.int64((vj + (vb - vj) * back) == 0)
+            b = uint64(hd + (wake & mask))
+            cf[uint64(c + link)] = hf[b]
+            hf[b] = c
+            c = after
 
 
 @njit(inline="always")
-def _look(X, V, N, L, steps_to, R, s, d, lane, t, first, wake, cur):
-    """record_lanes' look at one lane and site, for any number of crossers and slots."""
-    j = first[d, lane]
-    dj = _ahead_of(X[j * R + lane], s, L)
+def _look(X, V, N, NR, L, steps_to, R, s, cf, c, at, t):
+    """record_lanes' look at record c (flat offset into rec, its nearest slot's offset at c + at),
+    for any number of crossers and slots; returns the next step to look."""
+    o = cf[c + at]
+    dj = _ahead_of(X[o], s, L)
     db = dj
     for _ in range(N - 1):
-        jb = j - 1 if j > 0 else N - 1
-        db = _ahead_of(X[jb * R + lane], s, L)
+        ob = o - R if o >= R else o + NR - R
+        db = _ahead_of(X[ob], s, L)
         if db >= dj:
             break
-        j = jb
+        o = ob
         dj = db
-    first[d, lane] = j
+    cf[c + at] = o
     # empty site: the nearest vehicle behind is L - db cells away (db: its distance
     # ahead, when the walk stopped at it; N = 1: the vehicle itself)
     behind = L - db if dj > 0 and db > dj else 1
-    wake[d, lane] = t + steps_to[behind]
-    vj = V[j * R + lane]
+    vj = V[o]
     if dj == 0:
-        cur[d, lane, D_OCC] += 1
-        cur[d, lane, D_STOPPED] += vj == 0
-    c = 0  # the crossers counted, the slots first .. first + c - 1
-    while c < N and dj < vj:
-        cur[d, lane, D_PASS + vj - 1] += 1
-        c += 1
-        j = j + 1 if j + 1 < N else 0
-        dj = _ahead_of(X[j * R + lane], s, L)
-        vj = V[j * R + lane]
-    if c + 1 < N:  # slot j did not cross; the one after it, if a crosser overtook it
-        j = j + 1 if j + 1 < N else 0
-        vj = V[j * R + lane]
-        if _ahead_of(X[j * R + lane], s, L) < vj:
-            cur[d, lane, D_PASS + vj - 1] += 1
+        cf[c + D_OCC] += 1
+        cf[c + D_STOPPED] += vj == 0
+    k = 0  # the crossers counted, the slots from the nearest on
+    while k < N and dj < vj:
+        cf[c + D_PASS + vj - 1] += 1
+        k += 1
+        o = o + R if o + R < NR else o + R - NR
+        dj = _ahead_of(X[o], s, L)
+        vj = V[o]
+    if k + 1 < N:  # slot o did not cross; the one after it, if a crosser overtook it
+        o = o + R if o + R < NR else o + R - NR
+        vj = V[o]
+        if _ahead_of(X[o], s, L) < vj:
+            cf[c + D_PASS + vj - 1] += 1
+    return t + steps_to[behind]
 
 
 @njit(cache=True)
-def _flush(cur, K, D, R_real, dacc, k):
-    """Interval k's counts of every replica and reading, from record_lanes' cur[d, lane] to
-    dacc[kk, r, k, d]; cur starts the next interval at 0.  Gathering an interval apart keeps the
-    counts a step touches together (sites x lanes x fields integers): in dacc, one replica's are
+def _flush(rec, K, D, R_real, dacc, k):
+    """Interval k's counts of every replica and reading, from record_lanes' records to
+    dacc[kk, r, k, d]; the counts start the next interval at 0.  Gathering an interval apart keeps
+    the counts a step touches together (one record per site and lane): in dacc, one replica's are
     all its intervals away from the next replica's, a cache line or more each."""
     for kk in range(K):
         for r in range(R_real):
-            for d in range(cur.shape[0]):
-                for f in range(cur.shape[2]):
-                    dacc[kk, r, k, d, f] = cur[d, kk * D + r, f]
-    cur[:] = 0
+            for d in range(rec.shape[0]):
+                for f in range(dacc.shape[4]):
+                    dacc[kk, r, k, d, f] = rec[d, kk * D + r, f]
+                    rec[d, kk * D + r, f] = 0
 
 
 #: steps between two looks for the invariant sets of the deterministic rules (``_settled``)
@@ -744,11 +781,9 @@ def _run_lanes(I, per_vector, L, N, vmax, kp, rules, steps, discard, S0in, S1in,
     # so once all have, the remaining steps are added in closed form (exact: integer sums)
     nint = dacc.shape[2]
     settle = draws_nothing(kp) and rmax == 0 and nint == 0
-    # per lane and detector, the slot of the vehicle nearest at or ahead of the site (record_lanes)
-    first = np.zeros((sites.shape[0], R), np.int64)
-    wake = np.zeros((sites.shape[0], R), np.int64)  # and the first step it can change again
-    awake = np.zeros(R, np.int64)  # record_lanes' list of the lanes it looks at
-    cur = np.zeros((sites.shape[0], R, dacc.shape[4]), np.int64)  # the current interval's counts
+    # the detectors' records and queue (record_lanes), due at the first sampled step
+    head, rec = _detector_queue(sites.shape[0] if nint > 0 else 0, R, K, D, R_real, dacc.shape[4], L, vmax,
+                                discard + 1)
     steps_to = (np.arange(L + 1 if nint > 0 else 0) + vmax - 1) // vmax  # ceil(b / vmax), b = 0 .. L
     vs_inf = np.full(R, -1, np.int64)
     zeros_inf = np.zeros(R, np.int64)
@@ -781,9 +816,9 @@ def _run_lanes(I, per_vector, L, N, vmax, kp, rules, steps, discard, S0in, S1in,
                 for c in range(N_COUNTERS):
                     counters[k, r, c] += add[c]
         if nint > 0 and t > discard and (t - discard - 1) // interval < nint:
-            record_lanes(X, V, N, L, steps_to, R, K, D, R_real, sites, first, wake, awake, t, cur)
+            record_lanes(X, V, N, L, steps_to, R, sites, head, rec, t)
             if (t - discard) % interval == 0:
-                _flush(cur, K, D, R_real, dacc, (t - discard - 1) // interval)
+                _flush(rec, K, D, R_real, dacc, (t - discard - 1) // interval)
         if rmax > 0 and t > discard and (t - discard - 1) % g_every == 0:
             for k in range(K):
                 _accumulate_g(L, N, X, R, k * D, R_real, rmax, occ, acc, xr, gcount[k])
