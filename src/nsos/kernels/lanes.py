@@ -41,7 +41,7 @@ from numba import njit, types, uint64
 from numba.extending import overload
 
 from nsos.vector_width import vector_bytes
-from .counters import C_PAIRS, C_VSUM, C_VSUM_TRANSIENT, D_OCC, D_PASS, D_STOPPED, N_COUNTERS, step_sums
+from .counters import C_DRAWS, C_PAIRS, C_VSUM, C_VSUM_TRANSIENT, D_OCC, D_PASS, D_STOPPED, N_COUNTERS, step_sums
 from .decisions import (FLAG_BRAKE, FLAG_OVERTAKER, brake_bit, brakes, brakes_nothing, draws_nothing, flag_byte,
                         is_overtaker, slow_to_start)
 from .rules import RULE_GAP, RULE_NS_FAILURE
@@ -383,6 +383,23 @@ def _step_nsos(I, L, N, vmax, kp, R, buf, U, x, xn, v, vn_, f, BK, bk, NF, nf, S
         jn = j + 1 if j + 1 < N else 0
         _row_move(I, X, uint64(jp) * R, uint64(j) * R, uint64(jn) * R, VN, SU, X_new, V, R)
     _step_sums(VN, SU, FLAGS, vs, draws, nsucc, N, R)
+
+
+@njit(cache=True, **_ROW)
+def _count_step(t, discard, vs, zeros, draws, nsucc, tot, R):
+    """tot[c*R + r] += what step t adds to lane r's counter c (``counters.step_sums``, whose i-th sum
+    is counter i): one vector loop across the lanes per step, where a scalar add per replica and
+    counter into counters[k, r, c] cost NS about 3 % at rho = 0.1 (paired; docs/performance.md)."""
+    for r in range(R):
+        add = step_sums(t, discard, vs[r], zeros[r], draws[r], nsucc[r])
+        tot[r] += add[0]
+        tot[R + r] += add[1]
+        tot[uint64(2) * R + r] += add[2]
+        tot[uint64(3) * R + r] += add[3]
+        tot[uint64(4) * R + r] += add[4]
+
+
+assert N_COUNTERS == 5  # _count_step adds five sums
 
 
 @njit(cache=True)
@@ -785,6 +802,7 @@ def _run_lanes(I, per_vector, L, N, vmax, kp, rules, steps, discard, S0in, S1in,
     head, rec = _detector_queue(sites.shape[0] if nint > 0 else 0, R, K, D, R_real, dacc.shape[4], L, vmax,
                                 discard + 1)
     steps_to = (np.arange(L + 1 if nint > 0 else 0) + vmax - 1) // vmax  # ceil(b / vmax), b = 0 .. L
+    tot = np.zeros(N_COUNTERS * R, np.int64)  # lane r's counter c at c*R + r (_count_step)
     vs_inf = np.full(R, -1, np.int64)
     zeros_inf = np.zeros(R, np.int64)
     n_settled = 0
@@ -807,14 +825,8 @@ def _run_lanes(I, per_vector, L, N, vmax, kp, rules, steps, discard, S0in, S1in,
             if X[r] >= L:
                 for j in range(N):
                     X[j * R + r] -= L
-        # the step counted the adjacent pairs of the configuration it started from (time t-1);
-        # every reading of a replica makes the same overtaker draws
-        for k in range(K):
-            for r in range(R_real):
-                lane = k * D + r
-                add = step_sums(t, discard, vs[lane], zeros[lane], draws[r], nsucc[lane])
-                for c in range(N_COUNTERS):
-                    counters[k, r, c] += add[c]
+        # the step counted the adjacent pairs of the configuration it started from (time t-1)
+        _count_step(t, discard, vs, zeros, draws, nsucc, tot, uint64(R))
         if nint > 0 and t > discard and (t - discard - 1) // interval < nint:
             record_lanes(X, V, N, L, steps_to, R, sites, head, rec, t)
             if (t - discard) % interval == 0:
@@ -830,6 +842,11 @@ def _run_lanes(I, per_vector, L, N, vmax, kp, rules, steps, discard, S0in, S1in,
             if n_settled == R:
                 last = t
                 break
+    # every reading of a replica makes the same overtaker draws (those of its lane in block 0)
+    for k in range(K):
+        for r in range(R_real):
+            for c in range(N_COUNTERS):
+                counters[k, r, c] += tot[c * R + (r if c == C_DRAWS else k * D + r)]
     for r in range(R_real):
         if last < steps:  # steps last+1 .. steps, counted as the loop above would (K = 1 here)
             counters[0, r, C_PAIRS] += zeros_inf[r] * _count_in(max(last + 1, discard + 2), steps)
