@@ -458,6 +458,18 @@ def _ahead_of(x, s, L):
     return d
 
 
+@njit(inline="always")
+def _behind(o, R, NR):
+    """The row offset of the slot behind the one at row offset o (slot 0's is slot N-1's; NR = N*R)."""
+    return o - R if o >= R else o + NR - R
+
+
+@njit(inline="always")
+def _ahead(o, R, NR):
+    """The row offset of the slot ahead of the one at row offset o (slot N-1's is slot 0's)."""
+    return o + R if o + R < NR else o + R - NR
+
+
 @njit(cache=True)
 def _detector_queue(n_sites, R, K, D, R_real, n_fields, L, vmax, t0):
     """The state of ``record_lanes``: (head, rec), every replica of every reading due at step t0.
@@ -473,8 +485,8 @@ def _detector_queue(n_sites, R, K, D, R_real, n_fields, L, vmax, t0):
         n_buckets *= 2
     head = np.full((n_sites, n_buckets), -1, np.int64)
     rec = np.zeros((n_sites, R, n_fields + 2), np.int64)
+    b = t0 & (n_buckets - 1)
     for d in range(n_sites):
-        b = t0 & (n_buckets - 1)
         for kk in range(K):
             for r in range(R_real):
                 lane = kk * D + r
@@ -527,8 +539,8 @@ def record_lanes(X, V, N, L, steps_to, R, sites, head, rec, t):
         while c >= 0:
             after = cf[uint64(c + link)]
             o = cf[uint64(c + at)]  # j*R + lane: the nearest slot j after the previous look
-            ob = o - R if o >= R else o + NR - R  # slot j - 1
-            obb = ob - R if ob >= R else ob + NR - R  # slot j - 2
+            ob = _behind(o, R, NR)  # slot j - 1
+            obb = _behind(ob, R, NR)  # slot j - 2
             dj = _ahead_of(X[uint64(o)], s, L)
             db = _ahead_of(X[uint64(ob)], s, L)
             dbb = _ahead_of(X[uint64(obb)], s, L)
@@ -565,7 +577,7 @@ def _look(X, V, N, NR, L, steps_to, R, s, cf, c, at, t):
     dj = _ahead_of(X[o], s, L)
     db = dj
     for _ in range(N - 1):
-        ob = o - R if o >= R else o + NR - R
+        ob = _behind(o, R, NR)
         db = _ahead_of(X[ob], s, L)
         if db >= dj:
             break
@@ -583,11 +595,11 @@ def _look(X, V, N, NR, L, steps_to, R, s, cf, c, at, t):
     while k < N and dj < vj:
         cf[c + D_PASS + vj - 1] += 1
         k += 1
-        o = o + R if o + R < NR else o + R - NR
+        o = _ahead(o, R, NR)
         dj = _ahead_of(X[o], s, L)
         vj = V[o]
     if k + 1 < N:  # slot o did not cross; the one after it, if a crosser overtook it
-        o = o + R if o + R < NR else o + R - NR
+        o = _ahead(o, R, NR)
         vj = V[o]
         if _ahead_of(X[o], s, L) < vj:
             cf[c + D_PASS + vj - 1] += 1
