@@ -66,6 +66,28 @@ def test_relaxation_scalars():
     assert r.mean_velocity == pytest.approx(vbar[301:].mean(), rel=1e-12)
 
 
+@pytest.mark.parametrize("start", ["random", "homogeneous", "jam"])
+@pytest.mark.parametrize("p,p0", [(0.0, None), (0.25, 0.75)])
+def test_transient_velocity_sum_every_start(start, p, p0):
+    """sum_{t<discard} v̄(t) equals the recorded series for every start configuration: v̄(0) is 0
+    for the random start and the jam, the moving homogeneous start's own speeds otherwise."""
+    r = simulate(97, 0.13, 5, p, 0.0, 60, 20, seed=3, series_every=1, start=start, p0=p0)
+    vbar = r.vbar
+    assert (vbar[0] == 0.0) == (start != "homogeneous")
+    assert r.transient_velocity_sum == pytest.approx(vbar[:20].sum(), rel=1e-12)
+    assert simulate(97, 0.13, 5, p, 0.0, 60, 0, seed=3, start=start, p0=p0).transient_velocity_sum == 0.0
+
+
+def test_start_speed_sum_by_hand():
+    """L = 10, N = 4: cells 0, 2, 5, 7 with gaps 1, 2, 1, 2 -> speeds min(vmax, gap) sum to 6 (vmax = 5)
+    and to 4 at vmax = 1; the random start and the jam stand."""
+    from nsos.observables import start_speed_sum
+
+    assert start_speed_sum(10, 4, 5, "homogeneous") == 6
+    assert start_speed_sum(10, 4, 1, "homogeneous") == 4
+    assert start_speed_sum(10, 4, 5, "jam") == start_speed_sum(10, 4, 5, "random") == 0
+
+
 @pytest.mark.parametrize("rho", [0.3, 0.7])
 def test_vmax1_overtakers_under_each_reading(rho):
     """vmax = 1: no overtake can succeed (v1 = 1 never exceeds the distance to the leader's new cell).

@@ -45,9 +45,22 @@ def correlation(gcount, N: int, L: int):
     return gcount / (n_conf * L) - rho**2
 
 
-def transient_velocity_sum(counters, N: int):
-    """sum_{t=0}^{discard-1} v̄(t) of one run (v̄(0) = 0): the run-dependent part of eq. (2)."""
-    return counters[..., C_VSUM_TRANSIENT] / N
+def start_speed_sum(L: int, N: int, vmax: int, start: str) -> int:
+    """sum_j v_j(0) of a start configuration (nsos.kernels.stream.init_state; docs/model.md, "Start
+    configurations"): 0 for the random start and the jam (every vehicle at rest), sum_j min(vmax,
+    gap_j) with x_j = floor(j L / N) for the homogeneous start."""
+    if start != "homogeneous":
+        return 0
+    x = (np.arange(N, dtype=np.int64) * L) // N
+    gaps = np.diff(np.append(x, x[0] + L)) - 1
+    return int(np.minimum(gaps, vmax).sum())
+
+
+def transient_velocity_sum(counters, N: int, discard: int, start_sum: int = 0):
+    """sum_{t=0}^{discard-1} v̄(t) of one run: the run-dependent part of eq. (2).  The kernels sum
+    the speeds of 1 <= t < discard (C_VSUM_TRANSIENT); v̄(0) is the start configuration's,
+    ``start_sum / N`` (:func:`start_speed_sum`: 0 for the random start and the jam)."""
+    return (counters[..., C_VSUM_TRANSIENT] + (start_sum if discard >= 1 else 0)) / N
 
 
 

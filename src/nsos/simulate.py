@@ -71,7 +71,8 @@ def _result(P: Params, seed: int, counters, gcount, series=None, series_every=0)
                   mean_velocity=float(observables.mean_velocity(counters, N, T)),
                   success_rate=float(observables.success_rate(counters)),
                   order_parameter=float(observables.order_parameter(counters, P.L, T)),
-                  transient_velocity_sum=float(observables.transient_velocity_sum(counters, N)),
+                  transient_velocity_sum=float(observables.transient_velocity_sum(
+                      counters, N, P.discard, observables.start_speed_sum(P.L, N, P.vmax, P.start))),
                   draws=int(counters[kernels.C_DRAWS]), successes=int(counters[kernels.C_SUCCESS]),
                   g=g, series=np.zeros(0) if series is None else series.astype(float), series_every=series_every,
                   lanes=lanes)
