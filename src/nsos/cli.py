@@ -1,4 +1,5 @@
-"""The ``nsos`` command line: simulate, spacetime, bench, estimate, calibrate, compare, followup, render."""
+"""The ``nsos`` command line: simulate, spacetime, bench, estimate, calibrate, compare, followup, cluster, outflow,
+render."""
 
 from __future__ import annotations
 
@@ -10,7 +11,7 @@ import sys
 from . import paths
 from .detection import MINUTE
 from .params import EXTENSIONS, FIELD_FLAGS, FIELD_HELP, ParameterError, Params
-from .readings import DEFAULT
+from .readings import DEFAULT, READINGS
 from .variants import DEFAULT_MODEL, MODELS
 
 
@@ -340,6 +341,24 @@ def _cmd_cluster(a) -> int:
     return _write_rows(pd.DataFrame(rows), a.out)
 
 
+def _floats(name: str, text: str) -> list[float]:
+    try:
+        return [float(t) for t in text.split(",")]
+    except ValueError:
+        raise ParameterError(f"{name}={text!r} is invalid: expected a number or a comma list of numbers") from None
+
+
+def _cmd_outflow(a) -> int:
+    from .outflow import outflow_frame
+
+    rules = list(READINGS) if a.rule == "all" else a.rule.split(",")
+    points = [{"N": a.N, "vmax": a.vmax, "p": a.p, "q": q, "p0": p0}
+              for p0 in (_floats("p0", a.p0) if a.p0 is not None else [None]) for q in _floats("q", a.q)]
+    df = outflow_frame(points, parse_seeds(a.seeds), rules=rules, detector=a.detector, skip=a.skip, steps=a.steps,
+                       threads=a.threads, log=lambda m: print(f"nsos outflow: {m}", file=sys.stderr, flush=True))
+    return _write_rows(df, a.out)
+
+
 def build_parser() -> argparse.ArgumentParser:
     from . import __version__
 
@@ -428,6 +447,27 @@ def build_parser() -> argparse.ArgumentParser:
     t.add_argument("--max-iter", type=int, default=100_000, help="maps at most per density (then converged = False)")
     t.add_argument("--out", type=str, required=True, help="CSV file to write, '-' for stdout")
     t.set_defaults(func=_cmd_cluster)
+
+    o = sub.add_parser("outflow", help="the outflow of a compact jam released into an empty road, by a detector "
+                                       "downstream (docs/model.md, \"The outflow of a jam\"); one CSV row per point")
+    o.add_argument("--N", type=int, default=400, help="vehicles in the jam (>= 2; default 400)")
+    o.add_argument("--vmax", type=int, default=5, help="maximum velocity (>= 1)")
+    o.add_argument("--p", type=float, default=0.25, help="random braking probability of a moving vehicle in [0,1]")
+    o.add_argument("--p0", type=str, default=None, help="braking probability of a standing vehicle in [0,1], or a "
+                   "comma list (default: p, the NS model)")
+    o.add_argument("--q", type=str, default="0", help="overtaking probability in [0,1], or a comma list (default 0)")
+    o.add_argument("--rule", type=str, default=DEFAULT, help="reading(s) of rule 2(II) at q > 0: a comma list of "
+                   f"{', '.join(READINGS)}, or all (default {DEFAULT})")
+    o.add_argument("--seeds", type=str, default="0-63", help="seeds: N, N-M or a comma list (default 0-63)")
+    o.add_argument("--detector", type=int, default=100, help="cells between the jam's front vehicle and the "
+                   "detector (>= 1; default 100)")
+    o.add_argument("--skip", type=int, default=None, help="vehicles left out at each end of the jam (default "
+                   "min(10, (N-2)//2))")
+    o.add_argument("--steps", type=int, default=None, help="steps per run (default: long enough for every vehicle "
+                   "to pass the detector)")
+    o.add_argument("--threads", type=int, default=None, help="threads (default: all cores)")
+    o.add_argument("--out", type=str, required=True, help="CSV file to write, '-' for stdout")
+    o.set_defaults(func=_cmd_outflow)
 
     r = sub.add_parser("render", help="every figure and the report from published tables, without simulating")
     r.add_argument("--from", dest="source", default=paths.DOCS_RESULTS,
