@@ -29,15 +29,17 @@ def initial_state(L, N, rng):
             "target": list(range(N)), "ahead": [0] * N}
 
 
-def step(L, vmax, pthr, qthr, s, rng):
-    """One step in place; returns the number of passes completed."""
+def step(L, vmax, pthr, qthr, s, rng, p0thr=None):
+    """One step in place; returns the number of passes completed.  ``p0thr``: the braking threshold
+    of a vehicle standing at the start of the step (slow-to-start; None: ``pthr``, the NS braking)."""
     N = len(s["x"])
     x, lane, v, target, ahead = s["x"], s["lane"], s["v"], s["target"], s["ahead"]
+    p0thr = pthr if p0thr is None else p0thr
     brake, flag = [False] * N, [False] * N
-    if pthr != 0 or qthr != 0:
+    if pthr != 0 or qthr != 0 or p0thr != 0:
         for i in range(N):
             r = rng.next()
-            brake[i] = (r >> 32) < pthr
+            brake[i] = (r >> 32) < (p0thr if v[i] == 0 else pthr)
             flag[i] = (r & 0xFFFFFFFF) < qthr
     occ = [[None] * L, [None] * L]
     for i in range(N):
@@ -79,12 +81,12 @@ def step(L, vmax, pthr, qthr, s, rng):
     return passes
 
 
-def run(L, N, vmax, pthr, qthr, steps, s0, s1):
+def run(L, N, vmax, pthr, qthr, steps, s0, s1, p0thr=None):
     """[(x, v, lane, passes)] by vehicle id for t = 0..steps (passes of t = 0: 0)."""
     rng = Xoroshiro128Plus(s0, s1)
     s = initial_state(L, N, rng)
     out = [(list(s["x"]), list(s["v"]), list(s["lane"]), 0)]
     for _ in range(steps):
-        k = step(L, vmax, pthr, qthr, s, rng)
+        k = step(L, vmax, pthr, qthr, s, rng, p0thr)
         out.append((list(s["x"]), list(s["v"]), list(s["lane"]), k))
     return out

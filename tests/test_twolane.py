@@ -43,6 +43,25 @@ def test_kernel_matches_reference_step_by_step(pt):
         assert rec.passes[t] == passes, (t, "passes")
 
 
+@settings(max_examples=80, deadline=None)
+@given(points, st.sampled_from([0.0, 0.3, 0.75, 1.0]))
+def test_slow_to_start_matches_reference_step_by_step(pt, p0):
+    """Slow-to-start on the two-lane road (a vehicle standing at t brakes with p0): the kernel and
+    the reference step by step; p = q = 0 with p0 > 0 draws, p = q = p0 = 0 draws nothing."""
+    L, frac, vmax, p, q, seed = pt
+    N = _N(L, frac)
+    steps = 25
+    rec = record_twolane(L, N / L, vmax, p, q, steps, seed, p0=p0)
+    s0, s1 = stream_state(L, N, vmax, p, q, seed)
+    ref = reference_twolane.run(L, N, vmax, int(threshold(p)), int(threshold(q)), steps, int(s0), int(s1),
+                                int(threshold(p0)))
+    for t, (x, v, lane, passes) in enumerate(ref):
+        assert rec.x[t].tolist() == x, (t, "x")
+        assert rec.v[t].tolist() == v, (t, "v")
+        assert rec.lane[t].tolist() == lane, (t, "lane")
+        assert rec.passes[t] == passes, (t, "passes")
+
+
 @settings(max_examples=60, deadline=None)
 @given(points)
 def test_invariants(pt):
