@@ -39,20 +39,22 @@ followup:
 
 # --- the slow-to-start study (chosen; `snakemake -j2 vdr`, docs/vdr/; every key in the schema) ---
 vdr:
-  L: 1000
+  L: [1000, 2000, 4000, 8000]   # rings of the windows (the first: the lifetimes' ring too)
+  seeds: [64, 32, 16, 16]       # per ring of L (the flow's σ falls with the ring: fewer seeds on the larger)
+  nsos_L: [1000, 4000]          # the rings NSOS runs on (its verdicts: on the last)
   vmax: 5
   p: 0.015625        # Barlovic et al.'s 1/64
   p0: [0.75, 0.5]    # Barlovic et al.'s 0.75, and one more
   q: [0.1, 0.25, 0.5, 1.0]
   readings: [headway, gap, ns-failure]
-  grid: ["0.02:0.40:0.01"]
+  grid: ["0.02:0.30:0.005"]
   steps: 20000
   discard: 10000
-  seeds: 64
   sigmas: 3
   min_gap: 0.05
   bootstrap: 200
   lifetime: {grid: ["0.06:0.20:0.01"], steps: 20000, seeds: 32, every: 10}
+  outflow: {N: 400, seeds: 64, detector: 100, skip: 10}   # a jam's outflow by a detector (nsos outflow)
 
 # --- the theory beside the simulations (chosen; `snakemake -j2 theory` after `all`, docs/theory/) ---
 theory: {n: [1, 2, 3], n_overtaking: [1], tol: 1.0e-10, max_iter: 3000}

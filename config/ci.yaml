@@ -51,14 +51,16 @@ followup:   # snakemake -j2 --configfile config/ci.yaml followup: the study's ev
                 rules: [ns-failure], points: [[0.1, 0.6], [0.6, 0.1], [0.8, 0.9]]}
   criterion: {tau_max: 10}
 theory: {max_iter: 500}   # snakemake -j2 --configfile config/ci.yaml theory (after all)
-vdr:   # snakemake -j2 --configfile config/ci.yaml vdr: both parts, small
-  L: 200
+vdr:   # snakemake -j2 --configfile config/ci.yaml vdr: every part, small
+  L: [200, 400]
+  seeds: [4, 4]
+  nsos_L: [200]
   p0: [0.75]
   q: [0.5]
   readings: [headway, ns-failure]
   grid: ["0.04:0.24:0.04"]
   steps: 2000
   discard: 1000
-  seeds: 4
   bootstrap: 20
   lifetime: {grid: ["0.1:0.14:0.04"], steps: 1000, seeds: 3, every: 10}
+  outflow: {N: 40, seeds: 4, detector: 20, skip: 5}

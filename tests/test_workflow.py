@@ -262,14 +262,16 @@ def test_vdr_on_the_reduced_config(full_run):
     smk(full_run, "-j2", *CI, "vdr")
     text = (full_run / "results/vdr/vdr.md").read_text()
     rows = [line for line in text.splitlines() if line.startswith("| ") and "**" in line]
-    assert len(rows) >= 6  # control, two of Barlovic et al.'s, two lifetimes, two readings at q = 0.5
+    assert len(rows) >= 9  # control, two of Barlovic et al.'s, the road, two lifetimes, two readings x 2 at q = 0.5
     for line in rows:
         assert re.search(r"\*\*(reproduced|partly|not reproduced|unresolved( at \d+ seeds)?)\*\*", line), line
     doc = json.loads((full_run / "results/vdr/vdr.json").read_text())
-    assert set(doc["sections"]) == {"control", "barlovic", "lifetimes", "overtaking"}
-    assert len(doc["sections"]["overtaking"]) == 2 and doc["windows"]
+    assert set(doc["sections"]) == {"control", "barlovic", "road", "lifetimes", "overtaking", "outflow"}
+    assert len(doc["sections"]["overtaking"]) == len(doc["sections"]["outflow"]) == 2
+    assert {w["L"] for w in doc["windows"]} == {200, 400}  # config/ci.yaml's rings
+    assert all({"j_out", "j_out_se", "rho_out", "p0", "q"} <= set(o) for o in doc["outflow"])
     pngs = list((full_run / "paper_figures/vdr").glob("*.png"))
-    assert len(pngs) == 4 and all(p.stat().st_size > 1000 for p in pngs)
+    assert len(pngs) == 5 and all(p.stat().st_size > 1000 for p in pngs)
     assert "Nothing to be done" in (lambda r: r.stdout + r.stderr)(smk(full_run, "-n", *CI, "all"))
 
 

@@ -151,16 +151,17 @@ properties:
     default: {}
     additionalProperties: false
     properties:
-      L: {type: integer, minimum: 10, default: 1000, description: "ring length"}
+      L: {type: array, items: {type: integer, minimum: 10}, minItems: 1, default: [1000, 2000, 4000, 8000], description: "ring lengths of the windows, increasing (the first: the lifetimes' ring too); the verdicts are decided on the largest, the others show what a finite ring does"}
+      seeds: {type: array, items: {type: integer, minimum: 2}, minItems: 1, default: [64, 32, 16, 16], description: "seeds per point of the loops on each ring of L (a seed's two starts share its random numbers)"}
+      nsos_L: {type: array, items: {type: integer}, minItems: 1, default: [1000, 4000], description: "the rings of L that NSOS runs on (NS and the control run on every ring); the overtaking verdicts are decided on the largest"}
       vmax: {type: integer, minimum: 1, default: 5, description: "maximum velocity"}
       p: {$ref: "#/definitions/prob", default: 0.015625, description: "braking probability of a moving vehicle (Barlovic et al.'s 1/64)"}
       p0: {$ref: "#/definitions/probs", default: [0.75, 0.5], description: "braking probabilities of a standing vehicle, each a hysteresis loop (the first: Barlovic et al.'s 0.75; the control p = 0 runs at it)"}
       q: {$ref: "#/definitions/probs", default: [0.1, 0.25, 0.5, 1.0], description: "the overtaking probabilities of the NSOS loops (q = 0, the NS model, always runs)"}
       readings: {type: array, items: {type: string}, minItems: 1, uniqueItems: true, default: [headway, gap, ns-failure], description: "the readings of rule 2(II) of the NSOS loops (nsos.readings.READINGS), simulated together on the same random numbers"}
-      grid: {$ref: "#/definitions/grid", default: ["0.02:0.40:0.01"], description: "densities of the loops (equally spaced: the window's width is its points times the spacing)"}
+      grid: {$ref: "#/definitions/grid", default: ["0.02:0.30:0.005"], description: "densities of the loops (equally spaced: the window's width is its points times the spacing, its edges are known to one spacing)"}
       steps: {type: integer, minimum: 2, default: 20000, description: "steps per run"}
       discard: {type: integer, minimum: 0, default: 10000, description: "unsampled first steps (< steps): both branches are averaged over the same later steps"}
-      seeds: {type: integer, minimum: 2, default: 64, description: "seeds per point of the loops (a seed's two starts share its random numbers)"}
       sigmas: {type: number, exclusiveMinimum: 0, default: 3, description: "a density is metastable where the homogeneous start's flow exceeds the jammed start's by more than this many standard errors"}
       min_gap: {type: number, minimum: 0, default: 0.05, description: "and by more than this fraction of the homogeneous start's flow (a second branch, not a slow relaxation of the headways; docs/vdr.md)"}
       bootstrap: {type: integer, minimum: 10, default: 200, description: "bootstrap resamples over seeds for the σ of the window's edges and width"}
@@ -174,6 +175,16 @@ properties:
           steps: {type: integer, minimum: 2, default: 20000, description: "steps per run (a seed that never breaks down counts as longer than this)"}
           seeds: {type: integer, minimum: 2, default: 32, description: "seeds per density"}
           every: {type: integer, minimum: 1, default: 10, description: "the mean speed is looked at every this many steps (the time's resolution)"}
+      outflow:
+        type: object
+        description: "a jam's outflow by a detector (nsos.outflow; docs/model.md, \"The outflow of a jam\"): per case of the study, a compact jam released into an empty road"
+        default: {}
+        additionalProperties: false
+        properties:
+          N: {type: integer, minimum: 2, default: 400, description: "vehicles in the jam"}
+          seeds: {type: integer, minimum: 2, default: 64, description: "seeds per case"}
+          detector: {type: integer, minimum: 1, default: 100, description: "cells between the jam's front vehicle and the detector"}
+          skip: {type: integer, minimum: 0, default: 10, description: "vehicles left out at each end of the jam (the front's start into the empty road, the jam's end)"}
   plan_cores: {type: integer, minimum: 1, default: 2, description: "cores the job layout is planned for: a curve whose one job would run longer than the predicted total work / plan_cores is split into runs of densities (then seeds), so that the critical path shrinks with the cores (nsos estimate --cores K); the results do not depend on it"}
   min_job_s: {type: number, minimum: 0, default: 30, description: "no layout splits a curve into jobs shorter than this on average (seconds predicted by nsos.costmodel): a shorter job spends about as long starting (interpreter, imports, numba cache; seconds more on a cluster) as it saves; the results do not depend on it"}
   threads: {type: integer, minimum: 1, default: 1, description: "threads of a simulation job: numba's thread count (snakemake threads:)"}

@@ -47,8 +47,9 @@ def exact_outflow(vmax: int, p0: float) -> float:
     return vmax * (1 - p0) / (vmax + 1 - p0)
 
 
-def _check(N, vmax, p, q, p0, detector, skip, steps) -> tuple[float, int]:
-    """ParameterError naming the first bad setting; returns (p0, skip) resolved."""
+def check(N, vmax, p, q, p0, detector, skip, steps) -> tuple[float, int]:
+    """ParameterError naming the first bad setting of a jam's outflow; returns (p0, skip) resolved
+    (p0 None: p; skip None: DEFAULT_SKIP, at most (N - 2) // 2)."""
     if isinstance(N, bool) or not isinstance(N, (int, np.integer)) or N < 2:
         raise ParameterError(f"N={N!r} is invalid: a jam needs N >= 2 vehicles (an integer)")
     p0 = p if p0 is None else p0
@@ -84,7 +85,7 @@ def passage_times(N: int, vmax: int, p: float, q: float, seeds: Sequence[int], *
     """The steps t[s, k-1] at which the k-th vehicle (k = 1 .. N) passed the detector in seed s's run
     (t = 1 is the first step), and the run's settings {L, steps, detector}.  ParameterError where a
     seed's run ended before every vehicle passed (raise ``steps``)."""
-    p0, _ = _check(N, vmax, p, q, p0, detector, 0, steps)
+    p0, _ = check(N, vmax, p, q, p0, detector, 0, steps)
     steps = default_steps(N, vmax, p, p0, detector) if steps is None else int(steps)
     L = N + vmax * steps
     if detector > L - N:
@@ -118,7 +119,7 @@ def jam_outflow(N: int, vmax: int, p: float, q: float, seeds: Sequence[int], *, 
                 steps: int | None = None, threads: int | None = None) -> list[dict]:
     """The outflow of a compact jam of ``N`` vehicles (module docstring) under each reading of
     ``rules`` (NS at q = 0: one row whatever the readings), one row of OUTFLOW_COLUMNS each."""
-    p0, skip = _check(N, vmax, p, q, p0, detector, skip, steps)
+    p0, skip = check(N, vmax, p, q, p0, detector, skip, steps)
     seeds = list(seeds)
     if len(seeds) < 2:
         raise ParameterError(f"seeds={seeds!r} is invalid: the outflow's σ needs two or more seeds")
@@ -146,7 +147,7 @@ def outflow_frame(points: Sequence[dict], seeds: Sequence[int], *, rules: Sequen
     import pandas as pd
 
     for pt in points:
-        p0, _ = _check(pt["N"], pt["vmax"], pt["p"], pt["q"], pt.get("p0"), detector, skip, steps)
+        p0, _ = check(pt["N"], pt["vmax"], pt["p"], pt["q"], pt.get("p0"), detector, skip, steps)
         if steps is None:
             default_steps(pt["N"], pt["vmax"], pt["p"], p0, detector)
     rows = []

@@ -68,7 +68,7 @@ FOLLOWUP_REPORT_SOURCES = ("followup/report.py", "followup/render.py", "synchron
                            "openroad.py", "report/verdicts.py", "provenance.py")
 FOLLOWUP_PLOT_SOURCES = ("followup/plots.py", "followup/render.py", "plotting.py", "openroad.py")
 #: the slow-to-start study's simulations (the ring's kernels and API) and its report and figures
-VDR_SOURCES = (*CORE_SOURCES, "grids.py", "vdr/study.py")
+VDR_SOURCES = (*CORE_SOURCES, "grids.py", "detection.py", "detect.py", "outflow.py", "vdr/study.py")
 VDR_REPORT_SOURCES = ("vdr/report.py", "vdr/study.py", "provenance.py")
 VDR_PLOT_SOURCES = ("vdr/plots.py", "plotting.py")
 THEORY_SOURCES = ("theory/cluster.py", "theory/overtaking.py", "theory/study.py", "fields.py", "params.py", "readings.py")
@@ -380,15 +380,19 @@ class Workflow:
     # --- the slow-to-start study (vdr.smk) -------------------------------------------------------
 
     def vdr_parts(self) -> dict[str, list[str]]:
-        """{part: its tables} (nsos.vdr.study.PARTS)."""
-        return {part: [paths.vdr_table(t) for t in tables] for part, tables in vdr_study.PARTS.items()}
+        """{part: its tables} (nsos.vdr.study.parts)."""
+        return {part: [paths.vdr_table(t) for t in tables]
+                for part, tables in vdr_study.parts(self.config["vdr"]).items()}
 
     def vdr_figure_names(self) -> tuple:
         return vdr_plots.NAMES
 
     def vdr_figure_tables(self, name: str) -> list[str]:
-        """The study tables one figure of nsos.vdr.plots.FIGURES reads (beside vdr.json)."""
-        return [paths.vdr_table(t) for t in vdr_plots.figure(name).tables]
+        """The study tables one figure of nsos.vdr.plots.FIGURES reads (beside vdr.json); ``branches``
+        stands for every ring's branches table."""
+        parts = vdr_study.parts(self.config["vdr"])
+        return [paths.vdr_table(t) for name in vdr_plots.figure(name).tables
+                for t in ([t for ts in parts.values() for t in ts if t.startswith(f"{name}_L")] or [name])]
 
     def vdr_targets(self) -> list[str]:
         """`vdr`: its report, the report's JSON and its figures."""

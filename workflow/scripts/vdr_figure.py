@@ -6,10 +6,10 @@ from pathlib import Path
 import pandas as pd
 
 from nsos import provenance
-from nsos.vdr import plots
+from nsos.vdr import plots, study
 
 sm = snakemake  # noqa: F821 (snakemake injects it)
-tables = {Path(p).stem: pd.read_csv(p) for p in sm.input.tables}
+tables = study.gather({Path(p).stem: pd.read_csv(p) for p in sm.input.tables})
 doc = json.loads(Path(sm.input.json).read_text())
 plots.write_figure(sm.params.name, tables, doc, dict(sm.params.study), provenance.load(sm.input.provenance),
                    sm.output.pdf, sm.output.png)

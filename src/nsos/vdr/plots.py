@@ -1,9 +1,13 @@
 """The slow-to-start study's figures (docs/vdr.md), each from the study's tables and vdr.json:
 
-  hysteresis  f(rho) from the homogeneous and the jammed start (σ bands), NS under slow-to-start per p0
-              beside the control p = 0 with its exact branches rho vmax and (1 - p0)(1 - rho)
-  nsos        the same loop under NSOS at each q (the headway reading), first p0
-  windows     the window of metastability against q per reading and p0 (edges with their σ), NS at q = 0
+  hysteresis  f(rho) from the homogeneous and the jammed start (σ bands) on the largest ring, NS under
+              slow-to-start per p0 beside the control p = 0 with its exact branches rho vmax and
+              (1 - p0)(1 - rho), and the detector's outflow J_out of a jam
+  rings       the window's edges against the ring's length L per p0 (NS, the control), with the
+              outflow's density rho_out = J_out / (vmax - p), the lower edge of the infinite road
+  nsos        the same loop under NSOS at each q (the headway reading), first p0, largest NSOS ring
+  windows     the window of metastability against q per reading and p0 (edges with their σ) on the
+              largest NSOS ring, NS at q = 0
   lifetimes   the median time to the first jam from the homogeneous start against rho, per q
 """
 
@@ -35,8 +39,13 @@ def _finish(axes, ylabel: str):
     axes[0].legend(fontsize=6)
 
 
-def hysteresis(br: pd.DataFrame, vc: dict):
+def _ns_outflow(doc: dict, p0: float) -> dict:
+    return next(o for o in doc["outflow"] if o["case"] == "NS" and np.isclose(o["p0"], p0))
+
+
+def hysteresis(br: pd.DataFrame, vc: dict, doc: dict):
     p0s = list(vc["p0"])
+    br = br[br["L"] == max(vc["L"])]
     fig, axes = _panels(len(p0s), 5, 3.8)
     vmax = int(vc["vmax"])
     for k, (ax, p0) in enumerate(zip(axes, p0s)):
@@ -50,15 +59,40 @@ def hysteresis(br: pd.DataFrame, vc: dict):
                     label=r"exact: $\rho\,v_{max}$, $(1-p_0)(1-\rho)$")
             r0 = (1 - p0) / (vmax + 1 - p0)
             ax.plot(x[x >= r0], (1 - p0) * (1 - x[x >= r0]), ":", color="k", lw=0.8)
+        j = _ns_outflow(doc, p0)
+        ax.axhline(j["j_out"], color=cols[0], lw=0.8, ls="-.", label=f"J_out = {j['j_out']:.3f} (detector)")
         ax.set_xlim(0, max(br["rho"]) * 1.02)
         ax.set_xlabel(SYMBOL["rho"])
-        subtitle(ax, "abcd"[k], f"NS, p0 = {fmt(p0)}")
+        subtitle(ax, "abcd"[k], f"NS, p0 = {fmt(p0)}, L = {max(vc['L'])}")
     _finish(axes, SYMBOL["f"])
+    return fig
+
+
+def rings(win: pd.DataFrame, vc: dict, doc: dict):
+    p0s = list(vc["p0"])
+    fig, axes = _panels(len(p0s), 5, 3.6)
+    cols = palette(2)
+    for k, (ax, p0) in enumerate(zip(axes, p0s)):
+        for case, c in (("NS", cols[0]), ("control p = 0", cols[1])):
+            w = win[(win["case"] == case) & np.isclose(win["p0"], p0)].sort_values("L")
+            if not len(w):
+                continue
+            for edge, marker in (("rho_lo", "v"), ("rho_hi", "^")):
+                ax.errorbar(w["L"], w[edge], yerr=w[f"{edge}_se"], fmt=marker + "-", color=c, ms=4, lw=0.8,
+                            label=f"{case}, {'lower' if edge == 'rho_lo' else 'upper'} edge")
+        j = _ns_outflow(doc, p0)
+        ax.axhspan(j["rho_out"] - j["rho_out_se"], j["rho_out"] + j["rho_out_se"], color=cols[0], alpha=0.3, lw=0)
+        ax.axhline(j["rho_out"], color=cols[0], lw=0.8, ls="-.", label=r"NS: $\rho_{out} = J_{out}/(v_{max}-p)$")
+        ax.set_xscale("log")
+        ax.set_xlabel("L")
+        subtitle(ax, "abcd"[k], f"window's edges against the ring, p0 = {fmt(p0)}")
+    _finish(axes, SYMBOL["rho"])
     return fig
 
 
 def nsos(br: pd.DataFrame, vc: dict):
     p0 = vc["p0"][0]
+    br = br[br["L"] == max(vc["nsos_L"])]
     qs = [0.0, *vc["q"]]
     fig, axes = _panels(len(qs), 3.3, 3.4)
     for k, (ax, q) in enumerate(zip(axes, qs)):
@@ -66,13 +100,14 @@ def nsos(br: pd.DataFrame, vc: dict):
         _loop(ax, br[(br["case"] == case) & (br["p0"] == p0) & (br["q"] == q) & (br["rule"] == DEFAULT)],
               "", palette(1)[0])
         ax.set_xlabel(SYMBOL["rho"])
-        subtitle(ax, "abcdefgh"[k], f"q = {fmt(q)}, p0 = {fmt(p0)}")
+        subtitle(ax, "abcdefgh"[k], f"q = {fmt(q)}, p0 = {fmt(p0)}, L = {max(vc['nsos_L'])}")
     _finish(axes, SYMBOL["f"])
     return fig
 
 
 def windows(win: pd.DataFrame, vc: dict):
     p0s = list(vc["p0"])
+    win = win[win["L"] == max(vc["nsos_L"])]
     fig, axes = _panels(len(p0s), 5, 3.6)
     for k, (ax, p0) in enumerate(zip(axes, p0s)):
         ns = win[(win["case"] == "NS") & (win["p0"] == p0)]
@@ -86,7 +121,7 @@ def windows(win: pd.DataFrame, vc: dict):
                             label=f"{rule}" if edge == "rho_lo" else None)
             ax.vlines(x, w["rho_lo"], w["rho_hi"], color=cols[j], lw=2, alpha=0.4)
         ax.set_xlabel("q")
-        subtitle(ax, "abcd"[k], f"window of metastability, p0 = {fmt(p0)}")
+        subtitle(ax, "abcd"[k], f"window of metastability, p0 = {fmt(p0)}, L = {max(vc['nsos_L'])}")
     _finish(axes, SYMBOL["rho"])
     return fig
 
@@ -104,14 +139,16 @@ def lifetimes(life: pd.DataFrame, vc: dict):
         ax.set_yscale("log")
     ax.set_xlabel(SYMBOL["rho"])
     ax.set_ylabel("time to the first jam (steps)")
-    subtitle(ax, "a", f"homogeneous start, p = {fmt(vc['p'])}, p0 = {fmt(p0)}: median and quartiles over seeds")
+    subtitle(ax, "a", f"homogeneous start, p = {fmt(vc['p'])}, p0 = {fmt(p0)}, L = {vc['L'][0]}: median and quartiles over seeds")
     ax.legend(fontsize=7)
     return fig
 
 
 FIGURES = (
     StudyFigure("hysteresis", "f(rho) from the homogeneous and the jammed start, NS and the control p = 0",
-                ("branches",), lambda t, doc, vc: hysteresis(t["branches"], vc)),
+                ("branches",), lambda t, doc, vc: hysteresis(t["branches"], vc, doc)),
+    StudyFigure("rings", "the window's edges against the ring's length, with the outflow's density", (),
+                lambda t, doc, vc: rings(pd.DataFrame(doc["windows"]), vc, doc)),
     StudyFigure("nsos", "the same loop under NSOS at each q", ("branches",),
                 lambda t, doc, vc: nsos(t["branches"], vc)),
     StudyFigure("windows", "the window of metastability against q per reading", (),

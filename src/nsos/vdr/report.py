@@ -23,11 +23,13 @@ import pandas as pd
 
 from ..grids import expand_grid
 from ..provenance import REPORT_PREFIX
-from .study import grid_step
+from .study import gather, grid_step
 
 #: the verdict kinds (nsos.report's)
 REPRODUCED, PARTLY, NOT_REPRODUCED, UNRESOLVED = "reproduced", "partly", "not reproduced", "unresolved"
-KEY = ["case", "p", "p0", "q", "rule"]
+KEY = ["case", "L", "p", "p0", "q", "rule"]
+#: the outflow table's key of a curve (nsos.vdr.study.run_outflow)
+OUTFLOW_KEY = ["case", "p", "p0", "q", "rule"]
 
 
 def _flows(b: pd.DataFrame) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -110,52 +112,98 @@ def _fmt_window(w) -> str:
             f"{w['width']:.3f} ± {w['width_se']:.3f}")
 
 
-def verdicts(win: pd.DataFrame, life: pd.DataFrame, vc: dict, branches: pd.DataFrame) -> dict:
-    """The sections of the report: the control, Barlovic et al.'s statements, the lifetimes and the
-    new question (one verdict per NSOS curve)."""
+def _outflow_of(out: pd.DataFrame, case: str, p0: float, q: float = 0.0, rule: str | None = None) -> pd.Series:
+    """The outflow row of one curve (NS and the control: their one row, whatever the reading)."""
+    o = out[(out["case"] == case) & np.isclose(out["p0"], p0) & np.isclose(out["q"], q)]
+    if rule is not None and case == "NSOS":
+        o = o[o["rule"] == rule]
+    return o.iloc[0]
+
+
+def _edges_by_ring(win: pd.DataFrame) -> str:
+    return "; ".join(f"L = {int(w['L'])}: {_fmt_window(w)}" for _, w in win.sort_values("L").iterrows())
+
+
+def verdicts(win: pd.DataFrame, life: pd.DataFrame, vc: dict, branches: pd.DataFrame, out: pd.DataFrame) -> dict:
+    """The sections of the report: the control, Barlovic et al.'s statements, the window of the
+    infinite road, the lifetimes and the new questions (one verdict per NSOS curve: its window, its
+    jam's outflow).  Each claim is decided on the largest ring that simulates it (``L``'s last for
+    NS and the control, ``nsos_L``'s last for NSOS); the smaller rings show what a finite ring does."""
     k, vmax = float(vc["sigmas"]), int(vc["vmax"])
     step = grid_step(vc)
     rhos = np.array(expand_grid(vc["grid"]))
-    out = {"control": [], "barlovic": [], "lifetimes": [], "overtaking": []}
+    big, big_nsos = max(vc["L"]), max(vc["nsos_L"])
+    out_sections = {name: [] for name in SECTION_TITLES}
     # the control: p = 0, whose branches are exact
-    br = branches
-    for _, w in win[win["case"] == "control p = 0"].iterrows():
-        p0 = w["p0"]
+    ctl = win[win["case"] == "control p = 0"]
+    for p0, ws in ctl.groupby("p0"):
+        w = ws[ws["L"] == big].iloc[0]
         rho_out = (1 - p0) / (vmax + 1 - p0)
-        hom = br[(br["case"] == "control p = 0") & (br["p0"] == p0) & (br["start"] == "homogeneous")]
-        N = np.floor(hom["rho"].to_numpy() * vc["L"] + 0.5)
-        exact = np.where(hom["rho"].to_numpy() <= 0.5, np.minimum(N * vmax, vc["L"] - N) / vc["L"], np.nan)
+        hom = branches[(branches["case"] == "control p = 0") & (branches["p0"] == p0) & (branches["start"] == "homogeneous")]
+        N = np.floor(hom["rho"].to_numpy() * hom["L"].to_numpy() + 0.5)
+        exact = np.where(hom["rho"].to_numpy() <= 0.5, np.minimum(N * vmax, hom["L"].to_numpy() - N) / hom["L"].to_numpy(),
+                         np.nan)
         inside = np.isfinite(exact)
         hom_ok = bool(np.allclose(hom["flow"].to_numpy()[inside], exact[inside], rtol=0, atol=1e-12))
         top = float(max(r for r in rhos if r <= 0.5 + 1e-12))
         hi_ok = np.isclose(w["rho_hi"], top)
         lo_ok = w["rho_lo"] > rho_out and w["rho_lo"] <= rho_out + 3 * step + 1e-12
         verdict = REPRODUCED if hom_ok and hi_ok and lo_ok else (PARTLY if hom_ok and hi_ok else NOT_REPRODUCED)
-        out["control"].append(_v(verdict, f"p = 0, p0 = {p0:g}: the homogeneous branch {'equals' if hom_ok else 'differs from'} "
-                                 f"min(rho vmax, 1 - rho) at every density up to 1/2; the criterion's window "
-                                 f"{_fmt_window(w)}, exact (rho_out = {rho_out:.4f}, 1/2] on the grid up to {top:.3f} "
-                                 f"(lower edge {'within' if lo_ok else 'not within'} 3 grid steps above rho_out: a "
-                                 "finite ring's jam can dissolve close to it)",
-                                 claim="the criterion finds the exact window at p = 0", p0=p0, rho_lo=w["rho_lo"],
-                                 rho_hi=w["rho_hi"], rho_out=rho_out, homogeneous_exact=hom_ok))
+        j = _outflow_of(out, "control p = 0", p0)
+        out_sections["control"].append(_v(
+            verdict, f"p = 0, p0 = {p0:g}: the homogeneous branch {'equals' if hom_ok else 'differs from'} "
+                     f"min(rho vmax, 1 - rho) at every density up to 1/2 on every ring; on L = {big} the criterion's "
+                     f"window {_fmt_window(w)}, exact (rho_out = {rho_out:.4f}, 1/2] on the grid up to {top:.3f} (lower "
+                     f"edge {'within' if lo_ok else 'not within'} 3 grid steps above rho_out); the detector's outflow "
+                     f"{j['j_out']:.4f} ± {j['j_out_se']:.4f} against the exact {vmax * (1 - p0) / (vmax + 1 - p0):.4f}; "
+                     f"by ring: {_edges_by_ring(ws)}",
+            claim="the criterion finds the exact window at p = 0", p0=p0, L=big, rho_lo=w["rho_lo"], rho_hi=w["rho_hi"],
+            rho_out=rho_out, homogeneous_exact=hom_ok, j_out=float(j["j_out"]), j_out_se=float(j["j_out_se"])))
     ns = win[win["case"] == "NS"]
-    for _, w in ns.iterrows():
+    for p0, ws in ns.groupby("p0", sort=False):
+        w = ws[ws["L"] == big].iloc[0]
         n = int(w["seeds"])
         verdict = REPRODUCED if w["width"] >= 2 * step else (PARTLY if w["width"] > 0 else NOT_REPRODUCED)
-        out["barlovic"].append(_v(verdict, f"vmax = {vmax}, p = {w['p']:g}, p0 = {w['p0']:g}, {n} seeds: window "
-                                  f"{_fmt_window(w)} (a metastable density: the homogeneous start's flow above the "
-                                  f"jammed start's by more than {k:g}σ)",
-                                  claim="the VDR model has metastable homogeneous states of high flow (hysteresis)",
-                                  p0=w["p0"], rho_lo=w["rho_lo"], rho_hi=w["rho_hi"], width=w["width"]))
-        gap = w["fmax_hom"] - w["fmax_jam"]
-        se = float(np.hypot(w["fmax_hom_se"], w["fmax_jam_se"]))
+        out_sections["barlovic"].append(_v(
+            verdict, f"vmax = {vmax}, p = {w['p']:g}, p0 = {p0:g}, L = {big}, {n} seeds: window {_fmt_window(w)} (a "
+                     f"metastable density: the homogeneous start's flow above the jammed start's by more than {k:g}σ); "
+                     f"by ring: {_edges_by_ring(ws)}",
+            claim="the VDR model has metastable homogeneous states of high flow (hysteresis)", p0=p0, L=big,
+            rho_lo=w["rho_lo"], rho_hi=w["rho_hi"], width=w["width"]))
+        j = _outflow_of(out, "NS", p0)
+        gap = w["fmax_hom"] - j["j_out"]
+        se = float(np.hypot(w["fmax_hom_se"], j["j_out_se"]))
         verdict = REPRODUCED if gap > k * se else (UNRESOLVED if gap > 0 else NOT_REPRODUCED)
-        out["barlovic"].append(_v(verdict, f"p0 = {w['p0']:g}: the jammed branch's largest flow {w['fmax_jam']:.4f} ± "
-                                  f"{w['fmax_jam_se']:.4f} (rho = {w['rho_fmax_jam']:.3f}) against the homogeneous "
-                                  f"branch's {w['fmax_hom']:.4f} ± {w['fmax_hom_se']:.4f} (rho = "
-                                  f"{w['rho_fmax_hom']:.3f}): {gap / w['fmax_hom']:.0%} lower",
-                                  claim="the outflow of a jam lies well below the maximal flow of homogeneous traffic",
-                                  p0=w["p0"], fmax_hom=w["fmax_hom"], fmax_jam=w["fmax_jam"]))
+        out_sections["barlovic"].append(_v(
+            verdict, f"p0 = {p0:g}: the outflow of a jam of {int(j['N'])} vehicles by a detector {int(j['detector'])} "
+                     f"cells ahead of its front, {j['j_out']:.4f} ± {j['j_out_se']:.4f} ({int(j['seeds'])} seeds), "
+                     f"against the homogeneous branch's largest flow {w['fmax_hom']:.4f} ± {w['fmax_hom_se']:.4f} "
+                     f"(rho = {w['rho_fmax_hom']:.3f}, L = {big}): {gap / w['fmax_hom']:.0%} lower",
+            claim="the outflow of a jam lies well below the maximal flow of homogeneous traffic", p0=p0,
+            fmax_hom=w["fmax_hom"], j_out=float(j["j_out"]), j_out_se=float(j["j_out_se"])))
+        # the window of the infinite road: its lower edge is the outflow's density
+        small = ws[ws["L"] == min(vc["L"])].iloc[0]
+        d = w["rho_lo"] - j["rho_out"]
+        sc = float(np.hypot(np.nan_to_num(w["rho_lo_se"]), j["rho_out_se"]))
+        if not np.isfinite(d):
+            verdict, what = NOT_REPRODUCED, "the ring has no window"
+        elif -k * sc - 1e-12 <= d <= step + k * sc + 1e-12:
+            verdict, what = REPRODUCED, f"within one grid step ({step:g}) and {k:g}σ above it"
+        elif d > 0 and w["rho_lo"] < small["rho_lo"]:
+            verdict, what = PARTLY, f"above it by {d:.3f}, falling towards it with L (from {small['rho_lo']:.3f} at L = {int(small['L'])})"
+        else:
+            verdict, what = NOT_REPRODUCED, f"{d:+.3f} from it"
+        his = ws.sort_values("L")["rho_hi"].to_numpy()
+        trend = ("falls" if his[-1] < his[0] else "rises" if his[-1] > his[0] else "stays") + \
+            f" from {his[0]:.3f} to {his[-1]:.3f}"
+        out_sections["road"].append(_v(
+            verdict, f"p0 = {p0:g}: rho_out = J_out / (vmax - p) = {j['rho_out']:.4f} ± {j['rho_out_se']:.4f}; the lower "
+                     f"edge on L = {big} is {w['rho_lo']:.3f}, {what}; the upper edge at {vc['steps'] - vc['discard']} "
+                     f"sampled steps {trend} over L = {min(vc['L'])} … {big} (a larger ring nucleates a jam sooner)",
+            claim="in the infinite road the window starts at the density of a jam's outflow", p0=p0, L=big,
+            rho_lo=w["rho_lo"], rho_out=float(j["rho_out"]), rho_out_se=float(j["rho_out_se"]),
+            rho_hi_by_L={int(x["L"]): float(x["rho_hi"]) for _, x in ws.iterrows()},
+            rho_lo_by_L={int(x["L"]): float(x["rho_lo"]) for _, x in ws.iterrows()}))
     # lifetimes: inside the NS window, the median time to the first jam falls with rho
     for (p0, q), g in life[life["p"] > 0].groupby(["p0", "q"]):
         g = g.sort_values("rho")
@@ -175,11 +223,12 @@ def verdicts(win: pd.DataFrame, life: pd.DataFrame, vc: dict, branches: pd.DataF
             reason = (f"p0 = {p0:g}, q = {q:g}: at {int(fin.sum())} densities did more than half of the "
                       f"{int(g['seeds'].iloc[0])} seeds break down within {int(g['steps'].iloc[0])} steps (with "
                       "different medians); elsewhere the homogeneous state outlives the run")
-        out["lifetimes"].append(_v(verdict, reason, claim="the metastable state lives shorter at higher density",
-                                   p0=float(p0), q=float(q), spearman=r))
-    # the new question: does overtaking shrink, close or widen the window?
-    for _, w in win[win["case"] == "NSOS"].iterrows():
-        base = ns[ns["p0"] == w["p0"]].iloc[0]
+        out_sections["lifetimes"].append(_v(verdict, reason, claim="the metastable state lives shorter at higher density",
+                                            p0=float(p0), q=float(q), spearman=r))
+    # the new questions: does overtaking shrink, close or widen the window; does it raise a jam's outflow?
+    nsos = win[win["case"] == "NSOS"]
+    for _, w in nsos[nsos["L"] == big_nsos].iterrows():
+        base = ns[(ns["p0"] == w["p0"]) & (ns["L"] == big_nsos)].iloc[0]
         d = w["width"] - base["width"]
         se = float(np.hypot(w["width_se"], base["width_se"]))
         # a width is a count of grid densities: a change of one grid step is the edges' resolution
@@ -195,26 +244,54 @@ def verdicts(win: pd.DataFrame, life: pd.DataFrame, vc: dict, branches: pd.DataF
         else:
             verdict, what = UNRESOLVED, f"moves it by less than {k:g}σ (unresolved at {int(w['seeds'])} seeds)"
         end = "; it reaches the grid's last density and may extend beyond" if w["rho_hi"] >= rhos[-1] - 1e-12 else ""
-        out["overtaking"].append(_v(verdict, f"q = {w['q']:g}, {w['rule']}, p0 = {w['p0']:g}: overtaking {what}: "
-                                    f"{_fmt_window(w)} against NS's {_fmt_window(base)} (width {d:+.3f} ± {se:.3f})"
-                                    f"{end}",
-                                    claim="overtaking dissolves the metastable branch", p0=w["p0"], q=w["q"],
-                                    rule=w["rule"], width=w["width"], width_ns=base["width"], change=d, change_se=se))
-    return out
+        others = nsos[(nsos["p0"] == w["p0"]) & (nsos["q"] == w["q"]) & (nsos["rule"] == w["rule"]) & (nsos["L"] != big_nsos)]
+        elsewhere = "".join(f"; on L = {int(o['L'])}: {_fmt_window(o)} against NS's "
+                            f"{_fmt_window(ns[(ns['p0'] == w['p0']) & (ns['L'] == o['L'])].iloc[0])}"
+                            for _, o in others.sort_values("L").iterrows())
+        j, j0 = _outflow_of(out, "NSOS", w["p0"], w["q"], w["rule"]), _outflow_of(out, "NS", w["p0"])
+        out_sections["overtaking"].append(_v(
+            verdict, f"q = {w['q']:g}, {w['rule']}, p0 = {w['p0']:g}, L = {big_nsos}: overtaking {what}: "
+                     f"{_fmt_window(w)} against NS's {_fmt_window(base)} (width {d:+.3f} ± {se:.3f}){end}; its jam's "
+                     f"rho_out {j['rho_out']:.4f} (NS {j0['rho_out']:.4f}){elsewhere}",
+            claim="overtaking dissolves the metastable branch", p0=w["p0"], q=w["q"], rule=w["rule"], L=big_nsos,
+            width=w["width"], width_ns=base["width"], change=d, change_se=se))
+    for _, j in out[out["case"] == "NSOS"].iterrows():
+        j0 = _outflow_of(out, "NS", j["p0"])
+        d = j["j_out"] - j0["j_out"]
+        se = float(np.hypot(j["j_out_se"], j0["j_out_se"]))
+        if d > k * se:
+            verdict, what = REPRODUCED, "raises it"
+        elif d < -k * se:
+            verdict, what = NOT_REPRODUCED, "lowers it"
+        elif k * se < 0.01 * j0["j_out"]:
+            verdict, what = NOT_REPRODUCED, f"leaves it as it is (within {k:g}σ, below 1 %)"
+        else:
+            verdict, what = UNRESOLVED, f"moves it by less than {k:g}σ (unresolved at {int(j['seeds'])} seeds)"
+        out_sections["outflow"].append(_v(
+            verdict, f"q = {j['q']:g}, {j['rule']}, p0 = {j['p0']:g}: overtaking {what}: J_out = {j['j_out']:.4f} ± "
+                     f"{j['j_out_se']:.4f} against NS's {j0['j_out']:.4f} ± {j0['j_out_se']:.4f} ({d / j0['j_out']:+.0%})",
+            claim="overtaking raises a jam's outflow", p0=float(j["p0"]), q=float(j["q"]), rule=j["rule"],
+            j_out=float(j["j_out"]), j_out_ns=float(j0["j_out"]), change=float(d), change_se=se))
+    return out_sections
 
 
 SECTION_TITLES = {"control": "The control: p = 0, where the window is exact",
                   "barlovic": "Barlovic et al.'s statements (vmax = 5, p = 1/64)",
+                  "road": "The window of the infinite road",
                   "lifetimes": "The lifetime of the homogeneous state",
-                  "overtaking": "The new question: what overtaking does to the window"}
+                  "overtaking": "The new question: what overtaking does to the window",
+                  "outflow": "The new question: what overtaking does to a jam's outflow"}
 
 
 def markdown(sections: dict, vc: dict, stamp: str) -> str:
     lines = ["# Slow-to-start under overtaking: the study's verdicts", "",
              f"{REPORT_PREFIX}{stamp}", "",
-             f"L = {vc['L']}, vmax = {vc['vmax']}, p = {vc['p']:g}, p0 ∈ {{{', '.join(f'{x:g}' for x in vc['p0'])}}}, "
-             f"{vc['seeds']} seeds per point, steps {vc['discard']}–{vc['steps']} sampled; a density is metastable "
-             f"where the homogeneous start's flow exceeds the jammed start's by more than {vc['sigmas']:g}σ "
+             f"Rings L = {', '.join(str(L) for L in vc['L'])} with {', '.join(str(s) for s in vc['seeds'])} seeds per "
+             f"point (NSOS on L = {', '.join(str(L) for L in vc['nsos_L'])}), vmax = {vc['vmax']}, p = {vc['p']:g}, "
+             f"p0 ∈ {{{', '.join(f'{x:g}' for x in vc['p0'])}}}, densities every {grid_step(vc):g}, steps "
+             f"{vc['discard']}–{vc['steps']} sampled; a density is metastable where the homogeneous start's flow "
+             f"exceeds the jammed start's by more than {vc['sigmas']:g}σ; a jam's outflow from {vc['outflow']['N']} "
+             f"vehicles at rest, {vc['outflow']['seeds']} seeds, by a detector {vc['outflow']['detector']} cells ahead "
              "(docs/vdr.md).", ""]
     for name, title in SECTION_TITLES.items():
         lines += [f"## {title}", "", "| claim | verdict | reason |", "| --- | --- | --- |"]
@@ -227,11 +304,12 @@ def write_report(tables: dict, vc: dict, record: dict, md_path, json_path) -> di
     from ..io import atomic_path
     from ..provenance import stamp
 
+    tables = gather(tables)
     win = windows(tables["branches"], float(vc["sigmas"]), float(vc["min_gap"]), int(vc["bootstrap"]), grid_step(vc))
     life = lifetime_summary(tables["lifetimes"])
-    sections = verdicts(win, life, vc, tables["branches"])
-    doc = {"provenance": record, "config": vc, "sections": sections,
-           "windows": win.to_dict(orient="records"), "lifetimes": life.to_dict(orient="records")}
+    sections = verdicts(win, life, vc, tables["branches"], tables["outflow"])
+    doc = {"provenance": record, "config": vc, "sections": sections, "windows": win.to_dict(orient="records"),
+           "outflow": tables["outflow"].to_dict(orient="records"), "lifetimes": life.to_dict(orient="records")}
     with atomic_path(json_path) as tmp:
         tmp.write_text(json.dumps(doc, indent=1, sort_keys=True, default=float) + "\n")
     with atomic_path(md_path) as tmp:
