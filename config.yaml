@@ -57,7 +57,7 @@ vdr:
   outflow: {N: 400, seeds: 64, detector: 100, skip: 10}   # a jam's outflow by a detector (nsos outflow)
 
 # --- the theory beside the simulations (chosen; `snakemake -j2 theory` after `all`, docs/theory/) ---
-theory: {n: [1, 2, 3], n_overtaking: [1], tol: 1.0e-10, max_iter: 3000}
+theory: {n: [1, 2, 3], n_overtaking: [1], tol: 1.0e-10, max_iter: 3000, L_extrapolate: 200}  # L_extrapolate: the infinite ring from L and it
 
 # --- density grids (chosen): numbers and "start:stop:step" segments (stop included) ---
 grids:

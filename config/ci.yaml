@@ -50,7 +50,7 @@ followup:   # snakemake -j2 --configfile config/ci.yaml followup: the study's ev
   calibration: {L: 100, L_extrapolate: [50, 100], steps: 4000, discard: 1000, seeds: 4, p: 0.25, q: [0.0, 0.5],
                 rules: [ns-failure], points: [[0.1, 0.6], [0.6, 0.1], [0.8, 0.9]]}
   criterion: {tau_max: 10}
-theory: {max_iter: 500}   # snakemake -j2 --configfile config/ci.yaml theory (after all)
+theory: {max_iter: 500, L_extrapolate: 100}   # snakemake -j2 --configfile config/ci.yaml theory (after all)
 vdr:   # snakemake -j2 --configfile config/ci.yaml vdr: every part, small
   L: [200, 400]
   seeds: [4, 4]

@@ -106,15 +106,18 @@ def test_the_study_compares_each_curve_and_names_a_bad_config():
     assert len(got) == 16 and (5, 0.25, 1.0) in got and (1, 0.0, 0.25) in got and (3, 0.25, 0.0) in got
     cur = pd.DataFrame({"vmax": 2, "p": 0.25, "q": 0.0, "n": 1, "rho": [0.1, 0.2, 0.3], "flow_sim": [0.2, 0.3, 0.4],
                         "flow_se": [0.01, 0.0, 0.02], "flow_theory": [0.19, 0.25, 0.9],
-                        "converged": [True, True, False], "iterations": 5, "error": 0.0})
+                        "converged": [True, True, False], "iterations": 5, "error": 0.0,
+                        "flow_L": [0.21, 0.3, 0.4], "flow_L_se": [0.005, 0.0, 0.01]})
     row = study.compare(cur).iloc[0]
+    assert row.max_z_ring == pytest.approx(4.0)  # against the ring alone: |0.19 - 0.21| / 0.005
     assert (row.points, row.unconverged, row.at_rho) == (2, 1, 0.2)
     assert row.max_abs_dev == pytest.approx(0.05) and row.mean_dev == pytest.approx(-0.03) and row.max_z == pytest.approx(1.0)
     tc = {"n": [1, 3, 4], "n_overtaking": [1, 2, 3]}
     assert study.sizes(5, 0.0, tc) == [1, 3] and study.sizes(5, 0.5, tc) == [1, 2]  # too large: skipped
-    ok = {"n": [1], "n_overtaking": [1], "tol": 1e-10, "max_iter": 10}
+    ok = {"n": [1], "n_overtaking": [1], "tol": 1e-10, "max_iter": 10, "L_extrapolate": 200}
     for bad, needle in (({**ok, "n": [0]}, "theory.n="), ({**ok, "n_overtaking": []}, "theory.n_overtaking="),
-                        ({**ok, "tol": 0}, "theory.tol=0"), ({**ok, "max_iter": 2.5}, "theory.max_iter=2.5")):
+                        ({**ok, "tol": 0}, "theory.tol=0"), ({**ok, "max_iter": 2.5}, "theory.max_iter=2.5"),
+                        ({**ok, "L_extrapolate": 5}, "theory.L_extrapolate=5")):
         with pytest.raises(ParameterError, match=re.escape(needle)):
             study.check(bad)
 
@@ -180,3 +183,37 @@ def test_the_theory_claims_verdicts_on_made_up_curves():
     assert study.rise_verdict(_synthetic(fixed, fixed, 0.02, -0.02), 5, "headway")["verdict"] == "not reproduced"
     t = {(r["p"], r["q"]): r for r in up["terms"]}
     assert 0 < t[(0.25, 0.5)]["passing"] < t[(0.25, 0.5)]["rise"]
+
+
+def test_the_extrapolation_in_1_over_L_is_exact_for_a_1_over_L_bias():
+    """f(L) = f_inf + a / L on two rings gives f_inf back, and σ combines the rings' σ with the
+    weights L1 / (L1 - L2) and L2 / (L1 - L2) (1000 and 200: 5/4 and 1/4)."""
+    from nsos.theory.study import extrapolate
+
+    f, s = extrapolate(0.3 + 0.14 / 1000, 0.004, 1000, 0.3 + 0.14 / 200, 0.008, 200)
+    assert f == pytest.approx(0.3, abs=1e-15) and s == pytest.approx(math.hypot(1.25 * 0.004, 0.25 * 0.008))
+
+
+def test_the_exact_vmax1_flow_against_the_extrapolated_ring():
+    """vmax = 1, p = 0.25: the 2-cluster flow is exact for the infinite ring (Schadschneider &
+    Schreckenberg).  A finite ring lies above it by about 0.14 / L (docs/theory.md); the extrapolation
+    from 1000 and 200 cells (32 seeds, 4000 sampled steps) agrees with it within 4σ at every density."""
+    import pandas as pd
+
+    from nsos.theory import study
+    from nsos.theory.cluster import exact_flow_vmax1
+
+    rhos = np.array([0.2, 0.36, 0.5, 0.7])
+    f1, s1 = study.ring_flows(1, 0.25, 0.0, "headway", rhos, 1000, 32, 5000, 1000)
+    table = pd.DataFrame({"L": 1000, "vmax": 1, "p": 0.25, "q": 0.0, "steps": 5000, "discard": 1000, "rho": rhos,
+                          "n_seeds": 32, "flow_mean": f1, "flow_se": s1})
+    tc = {"n": [2], "n_overtaking": [1], "tol": 1e-12, "max_iter": 3000, "L_extrapolate": 200}
+    cur = study.run_curve({study.FIGURES[3]: table}, 1, 0.25, 0.0, tc, "headway")
+    exact = np.array([exact_flow_vmax1(r, 0.25) for r in rhos])
+    assert np.allclose(cur["flow_theory"], exact, atol=1e-9)
+    z = (cur["flow_sim"] - exact) / cur["flow_se"]
+    assert (np.abs(z) < 4).all(), z.to_numpy()
+    with pytest.raises(ParameterError, match="theory.L_extrapolate=1000"):
+        study.run_curve({study.FIGURES[3]: table}, 1, 0.25, 0.0, {**tc, "L_extrapolate": 1000}, "headway")
+    with pytest.raises(ParameterError, match="rho=0.36 is not N/L"):
+        study.run_curve({study.FIGURES[3]: table}, 1, 0.25, 0.0, {**tc, "L_extrapolate": 210}, "headway")

@@ -145,6 +145,7 @@ properties:
       n_overtaking: {type: array, items: {type: integer, minimum: 1}, minItems: 1, uniqueItems: true, default: [1], description: "cluster sizes of the NSOS map (q > 0 curves, under the main run's reading; n = 2 costs 4 s per density at vmax = 5 where it converges, docs/theory.md)"}
       tol: {type: number, exclusiveMinimum: 0, default: 1.0e-10, description: "convergence: the estimated distance of the cluster probabilities from the fixed point (docs/theory.md)"}
       max_iter: {type: integer, minimum: 1, default: 3000, description: "maps at most per density; a density left unconverged (p = 0 near rho_c) is drawn hollow and left out of the comparison"}
+      L_extrapolate: {type: integer, minimum: 10, default: 200, description: "a second ring, below the main run's L: each curve of Figs. 3 and 4 is simulated on it with the main run's seeds and steps, and the flow of the infinite ring is extrapolated in 1/L from the two (every density times it an integer; docs/theory.md, \"The infinite ring\")"}
   vdr:
     type: object
     description: "the `vdr` target (not part of `all`): slow-to-start (velocity-dependent randomization, Barlovic et al. 1998) — the hysteresis loop from the homogeneous and the jammed start, its window of metastability and the lifetime of the homogeneous state, under NS and under NSOS (docs/vdr.md)"

@@ -71,7 +71,7 @@ FOLLOWUP_PLOT_SOURCES = ("followup/plots.py", "followup/render.py", "plotting.py
 VDR_SOURCES = (*CORE_SOURCES, "grids.py", "detection.py", "detect.py", "outflow.py", "vdr/study.py")
 VDR_REPORT_SOURCES = ("vdr/report.py", "vdr/study.py", "provenance.py")
 VDR_PLOT_SOURCES = ("vdr/plots.py", "plotting.py")
-THEORY_SOURCES = ("theory/cluster.py", "theory/overtaking.py", "theory/study.py", "fields.py", "params.py", "readings.py")
+THEORY_SOURCES = (*CORE_SOURCES, "theory/cluster.py", "theory/overtaking.py", "theory/study.py")
 THEORY_PLOT_SOURCES = ("theory/plots.py", "plotting.py")
 
 

@@ -1,5 +1,6 @@
 """The theory figures (paper_figures/theory/, docs/theory.md): the simulated fundamental diagrams of
-Figs. 3 and 4 with their σ, and at the same densities the n-cluster flow of the largest cluster
+Figs. 3 and 4 with their σ, extrapolated to the infinite ring (nsos.theory.study.extrapolate), and at
+the same densities the n-cluster flow of the largest cluster
 size computed for each curve (the NS map at q = 0, the NSOS map above; hollow where the map did
 not converge)."""
 
@@ -17,7 +18,7 @@ NAMES = {"fig03_theory": (3, "Fig. 3's curves (vmax = 5, per p) and the n-cluste
 
 def _curve(ax, c: pd.DataFrame, label: str, color):
     sim = c.drop_duplicates("rho").sort_values("rho")
-    band(ax, sim["rho"], sim["flow_sim"], sim["flow_se"], label=f"simulation, {label}", color=color, ms=2)
+    band(ax, sim["rho"], sim["flow_sim"], sim["flow_se"], label=f"simulation (L → ∞), {label}", color=color, ms=2)
     n = int(c["n"].max())
     t = c[c["n"] == n].sort_values("rho")
     ax.plot(t["rho"], t["flow_theory"], ls="--", color=color, lw=1.0, label=f"n = {n}, {label}")

@@ -4,7 +4,10 @@ densities beside the simulated flow and its σ (the NS map at q = 0 with the siz
 the NSOS map under the main run's reading at q > 0 with ``theory.n_overtaking``), and per
 (vmax, p, q, n) the largest deviation.
 
-It simulates nothing: it reads the tables of ``all`` (results/tables/fig03_*.csv, fig04_*.csv).
+It reads the tables of ``all`` (results/tables/fig03_*.csv, fig04_*.csv), whose rings have L
+cells, and simulates each curve once more on a ring of ``theory.L_extrapolate`` cells with the same
+seeds and steps: the theory is an infinite ring's, so it is compared with the simulated flow
+extrapolated in 1/L from the two rings (:func:`extrapolate`; docs/theory.md, "The infinite ring").
 """
 
 from __future__ import annotations
@@ -25,8 +28,10 @@ from .overtaking import check_nsos, cluster_flow
 FIGURES = {n: figure(n).name for n in (3, 4)}
 
 #: its table of one curve, and of the comparison
-CURVE_COLUMNS = ["vmax", "p", "q", "n", "rho", "flow_sim", "flow_se", "flow_theory", "converged", "iterations", "error"]
-COMPARE_COLUMNS = ["vmax", "p", "q", "n", "points", "unconverged", "max_abs_dev", "at_rho", "mean_dev", "max_z"]
+CURVE_COLUMNS = ["vmax", "p", "q", "n", "rho", "flow_sim", "flow_se", "flow_theory", "converged", "iterations", "error",
+                 "L", "flow_L", "flow_L_se", "L2", "flow_L2", "flow_L2_se"]
+COMPARE_COLUMNS = ["vmax", "p", "q", "n", "points", "unconverged", "max_abs_dev", "at_rho", "mean_dev", "max_z",
+                   "max_z_ring"]
 
 
 def check(tc: dict) -> None:
@@ -35,6 +40,9 @@ def check(tc: dict) -> None:
         ns = tc.get(key, [])
         if not ns or any(not isinstance(n, int) or isinstance(n, bool) or n < 1 for n in ns):
             raise ParameterError(f"theory.{key}={ns!r} is invalid: a list of cluster sizes, integers >= 1")
+    L2 = tc.get("L_extrapolate")
+    if isinstance(L2, bool) or not isinstance(L2, int) or L2 < 10:
+        raise ParameterError(f"theory.L_extrapolate={L2!r} is invalid: a ring length, an integer >= 10")
     for key in ("tol", "max_iter"):
         v = tc.get(key)
         if not isinstance(v, (int, float)) or isinstance(v, bool) or not v > 0 or (key == "max_iter" and v != int(v)):
@@ -70,43 +78,87 @@ def curve_rows(table: pd.DataFrame, vmax: int, p: float, q: float) -> pd.DataFra
     return t.sort_values("rho")
 
 
+def extrapolate(f1, s1, L1: int, f2, s2, L2: int):
+    """The flow of the infinite ring from rings of L1 and L2 cells with independent seeds, assuming
+    f(L) = f_inf + a / L: f_inf = f1 + (f1 - f2) L2 / (L1 - L2), and its σ from s1 and s2 (the
+    weights (L1 / (L1 - L2)) and (L2 / (L1 - L2)) in quadrature)."""
+    w1, w2 = L1 / (L1 - L2), L2 / (L1 - L2)
+    return (w1 * np.asarray(f1) - w2 * np.asarray(f2),
+            np.hypot(w1 * np.asarray(s1), w2 * np.asarray(s2)))
+
+
+def ring_flows(vmax: int, p: float, q: float, rule: str, rhos, L: int, seeds: int, steps: int, discard: int):
+    """(mean, σ) of the flow over ``seeds`` seeds at each density on a ring of L cells; ParameterError
+    where a density is not N / L for an integer N (a ring of another density is another point)."""
+    from ..params import Params, n_vehicles
+    from ..simulate import run_points
+
+    for rho in rhos:
+        if not math.isclose(n_vehicles(L, rho) / L, rho, rel_tol=0, abs_tol=1e-12):
+            raise ParameterError(f"theory.L_extrapolate={L} is invalid: rho={rho:g} is not N/L on it (N = "
+                                 f"{n_vehicles(L, rho)} gives {n_vehicles(L, rho) / L:g}); choose a ring whose "
+                                 "length times every density of Figs. 3 and 4 is an integer")
+    points = [Params(L, float(r), vmax, p, q, steps, discard, rule=rule if q > 0 else DEFAULT) for r in rhos]
+    res = run_points(points, range(seeds), threads=1)[points[0].rule]
+    f = np.array([r.flow for r in res]).reshape(len(points), seeds)
+    return f.mean(axis=1), f.std(axis=1, ddof=1) / math.sqrt(seeds)
+
+
 def run_curve(tables: dict[str, pd.DataFrame], vmax: int, p: float, q: float, tc: dict, rule: str,
               log=None) -> pd.DataFrame:
-    """The theory at every density of the simulated curve (vmax, p, q) under the reading ``rule``:
-    CURVE_COLUMNS, one row per (n, rho).  ``tables``: the figure tables by name (FIGURES); the curve
-    is taken from the first that has it (Fig. 3 before Fig. 4: their points are the same
-    simulations)."""
+    """The theory at every density of the simulated curve (vmax, p, q) under the reading ``rule``
+    beside the simulated flow of the infinite ring: CURVE_COLUMNS, one row per (n, rho).  ``tables``:
+    the figure tables by name (FIGURES); the curve is taken from the first that has it (Fig. 3
+    before Fig. 4: their points are the same simulations) and simulated again on a ring of
+    ``tc["L_extrapolate"]`` cells with its seeds and steps (:func:`ring_flows`); ``flow_sim`` and
+    ``flow_se`` are the extrapolation of the two (:func:`extrapolate`)."""
     sim = next((curve_rows(tables[name], vmax, p, q) for name in FIGURES.values()
                 if name in tables and len(curve_rows(tables[name], vmax, p, q))), None)
     if sim is None:
         raise ParameterError(f"vmax={vmax}, p={p}, q={q}: no such curve in the tables {sorted(tables)}")
+    L1, L2 = int(sim["L"].iloc[0]), int(tc["L_extrapolate"])
+    if L2 >= L1:
+        raise ParameterError(f"theory.L_extrapolate={L2} is invalid: it must be below the main run's L={L1}")
+    f2, s2 = ring_flows(vmax, p, q, rule, sim["rho"].to_numpy(), L2, int(sim["n_seeds"].iloc[0]),
+                        int(sim["steps"].iloc[0]), int(sim["discard"].iloc[0]))
+    f_inf, s_inf = extrapolate(sim["flow_mean"].to_numpy(), sim["flow_se"].to_numpy(), L1, f2, s2, L2)
+    if log:
+        log(f"vmax={vmax} p={p:g} q={q:g}: simulated on L = {L2}, extrapolated with L = {L1}")
     rows = []
     for n in sizes(vmax, q, tc):
-        for r in sim.itertuples():
+        for i, r in enumerate(sim.itertuples()):
             st = cluster_flow(float(r.rho), vmax, p, n, q=q, rule=rule, tol=float(tc["tol"]),
                               max_iter=int(tc["max_iter"]))
-            rows.append({"vmax": vmax, "p": p, "q": q, "n": n, "rho": float(r.rho), "flow_sim": float(r.flow_mean),
-                         "flow_se": float(r.flow_se), "flow_theory": st.flow, "converged": st.converged,
-                         "iterations": st.iterations, "error": st.error})
+            rows.append({"vmax": vmax, "p": p, "q": q, "n": n, "rho": float(r.rho), "flow_sim": float(f_inf[i]),
+                         "flow_se": float(s_inf[i]), "flow_theory": st.flow, "converged": st.converged,
+                         "iterations": st.iterations, "error": st.error, "L": L1, "flow_L": float(r.flow_mean),
+                         "flow_L_se": float(r.flow_se), "L2": L2, "flow_L2": float(f2[i]), "flow_L2_se": float(s2[i])})
         if log:
             log(f"vmax={vmax} p={p:g} q={q:g} n={n}: {len(sim)} densities")
     return pd.DataFrame(rows, columns=CURVE_COLUMNS)
 
 
+def _max_z(dev: pd.Series, se: pd.Series) -> float:
+    return float((dev[se > 0].abs() / se[se > 0]).max()) if (se > 0).any() else math.nan
+
+
 def compare(curves_df: pd.DataFrame) -> pd.DataFrame:
     """Per (vmax, p, q, n): the converged points, the largest |f_theory − f_sim| and where, the mean
-    signed deviation, and the largest |z| = |Δ| / σ_sim (σ_sim > 0 only)."""
+    signed deviation, and the largest |z| = |Δ| / σ_sim (σ_sim > 0 only) against the infinite ring
+    (``flow_sim``), and against the main run's ring alone (``max_z_ring``: the finite ring's bias
+    counted as the theory's error)."""
     rows = []
     for (vmax, p, q, n), g in curves_df.groupby(["vmax", "p", "q", "n"], sort=True):
         ok = g[g["converged"]]
         dev = ok["flow_theory"] - ok["flow_sim"]
         k = dev.abs().idxmax() if len(ok) else None
-        se = ok["flow_se"]
-        z = (dev[se > 0].abs() / se[se > 0]).max() if (se > 0).any() else math.nan
+        z = _max_z(dev, ok["flow_se"])
+        z_ring = _max_z(ok["flow_theory"] - ok["flow_L"], ok["flow_L_se"])
         rows.append({"vmax": int(vmax), "p": float(p), "q": float(q), "n": int(n), "points": len(ok),
                      "unconverged": int(len(g) - len(ok)), "max_abs_dev": float(dev.abs().max()) if len(ok) else math.nan,
                      "at_rho": float(ok.loc[k, "rho"]) if k is not None else math.nan,
-                     "mean_dev": float(dev.mean()) if len(ok) else math.nan, "max_z": float(z)})
+                     "mean_dev": float(dev.mean()) if len(ok) else math.nan, "max_z": float(z),
+                     "max_z_ring": z_ring})
     return pd.DataFrame(rows, columns=COMPARE_COLUMNS)
 
 
@@ -118,12 +170,15 @@ def markdown(cmp: pd.DataFrame, tc: dict, record: dict | None = None, own: dict 
            "the NS map at q = 0, the NSOS map under the run's reading of rule 2(II) above).  Per (vmax, p, q) "
            "and cluster size n: the densities where the map converged "
            f"(tol = {tc['tol']:g}, at most {tc['max_iter']} maps), the largest |f_theory − f_sim| and its "
-           "density, the mean signed deviation, and the largest |Δ|/σ_sim.", "",
-           "| vmax | p | q | n | points | unconverged | max abs dev | at rho | mean dev | max z |",
-           "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+           "density, the mean signed deviation, and the largest |Δ|/σ_sim.  f_sim is the infinite ring's: the "
+           f"main run's ring and a ring of L = {tc['L_extrapolate']} with the same seeds and steps, extrapolated "
+           "in 1/L (docs/theory.md, \"The infinite ring\"); the last column is the largest |z| against the main "
+           "run's ring alone, which counts its finite size as the theory's error.", "",
+           "| vmax | p | q | n | points | unconverged | max abs dev | at rho | mean dev | max z | max z, ring L |",
+           "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
     for r in cmp.itertuples():
         out.append(f"| {r.vmax} | {r.p:g} | {r.q:g} | {r.n} | {r.points} | {r.unconverged} | {r.max_abs_dev:.4f} | "
-                   f"{r.at_rho:g} | {r.mean_dev:+.4f} | {r.max_z:.3g} |")
+                   f"{r.at_rho:g} | {r.mean_dev:+.4f} | {r.max_z:.3g} | {r.max_z_ring:.3g} |")
     tail = []
     if record:
         tail.append(f"the simulated tables: nsos {record.get('versions', {}).get('nsos', '?')}, commit "
