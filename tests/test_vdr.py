@@ -88,10 +88,13 @@ def test_the_cases_are_the_controls_then_ns_and_nsos():
 
 def test_the_parts_are_a_branches_table_per_ring_then_outflow_and_lifetimes():
     vc = _vc()
-    assert study.parts(vc) == {"branches_L200": ("branches_L200",), "branches_L400": ("branches_L400",),
-                               "outflow": ("outflow",), "lifetimes": ("lifetimes",)}
+    vc = _vc(p0=[0.75, 0.5])
+    names = ["branches_L200_p0_0_75", "branches_L200_p0_0_5", "branches_L400_p0_0_75", "branches_L400_p0_0_5"]
+    assert study.parts(vc) == {**{n: (n,) for n in names}, "outflow": ("outflow",), "lifetimes": ("lifetimes",)}
+    assert study.branch_parts(vc)["branches_L400_p0_0_5"] == (400, 0.5)
+    assert [c["case"] for c in study.cases(vc, 200, 0.5)] == ["NS", "NSOS"]  # the control goes with p0 = 0.75
     a, b = pd.DataFrame({"L": [200], "x": [1]}), pd.DataFrame({"L": [400], "x": [2]})
-    g = study.gather({"branches_L400": b, "branches_L200": a, "outflow": a})
+    g = study.gather({"branches_L400_p0_0_75": b, "branches_L200_p0_0_75": a, "outflow": a})
     assert set(g) == {"branches", "outflow"} and list(g["branches"]["L"]) == [200, 400]
     with pytest.raises(ValueError, match="part='branches'"):
         study.run_part(vc, "branches")

@@ -1,7 +1,7 @@
 """The simulations of the slow-to-start study (config ``vdr``; docs/model.md "Slow-to-start and start
 configurations", docs/vdr.md), one part at a time, each a tidy table:
 
-  branches_L<L>  on the ring of L cells: the stationary flow from the homogeneous and from the jammed
+  branches_L<L>_p0_<p0>  on the ring of L cells at one p0: the stationary flow from the homogeneous and from the jammed
                  start over a density grid, per p0, for NS (q = 0) and the control p = 0 (whose
                  window is exact) at every ring of ``L``, and for NSOS at each q under each reading
                  of rule 2(II) on the rings of ``nsos_L`` (the readings of a point simulated together)
@@ -29,15 +29,20 @@ from ..simulate import run, run_points
 
 #: the two start configurations of the hysteresis loop (nsos.extensions.STARTS)
 BRANCH_STARTS = ("homogeneous", "jam")
-#: the prefix of a ring's branches table (branches_L<L>); the report reads them together
+#: the prefix of a branches table (branches_L<L>_p0_<p0>); the report reads them together
 BRANCHES = "branches"
 
 
+def branch_parts(vc: dict) -> dict[str, tuple[int, float]]:
+    """{part: (L, p0)}: a branches part per ring of ``L`` and p0 (the control goes with the first
+    p0), so that the rings' costs spread over the jobs."""
+    return {f"{BRANCHES}_L{L}_p0_{p0:g}".replace(".", "_"): (int(L), float(p0)) for L in vc["L"] for p0 in vc["p0"]}
+
+
 def parts(vc: dict) -> dict[str, tuple[str, ...]]:
-    """{part: the tables it writes} (results/vdr/<name>.csv): a branches part per ring of ``L``, the
-    outflow and the lifetimes."""
-    return {**{f"{BRANCHES}_L{L}": (f"{BRANCHES}_L{L}",) for L in vc["L"]}, "outflow": ("outflow",),
-            "lifetimes": ("lifetimes",)}
+    """{part: the tables it writes} (results/vdr/<name>.csv): the branches parts (:func:`branch_parts`),
+    the outflow and the lifetimes."""
+    return {**{name: (name,) for name in branch_parts(vc)}, "outflow": ("outflow",), "lifetimes": ("lifetimes",)}
 
 
 def gather(tables: dict[str, pd.DataFrame]) -> dict[str, pd.DataFrame]:
@@ -58,12 +63,15 @@ def seeds_at(vc: dict, L: int) -> int:
     return int(vc["seeds"][list(vc["L"]).index(L)])
 
 
-def cases(vc: dict, L: int | None = None) -> list[dict]:
-    """Every (case, p, p0, q, readings) the branches part of the ring of ``L`` cells simulates (None:
-    every case of the study): the control p = 0 at the first p0, the NS model under slow-to-start
-    at each p0, and NSOS at each q (every configured reading) where ``L`` is one of ``nsos_L``."""
-    out = [{"case": "control p = 0", "p": 0.0, "p0": float(vc["p0"][0]), "q": 0.0, "readings": [DEFAULT]}]
-    for p0 in vc["p0"]:
+def cases(vc: dict, L: int | None = None, p0: float | None = None) -> list[dict]:
+    """Every (case, p, p0, q, readings) the branches part of the ring of ``L`` cells at ``p0``
+    simulates (None: every ring, every p0): the control p = 0 at the first p0, the NS model under
+    slow-to-start at each p0, and NSOS at each q (every configured reading) where ``L`` is one of
+    ``nsos_L``."""
+    first = float(vc["p0"][0])
+    out = ([{"case": "control p = 0", "p": 0.0, "p0": first, "q": 0.0, "readings": [DEFAULT]}]
+           if p0 is None or p0 == first else [])
+    for p0 in vc["p0"] if p0 is None else [p0]:
         out.append({"case": "NS", "p": float(vc["p"]), "p0": float(p0), "q": 0.0, "readings": [DEFAULT]})
         if L is None or L in vc["nsos_L"]:
             for q in vc["q"]:
@@ -83,11 +91,11 @@ def _points(vc: dict, c: dict, start: str, rhos, L: int) -> list[Params]:
                    p0=c["p0"], start=start) for rho in rhos]
 
 
-def run_branches(vc: dict, L: int) -> dict[str, pd.DataFrame]:
+def run_branches(vc: dict, L: int, p0: float, name: str) -> dict[str, pd.DataFrame]:
     rhos = expand_grid(vc["grid"])
     seeds = list(range(seeds_at(vc, L)))
     rows = []
-    for c in cases(vc, L):
+    for c in cases(vc, L, p0):
         t0 = time.perf_counter()
         for start in BRANCH_STARTS:
             out = run_points(_points(vc, c, start, rhos, L), seeds, rules=c["readings"], threads=1)
@@ -97,7 +105,7 @@ def run_branches(vc: dict, L: int) -> dict[str, pd.DataFrame]:
                           "mean_velocity": r.mean_velocity} for r in results]
         _log(f"branches L={L} {c['case']} p={c['p']:g} p0={c['p0']:g} q={c['q']:g}: {len(rhos)} densities x "
              f"{len(seeds)} seeds x {len(c['readings'])} readings, {time.perf_counter() - t0:.0f} s")
-    return {f"{BRANCHES}_L{L}": pd.DataFrame(rows)}
+    return {name: pd.DataFrame(rows)}
 
 
 def run_outflow(vc: dict) -> dict[str, pd.DataFrame]:
@@ -180,8 +188,8 @@ def run_part(vc: dict, part: str) -> dict[str, pd.DataFrame]:
     """The tables of one part (:func:`parts`) of the study configured by ``vc`` (config ``vdr``)."""
     if part not in parts(vc):
         raise ValueError(f"part={part!r} is invalid: one of {', '.join(parts(vc))}")
-    if part.startswith(f"{BRANCHES}_L"):
-        return run_branches(vc, int(part[len(BRANCHES) + 2:]))
+    if part in branch_parts(vc):
+        return run_branches(vc, *branch_parts(vc)[part], part)
     return {"outflow": run_outflow, "lifetimes": run_lifetimes}[part](vc)
 
 
