@@ -100,6 +100,16 @@ def test_the_parts_are_a_branches_table_per_ring_then_outflow_and_lifetimes():
         study.run_part(vc, "branches")
 
 
+def test_the_longest_parts_start_first():
+    """NSOS rings before the lifetimes before the NS-only rings, the outflow last; among the rings by
+    vehicle-updates times readings (the control adds to the first p0's part)."""
+    vc = _vc(p0=[0.75, 0.5], nsos_L=[400], seeds=[2, 2])
+    order = sorted(study.parts(vc), key=lambda part: -study.part_priority(vc, part))
+    assert order == ["branches_L400_p0_0_75", "branches_L400_p0_0_5", "lifetimes", "branches_L200_p0_0_75",
+                     "branches_L200_p0_0_5", "outflow"]
+    assert sorted(study.part_priority(vc, part) for part in study.parts(vc)) == list(range(1, 7))
+
+
 def _outflow(p0=0.75, j=0.24, se=0.002, case="NS", q=0.0, rule="headway", vmax=5, p=0.015625):
     return {"case": case, "N": 400, "L": 10000, "vmax": vmax, "p": p if case != "control p = 0" else 0.0, "p0": p0,
             "q": q, "rule": rule, "steps": 2000, "detector": 100, "skip": 10, "seeds": 64, "vehicles": 380,

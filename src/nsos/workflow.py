@@ -384,6 +384,10 @@ class Workflow:
         return {part: [paths.vdr_table(t) for t in tables]
                 for part, tables in vdr_study.parts(self.config["vdr"]).items()}
 
+    def vdr_priority(self, part: str) -> int:
+        """Longest parts first (nsos.vdr.study.part_priority)."""
+        return vdr_study.part_priority(self.config["vdr"], part)
+
     def vdr_figure_names(self) -> tuple:
         return vdr_plots.NAMES
 

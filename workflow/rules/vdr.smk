@@ -45,6 +45,7 @@ for _part, _tables in WF.vdr_parts().items():
             _tables,
         log:
             paths.log("vdr", _part),
+        priority: WF.vdr_priority(_part)
         conda:
             "../envs/nsos.yaml"
         params:

@@ -45,6 +45,23 @@ def parts(vc: dict) -> dict[str, tuple[str, ...]]:
     return {**{name: (name,) for name in branch_parts(vc)}, "outflow": ("outflow",), "lifetimes": ("lifetimes",)}
 
 
+def part_priority(vc: dict, part: str) -> int:
+    """The order in which Snakemake should start the parts (the higher first), so that no long part
+    starts last while the other core idles: the branches parts that run NSOS, by their
+    vehicle-updates times readings, then the lifetimes (a scalar run with its series per seed and
+    density, seconds of interpreter work each), then the NS-only rings the same way, the outflow
+    last (seconds)."""
+    def updates(name: str) -> float:
+        L, p0 = branch_parts(vc)[name]
+        per = sum(len(c["readings"]) * (2 if c["q"] > 0 else 1) for c in cases(vc, L, p0))
+        return per * L * seeds_at(vc, L)
+
+    names = sorted(branch_parts(vc), key=updates)
+    ns_only = [n for n in names if branch_parts(vc)[n][0] not in vc["nsos_L"]]
+    order = ["outflow", *ns_only, "lifetimes", *(n for n in names if n not in ns_only)]
+    return 1 + order.index(part)
+
+
 def gather(tables: dict[str, pd.DataFrame]) -> dict[str, pd.DataFrame]:
     """The study's tables by name with the rings' branches tables joined as ``branches``."""
     rings = [t for name, t in sorted(tables.items()) if name.startswith(f"{BRANCHES}_L")]
