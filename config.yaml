@@ -47,14 +47,14 @@ vdr:
   p0: [0.75, 0.5]    # Barlovic et al.'s 0.75, and one more
   q: [0.1, 0.25, 0.5, 1.0]
   readings: [headway, gap, ns-failure]
-  grid: ["0.02:0.30:0.005"]
+  grid: ["0.02:0.25:0.005"]
   steps: 20000
   discard: 10000
   sigmas: 3
   min_gap: 0.05
   bootstrap: 200
   lifetime: {grid: ["0.06:0.20:0.01"], steps: 20000, seeds: 32, every: 10}
-  outflow: {N: 400, seeds: 64, detector: 100, skip: 10}   # a jam's outflow by a detector (nsos outflow)
+  outflow: {N: 400, seeds: 512, detector: 100, skip: 10}   # a jam's outflow by a detector (nsos outflow)
 
 # --- the theory beside the simulations (chosen; `snakemake -j2 theory` after `all`, docs/theory/) ---
 theory: {n: [1, 2, 3], n_overtaking: [1], tol: 1.0e-10, max_iter: 3000, L_extrapolate: 200}  # L_extrapolate: the infinite ring from L and it

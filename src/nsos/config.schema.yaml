@@ -160,7 +160,7 @@ properties:
       p0: {$ref: "#/definitions/probs", default: [0.75, 0.5], description: "braking probabilities of a standing vehicle, each a hysteresis loop (the first: Barlovic et al.'s 0.75; the control p = 0 runs at it)"}
       q: {$ref: "#/definitions/probs", default: [0.1, 0.25, 0.5, 1.0], description: "the overtaking probabilities of the NSOS loops (q = 0, the NS model, always runs)"}
       readings: {type: array, items: {type: string}, minItems: 1, uniqueItems: true, default: [headway, gap, ns-failure], description: "the readings of rule 2(II) of the NSOS loops (nsos.readings.READINGS), simulated together on the same random numbers"}
-      grid: {$ref: "#/definitions/grid", default: ["0.02:0.30:0.005"], description: "densities of the loops (equally spaced: the window's width is its points times the spacing, its edges are known to one spacing)"}
+      grid: {$ref: "#/definitions/grid", default: ["0.02:0.25:0.005"], description: "densities of the loops (equally spaced: the window's width is its points times the spacing, its edges are known to one spacing)"}
       steps: {type: integer, minimum: 2, default: 20000, description: "steps per run"}
       discard: {type: integer, minimum: 0, default: 10000, description: "unsampled first steps (< steps): both branches are averaged over the same later steps"}
       sigmas: {type: number, exclusiveMinimum: 0, default: 3, description: "a density is metastable where the homogeneous start's flow exceeds the jammed start's by more than this many standard errors"}
@@ -183,7 +183,7 @@ properties:
         additionalProperties: false
         properties:
           N: {type: integer, minimum: 2, default: 400, description: "vehicles in the jam"}
-          seeds: {type: integer, minimum: 2, default: 64, description: "seeds per case"}
+          seeds: {type: integer, minimum: 2, default: 512, description: "seeds per case (a case costs about a second per 64 seeds)"}
           detector: {type: integer, minimum: 1, default: 100, description: "cells between the jam's front vehicle and the detector"}
           skip: {type: integer, minimum: 0, default: 10, description: "vehicles left out at each end of the jam (the front's start into the empty road, the jam's end)"}
   plan_cores: {type: integer, minimum: 1, default: 2, description: "cores the job layout is planned for: a curve whose one job would run longer than the predicted total work / plan_cores is split into runs of densities (then seeds), so that the critical path shrinks with the cores (nsos estimate --cores K); the results do not depend on it"}
