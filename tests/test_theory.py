@@ -194,6 +194,34 @@ def test_the_extrapolation_in_1_over_L_is_exact_for_a_1_over_L_bias():
     assert f == pytest.approx(0.3, abs=1e-15) and s == pytest.approx(math.hypot(1.25 * 0.004, 0.25 * 0.008))
 
 
+def test_a_small_ring_in_another_state_is_not_extrapolated():
+    """Where the two rings' flows differ by more than SAME_STATE (5 %) of the main ring's, the main ring
+    stands alone (its σ); within it the 1/L extrapolation.  p = 0, q = 1, rho = 0.98 of the main run:
+    4.9 on 1000 cells (the rigid platoon), 1.96 on 200."""
+    from nsos.theory.study import SAME_STATE, infinite_ring
+
+    f, s, same = infinite_ring([4.9, 0.3 + 0.14 / 1000, 1.0], [0.0, 0.004, 0.01], 1000,
+                               [1.96, 0.3 + 0.14 / 200, 1.0 + 1.001 * SAME_STATE], [0.0, 0.008, 0.01], 200)
+    assert list(same) == [False, True, False]
+    assert f[0] == 4.9 and s[0] == 0.0 and f[2] == 1.0 and s[2] == 0.01
+    assert f[1] == pytest.approx(0.3, abs=1e-15) and s[1] == pytest.approx(math.hypot(1.25 * 0.004, 0.25 * 0.008))
+
+
+def test_an_exact_value_s_rounding_gives_no_z():
+    """A deterministic run's seeds agree up to rounding (σ ~ 1e-17): no z there, as for σ = 0; the
+    points where the main ring stands alone are counted."""
+    import pandas as pd
+
+    from nsos.theory import study
+
+    cur = pd.DataFrame({"vmax": 5, "p": 0.0, "q": 1.0, "n": 1, "rho": [0.5, 0.98], "flow_sim": [0.5, 4.9],
+                        "flow_se": [1e-17, 0.0], "flow_theory": [0.5 + 1e-10, 4.0], "converged": True,
+                        "iterations": 5, "error": 0.0, "flow_L": [0.5, 4.9], "flow_L_se": [0.0, 0.0],
+                        "extrapolated": [True, False]})
+    row = study.compare(cur).iloc[0]
+    assert math.isnan(row.max_z) and math.isnan(row.max_z_ring) and row.ring_only == 1
+
+
 def test_the_exact_vmax1_flow_against_the_extrapolated_ring():
     """vmax = 1, p = 0.25: the 2-cluster flow is exact for the infinite ring (Schadschneider &
     Schreckenberg).  A finite ring lies above it by about 0.14 / L (docs/theory.md); the extrapolation

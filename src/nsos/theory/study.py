@@ -29,9 +29,16 @@ FIGURES = {n: figure(n).name for n in (3, 4)}
 
 #: its table of one curve, and of the comparison
 CURVE_COLUMNS = ["vmax", "p", "q", "n", "rho", "flow_sim", "flow_se", "flow_theory", "converged", "iterations", "error",
-                 "L", "flow_L", "flow_L_se", "L2", "flow_L2", "flow_L2_se"]
-COMPARE_COLUMNS = ["vmax", "p", "q", "n", "points", "unconverged", "max_abs_dev", "at_rho", "mean_dev", "max_z",
-                   "max_z_ring"]
+                 "L", "flow_L", "flow_L_se", "L2", "flow_L2", "flow_L2_se", "extrapolated"]
+COMPARE_COLUMNS = ["vmax", "p", "q", "n", "points", "unconverged", "ring_only", "max_abs_dev", "at_rho", "mean_dev",
+                   "max_z", "max_z_ring"]
+#: where the two rings' flows differ by more than this fraction of the main ring's, the small ring is
+#: in another state (it stays in free flow near a transition at which the large ring jams, or misses
+#: the large ring's rigid platoon), not off by a 1/L bias (0.3 % at vmax = 1): the main ring alone
+#: stands for the infinite one there (docs/theory.md, "The infinite ring")
+SAME_STATE = 0.05
+#: a σ below this is the rounding of an exact value (a deterministic run's seeds that agree): no z
+SE_EXACT = 1e-12
 
 
 def check(tc: dict) -> None:
@@ -87,6 +94,15 @@ def extrapolate(f1, s1, L1: int, f2, s2, L2: int):
             np.hypot(w1 * np.asarray(s1), w2 * np.asarray(s2)))
 
 
+def infinite_ring(f1, s1, L1: int, f2, s2, L2: int):
+    """(f_inf, σ, extrapolated): :func:`extrapolate` where the rings' flows agree within SAME_STATE of
+    f1, the ring of L1 alone elsewhere."""
+    f1, s1, f2, s2 = (np.asarray(a, dtype=float) for a in (f1, s1, f2, s2))
+    f, s = extrapolate(f1, s1, L1, f2, s2, L2)
+    same = np.abs(f1 - f2) <= SAME_STATE * np.abs(f1)
+    return np.where(same, f, f1), np.where(same, s, s1), same
+
+
 def ring_flows(vmax: int, p: float, q: float, rule: str, rhos, L: int, seeds: int, steps: int, discard: int):
     """(mean, σ) of the flow over ``seeds`` seeds at each density on a ring of L cells; ParameterError
     where a density is not N / L for an integer N (a ring of another density is another point)."""
@@ -111,7 +127,8 @@ def run_curve(tables: dict[str, pd.DataFrame], vmax: int, p: float, q: float, tc
     the figure tables by name (FIGURES); the curve is taken from the first that has it (Fig. 3
     before Fig. 4: their points are the same simulations) and simulated again on a ring of
     ``tc["L_extrapolate"]`` cells with its seeds and steps (:func:`ring_flows`); ``flow_sim`` and
-    ``flow_se`` are the extrapolation of the two (:func:`extrapolate`)."""
+    ``flow_se`` are the extrapolation of the two where they are in the same state
+    (:func:`infinite_ring`)."""
     sim = next((curve_rows(tables[name], vmax, p, q) for name in FIGURES.values()
                 if name in tables and len(curve_rows(tables[name], vmax, p, q))), None)
     if sim is None:
@@ -121,7 +138,7 @@ def run_curve(tables: dict[str, pd.DataFrame], vmax: int, p: float, q: float, tc
         raise ParameterError(f"theory.L_extrapolate={L2} is invalid: it must be below the main run's L={L1}")
     f2, s2 = ring_flows(vmax, p, q, rule, sim["rho"].to_numpy(), L2, int(sim["n_seeds"].iloc[0]),
                         int(sim["steps"].iloc[0]), int(sim["discard"].iloc[0]))
-    f_inf, s_inf = extrapolate(sim["flow_mean"].to_numpy(), sim["flow_se"].to_numpy(), L1, f2, s2, L2)
+    f_inf, s_inf, same = infinite_ring(sim["flow_mean"].to_numpy(), sim["flow_se"].to_numpy(), L1, f2, s2, L2)
     if log:
         log(f"vmax={vmax} p={p:g} q={q:g}: simulated on L = {L2}, extrapolated with L = {L1}")
     rows = []
@@ -132,20 +149,23 @@ def run_curve(tables: dict[str, pd.DataFrame], vmax: int, p: float, q: float, tc
             rows.append({"vmax": vmax, "p": p, "q": q, "n": n, "rho": float(r.rho), "flow_sim": float(f_inf[i]),
                          "flow_se": float(s_inf[i]), "flow_theory": st.flow, "converged": st.converged,
                          "iterations": st.iterations, "error": st.error, "L": L1, "flow_L": float(r.flow_mean),
-                         "flow_L_se": float(r.flow_se), "L2": L2, "flow_L2": float(f2[i]), "flow_L2_se": float(s2[i])})
+                         "flow_L_se": float(r.flow_se), "L2": L2, "flow_L2": float(f2[i]), "flow_L2_se": float(s2[i]),
+                         "extrapolated": bool(same[i])})
         if log:
             log(f"vmax={vmax} p={p:g} q={q:g} n={n}: {len(sim)} densities")
     return pd.DataFrame(rows, columns=CURVE_COLUMNS)
 
 
 def _max_z(dev: pd.Series, se: pd.Series) -> float:
-    return float((dev[se > 0].abs() / se[se > 0]).max()) if (se > 0).any() else math.nan
+    ok = se > SE_EXACT
+    return float((dev[ok].abs() / se[ok]).max()) if ok.any() else math.nan
 
 
 def compare(curves_df: pd.DataFrame) -> pd.DataFrame:
     """Per (vmax, p, q, n): the converged points, the largest |f_theory − f_sim| and where, the mean
-    signed deviation, and the largest |z| = |Δ| / σ_sim (σ_sim > 0 only) against the infinite ring
-    (``flow_sim``), and against the main run's ring alone (``max_z_ring``: the finite ring's bias
+    signed deviation, the points where the main ring stands alone for the infinite one
+    (``ring_only``), and the largest |z| = |Δ| / σ_sim (σ_sim > SE_EXACT only) against the infinite
+    ring (``flow_sim``), and against the main run's ring alone (``max_z_ring``: the finite ring's bias
     counted as the theory's error)."""
     rows = []
     for (vmax, p, q, n), g in curves_df.groupby(["vmax", "p", "q", "n"], sort=True):
@@ -155,7 +175,9 @@ def compare(curves_df: pd.DataFrame) -> pd.DataFrame:
         z = _max_z(dev, ok["flow_se"])
         z_ring = _max_z(ok["flow_theory"] - ok["flow_L"], ok["flow_L_se"])
         rows.append({"vmax": int(vmax), "p": float(p), "q": float(q), "n": int(n), "points": len(ok),
-                     "unconverged": int(len(g) - len(ok)), "max_abs_dev": float(dev.abs().max()) if len(ok) else math.nan,
+                     "unconverged": int(len(g) - len(ok)),
+                     "ring_only": int((~ok["extrapolated"].astype(bool)).sum()) if "extrapolated" in ok else 0,
+                     "max_abs_dev": float(dev.abs().max()) if len(ok) else math.nan,
                      "at_rho": float(ok.loc[k, "rho"]) if k is not None else math.nan,
                      "mean_dev": float(dev.mean()) if len(ok) else math.nan, "max_z": float(z),
                      "max_z_ring": z_ring})
@@ -172,12 +194,16 @@ def markdown(cmp: pd.DataFrame, tc: dict, record: dict | None = None, own: dict 
            f"(tol = {tc['tol']:g}, at most {tc['max_iter']} maps), the largest |f_theory − f_sim| and its "
            "density, the mean signed deviation, and the largest |Δ|/σ_sim.  f_sim is the infinite ring's: the "
            f"main run's ring and a ring of L = {tc['L_extrapolate']} with the same seeds and steps, extrapolated "
-           "in 1/L (docs/theory.md, \"The infinite ring\"); the last column is the largest |z| against the main "
-           "run's ring alone, which counts its finite size as the theory's error.", "",
-           "| vmax | p | q | n | points | unconverged | max abs dev | at rho | mean dev | max z | max z, ring L |",
-           "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+           "in 1/L (docs/theory.md, \"The infinite ring\"), except at the densities of \"ring alone\", where the "
+           f"two rings' flows differ by more than {SAME_STATE:.0%} (the small ring in another state: the main "
+           "ring stands alone there); a σ below 1e-12 (an exact value) gives no z; the last column is the largest "
+           "|z| against the main run's ring alone, which counts its finite size as the theory's error.", "",
+           "| vmax | p | q | n | points | unconverged | ring alone | max abs dev | at rho | mean dev | max z | "
+           "max z, ring L |",
+           "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
     for r in cmp.itertuples():
-        out.append(f"| {r.vmax} | {r.p:g} | {r.q:g} | {r.n} | {r.points} | {r.unconverged} | {r.max_abs_dev:.4f} | "
+        out.append(f"| {r.vmax} | {r.p:g} | {r.q:g} | {r.n} | {r.points} | {r.unconverged} | {r.ring_only} | "
+                   f"{r.max_abs_dev:.4f} | "
                    f"{r.at_rho:g} | {r.mean_dev:+.4f} | {r.max_z:.3g} | {r.max_z_ring:.3g} |")
     tail = []
     if record:
