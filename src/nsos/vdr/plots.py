@@ -84,6 +84,8 @@ def rings(win: pd.DataFrame, vc: dict, doc: dict):
         ax.axhspan(j["rho_out"] - j["rho_out_se"], j["rho_out"] + j["rho_out_se"], color=cols[0], alpha=0.3, lw=0)
         ax.axhline(j["rho_out"], color=cols[0], lw=0.8, ls="-.", label=r"NS: $\rho_{out} = J_{out}/(v_{max}-p)$")
         ax.set_xscale("log")
+        ax.set_xticks(list(vc["L"]), [str(L) for L in vc["L"]])  # the rings themselves, no minor labels
+        ax.minorticks_off()
         ax.set_xlabel("L")
         subtitle(ax, "abcd"[k], f"window's edges against the ring, p0 = {fmt(p0)}")
     _finish(axes, SYMBOL["rho"])
