@@ -99,7 +99,8 @@ def test_every_provenance_line_of_a_report_is_stripped(tmp_path):
     b.write_text(body.format(stamp("4567def"), 1, stamp("89abcde")))
     c.write_text(body.format(stamp("0123abc"), 2, stamp("0123abc")))
     assert provenance.same_output(a, b) and not provenance.same_output(a, c)
-    tail = study.markdown(pd.DataFrame(columns=["vmax"]), {"tol": 1e-10, "max_iter": 5}, RECORD, RECORD)
+    tail = study.markdown(pd.DataFrame(columns=["vmax"]), {"tol": 1e-10, "max_iter": 5, "L_extrapolate": 200}, RECORD,
+                          RECORD)
     assert tail.splitlines()[-1].startswith(provenance.REPORT_PREFIX + "the simulated tables: nsos")
 
 
