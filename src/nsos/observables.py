@@ -7,7 +7,9 @@ from __future__ import annotations
 
 import numpy as np
 
+from .extensions import STARTS
 from .kernels import C_DRAWS, C_PAIRS, C_SUCCESS, C_VSUM, C_VSUM_TRANSIENT
+from .kernels.stream import init_state
 from .kernels.twolane import C_ON_PASSING, C_PAIRS_PASSING, C_RETURNS, C_VSUM_PASSING
 
 
@@ -46,14 +48,14 @@ def correlation(gcount, N: int, L: int):
 
 
 def start_speed_sum(L: int, N: int, vmax: int, start: str) -> int:
-    """sum_j v_j(0) of a start configuration (nsos.kernels.stream.init_state; docs/model.md, "Start
-    configurations"): 0 for the random start and the jam (every vehicle at rest), sum_j min(vmax,
-    gap_j) with x_j = floor(j L / N) for the homogeneous start."""
-    if start != "homogeneous":
+    """sum_j v_j(0) of a start configuration, as the kernels set it up (nsos.kernels.stream.init_state;
+    docs/model.md, "Start configurations"): 0 for the random start and the jam (every vehicle at
+    rest), sum_j min(vmax, gap_j) for the homogeneous one."""
+    if start == "random":  # every v = 0; the only start that draws from the stream
         return 0
-    x = (np.arange(N, dtype=np.int64) * L) // N
-    gaps = np.diff(np.append(x, x[0] + L)) - 1
-    return int(np.minimum(gaps, vmax).sum())
+    x, v = np.zeros(N, np.int64), np.zeros(N, np.int64)
+    init_state(L, N, vmax, STARTS.index(start), np.uint64(0), np.uint64(0), x, v)
+    return int(v.sum())
 
 
 def transient_velocity_sum(counters, N: int, discard: int, start_sum: int = 0):
