@@ -29,8 +29,8 @@ from typing import Sequence
 import numpy as np
 
 from .detect import detect_seeds
-from .params import ParameterError
-from .readings import DEFAULT, READINGS
+from .params import ParameterError, check_rule
+from .readings import DEFAULT
 
 #: cells between the jam's front vehicle and the detector (chosen: several vmax, so that the
 #: vehicles passing it have accelerated; docs/model.md)
@@ -45,6 +45,11 @@ OUTFLOW_COLUMNS = ["N", "L", "vmax", "p", "p0", "q", "rule", "steps", "detector"
 def exact_outflow(vmax: int, p0: float) -> float:
     """J_out at p = 0 (docs/model.md, "Exact results at p = 0"): vmax (1 - p0) / (vmax + 1 - p0)."""
     return vmax * (1 - p0) / (vmax + 1 - p0)
+
+
+def exact_outflow_density(vmax: int, p0: float) -> float:
+    """rho_out at p = 0, the density of the jam's outflow: (1 - p0) / (vmax + 1 - p0)."""
+    return (1 - p0) / (vmax + 1 - p0)
 
 
 def check(N, vmax, p, q, p0, detector, skip, steps) -> tuple[float, int]:
@@ -125,8 +130,7 @@ def jam_outflow(N: int, vmax: int, p: float, q: float, seeds: Sequence[int], *, 
         raise ParameterError(f"seeds={seeds!r} is invalid: the outflow's σ needs two or more seeds")
     rules = list(rules)
     for r in rules:
-        if r not in READINGS:
-            raise ParameterError(f"rule={r!r} is invalid: rule must be one of {', '.join(READINGS)}")
+        check_rule(r)
     rows = []
     for rule in rules if q > 0 else rules[:1]:
         times, run = passage_times(N, vmax, p, q, seeds, p0=p0, rule=rule, detector=detector, steps=steps,

@@ -69,8 +69,8 @@ FOLLOWUP_REPORT_SOURCES = ("followup/report.py", "followup/render.py", "synchron
 FOLLOWUP_PLOT_SOURCES = ("followup/plots.py", "followup/render.py", "plotting.py", "openroad.py")
 #: the slow-to-start study's simulations (the ring's kernels and API) and its report and figures
 VDR_SOURCES = (*CORE_SOURCES, "grids.py", "detection.py", "detect.py", "outflow.py", "vdr/study.py")
-VDR_REPORT_SOURCES = ("vdr/report.py", "vdr/study.py", "provenance.py")
-VDR_PLOT_SOURCES = ("vdr/plots.py", "plotting.py")
+VDR_REPORT_SOURCES = ("vdr/report.py", "vdr/study.py", "outflow.py", "provenance.py")
+VDR_PLOT_SOURCES = ("vdr/plots.py", "plotting.py", "outflow.py")
 THEORY_SOURCES = (*CORE_SOURCES, "theory/cluster.py", "theory/overtaking.py", "theory/study.py")
 THEORY_PLOT_SOURCES = ("theory/plots.py", "plotting.py")
 
@@ -394,9 +394,9 @@ class Workflow:
     def vdr_figure_tables(self, name: str) -> list[str]:
         """The study tables one figure of nsos.vdr.plots.FIGURES reads (beside vdr.json); ``branches``
         stands for every ring's branches table."""
-        parts = vdr_study.parts(self.config["vdr"])
-        return [paths.vdr_table(t) for name in vdr_plots.figure(name).tables
-                for t in ([t for ts in parts.values() for t in ts if t.startswith(f"{name}_L")] or [name])]
+        rings = list(vdr_study.branch_parts(self.config["vdr"]))
+        return [paths.vdr_table(t) for table in vdr_plots.figure(name).tables
+                for t in (rings if table == vdr_study.BRANCHES else [table])]
 
     def vdr_targets(self) -> list[str]:
         """`vdr`: its report, the report's JSON and its figures."""

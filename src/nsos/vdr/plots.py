@@ -16,6 +16,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
+from ..outflow import exact_outflow_density
 from ..plotting import SYMBOL, StudyFigure, band, find_figure, fmt, palette, plt, subtitle
 from ..readings import DEFAULT, READINGS
 
@@ -57,7 +58,7 @@ def hysteresis(br: pd.DataFrame, vc: dict, doc: dict):
             x = np.linspace(0, 1, 201)
             ax.plot(x[x <= 1 / (vmax + 1)], vmax * x[x <= 1 / (vmax + 1)], ":", color="k", lw=0.8,
                     label=r"exact: $\rho\,v_{max}$, $(1-p_0)(1-\rho)$")
-            r0 = (1 - p0) / (vmax + 1 - p0)
+            r0 = exact_outflow_density(vmax, p0)
             ax.plot(x[x >= r0], (1 - p0) * (1 - x[x >= r0]), ":", color="k", lw=0.8)
         j = _ns_outflow(doc, p0)
         ax.axhline(j["j_out"], color=cols[0], lw=0.8, ls="-.", label=f"J_out = {j['j_out']:.3f} (detector)")

@@ -22,6 +22,7 @@ import numpy as np
 import pandas as pd
 
 from ..grids import expand_grid
+from ..outflow import exact_outflow, exact_outflow_density
 from ..provenance import REPORT_PREFIX
 from .study import gather, grid_step
 
@@ -138,7 +139,7 @@ def verdicts(win: pd.DataFrame, life: pd.DataFrame, vc: dict, branches: pd.DataF
     ctl = win[win["case"] == "control p = 0"]
     for p0, ws in ctl.groupby("p0"):
         w = ws[ws["L"] == big].iloc[0]
-        rho_out = (1 - p0) / (vmax + 1 - p0)
+        rho_out = exact_outflow_density(vmax, p0)
         hom = branches[(branches["case"] == "control p = 0") & (branches["p0"] == p0) & (branches["start"] == "homogeneous")]
         N = np.floor(hom["rho"].to_numpy() * hom["L"].to_numpy() + 0.5)
         exact = np.where(hom["rho"].to_numpy() <= 0.5, np.minimum(N * vmax, hom["L"].to_numpy() - N) / hom["L"].to_numpy(),
@@ -155,7 +156,7 @@ def verdicts(win: pd.DataFrame, life: pd.DataFrame, vc: dict, branches: pd.DataF
                      f"min(rho vmax, 1 - rho) at every density up to 1/2 on every ring; on L = {big} the criterion's "
                      f"window {_fmt_window(w)}, exact (rho_out = {rho_out:.4f}, 1/2] on the grid up to {top:.3f} (lower "
                      f"edge {'within' if lo_ok else 'not within'} 3 grid steps above rho_out); the detector's outflow "
-                     f"{j['j_out']:.4f} ± {j['j_out_se']:.4f} against the exact {vmax * (1 - p0) / (vmax + 1 - p0):.4f}; "
+                     f"{j['j_out']:.4f} ± {j['j_out_se']:.4f} against the exact {exact_outflow(vmax, p0):.4f}; "
                      f"by ring: {_edges_by_ring(ws)}",
             claim="the criterion finds the exact window at p = 0", p0=p0, L=big, rho_lo=w["rho_lo"], rho_hi=w["rho_hi"],
             rho_out=rho_out, homogeneous_exact=hom_ok, j_out=float(j["j_out"]), j_out_se=float(j["j_out_se"])))
