@@ -47,7 +47,7 @@ vdr:
   p0: [0.75, 0.5]    # Barlovic et al.'s 0.75, and one more
   q: [0.1, 0.25, 0.5, 1.0]
   readings: [headway, gap, ns-failure]
-  grid: ["0.02:0.25:0.005"]
+  grid: ["0.02:0.25:0.005"]   # an edge is known to one step; every window but q = 1's ends below 0.16
   steps: 20000
   discard: 10000
   sigmas: 3
@@ -57,7 +57,7 @@ vdr:
   outflow: {N: 400, seeds: 512, detector: 100, skip: 10}   # a jam's outflow by a detector (nsos outflow)
 
 # --- the theory beside the simulations (chosen; `snakemake -j2 theory` after `all`, docs/theory/) ---
-theory: {n: [1, 2, 3], n_overtaking: [1], tol: 1.0e-10, max_iter: 3000, L_extrapolate: 200}  # L_extrapolate: the infinite ring from L and it
+theory: {n: [1, 2, 3], n_overtaking: [1], tol: 1.0e-10, max_iter: 3000, L_extrapolate: 200}  # L_extrapolate: the second ring (1/L to the infinite one)
 
 # --- density grids (chosen): numbers and "start:stop:step" segments (stop included) ---
 grids:
