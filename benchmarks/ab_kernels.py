@@ -42,7 +42,7 @@ def point_args(mod, p, q):
     """The point as this version of the kernels takes it: one KernelPoint, or (older kernels) the
     thresholds of p and q."""
     if "kp" in inspect.signature(getattr(mod.run_group, "py_func", mod.run_group)).parameters:
-        return (kernel_point(p, q),)
+        return (kernel_point(5, p, q),)
     return (threshold(p), threshold(q))
 
 

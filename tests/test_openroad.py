@@ -73,7 +73,7 @@ def test_invariants_step_by_step(vmax, q, rule):
     successes = 0
     for _ in range(400):
         n = hi - lo
-        s0, s1, lo, hi = kernel.step(L, vmax, kernel_point(0.3, q, 0.7, 0.6), rule, x, v,
+        s0, s1, lo, hi = kernel.step(L, vmax, kernel_point(vmax, 0.3, q, 0.7, 0.6), rule, x, v,
                                      lo, hi, vnew, brk, ov, succ, idx, out, s0, s1, lut, acc, -1)
         s0, s1 = np.uint64(s0), np.uint64(s1)
         xs, vs = x[lo:hi], v[lo:hi]
@@ -117,7 +117,7 @@ def test_an_open_road_point_is_one_params_value():
     assert P == Params(100, None, 5, 0.25, 0.5, 400, 100, rule="gap", boundary="open", alpha=0.6, beta=0.7, p0=0.5)
     assert P.start is None and P.extensions() == {"p0": 0.5}
     assert P.stream(3) == open_stream_state(100, 5, 0.25, 0.5, 0.6, 0.7, 3) != P.stream(4)
-    assert P.kernel_point() == kernel_point(0.25, 0.5, 0.6, 0.7, p0=0.5)
+    assert P.kernel_point() == kernel_point(5, 0.25, 0.5, 0.6, 0.7, p0=0.5)
     assert list(P.columns()) == OPEN_COLUMNS[:8] + ["p0"]
     a, b = run_open(P, 3), simulate_open(100, 5, 0.25, 0.5, 0.6, 0.7, 400, 100, 3, "gap", p0=0.5)
     assert a.row() == b.row() and a.row()["p0"] == 0.5

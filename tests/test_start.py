@@ -68,7 +68,7 @@ def test_the_extension_parameters_are_named_only_where_set():
     Q = Params(100, 0.2, 5, 0.25, 0.0, 100, 50, start="jam")
     assert Q.columns()["start"] == "jam" and Q.extensions() == {"start": "jam"}
     assert Q.stream(3) == P.stream(3)  # only the random start draws; the stream key is the same
-    assert kernel_point(0.25, 0.0, start="jam").start == 2
+    assert kernel_point(5, 0.25, 0.0, start="jam").start == 2
     c = Curve(100, 5, 0.25, 0.0, 100, 50, "g", (0.2,))
     assert c.point().keys() >= {"L", "vmax", "p", "q", "rule", "model"} and not set(c.point()) & set(EXTENSIONS)
     cj = Curve(100, 5, 0.25, 0.0, 100, 50, "g", (0.2,), extensions=(("start", "jam"),))

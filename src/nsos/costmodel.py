@@ -52,7 +52,7 @@ def kind(c) -> str:
     road (q > 0; at q = 0 it is the NS model and runs as one)."""
     if c.q > 0:
         return MODELS[getattr(c, "model", DEFAULT_MODEL)].cost_kind
-    return "det" if draws_nothing.py_func(kernel_point(c.p, c.q, **dict(getattr(c, "extensions", ())))) else "ns"
+    return "det" if draws_nothing.py_func(kernel_point(c.vmax, c.p, c.q, **dict(getattr(c, "extensions", ())))) else "ns"
 
 
 def block_updates(c, b) -> int:

@@ -1,12 +1,16 @@
 """The parameters of a point beyond the paper's model, each declared once (docs/extending.md, "A
 parameter of the point"): its type, its default, its tag in curve ids and its meaning.  ``Params``
-(nsos.params) has a field of each name; the kernels receive each in ``params.KernelPoint``; the
-CLI's flags, the config schema's keys and the tables' columns are built from this list."""
+(nsos.params) gets a field of each name from this list; the kernels receive each in
+``params.KernelPoint``; the CLI's flags, the config schema's keys and the tables' columns are built
+from it too.  What a type means -- its check, its config schema, its value in the kernels' record,
+how the command line and a curve id write it -- is :class:`Extension`'s, one branch per type."""
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+
+import numpy as np
 
 #: The start configurations of a ring replica (``start``; the kernels' codes are the index here;
 #: stream.init_state builds them, docs/model.md "Slow-to-start and start configurations")
@@ -39,9 +43,7 @@ class Extension:
     def check(self, value, error=ValueError) -> None:
         """``error`` (params.ParameterError) naming a bad value."""
         if self.type is float:
-            if (not isinstance(value, (int, float)) or isinstance(value, bool) or math.isnan(value)
-                    or not 0 <= value <= 1):
-                raise error(f"{self.name}={value!r} is invalid: {self.name} must lie in [0, 1]")
+            check_probability(self.name, value, error)
         elif value not in self.choices:
             raise error(f"{self.name}={value!r} is invalid: {self.name} must be one of {', '.join(self.choices)}")
 
@@ -50,6 +52,34 @@ class Extension:
         if self.type is float:
             return {"type": "number", "minimum": 0, "maximum": 1, "description": self.help}
         return {"type": "string", "enum": list(self.choices), "description": self.help}
+
+    def kernel_value(self, value, threshold):
+        """What the kernels receive of it (params.KernelPoint): a probability's 32-bit ``threshold``,
+        a choice's index."""
+        if self.type is float:
+            return threshold(value)
+        return np.int64(self.choices.index(value))
+
+    @property
+    def parser(self):
+        """What ``nsos simulate --<name>`` calls on the flag's text (argparse names the flag and the
+        text of a bad one, exit 2): the type itself."""
+        return self.type
+
+    def label(self, value, number_label) -> str:
+        """How a curve id writes its value after the tag: a probability by ``number_label``
+        (plan.label), a choice as itself."""
+        if self.type is float:
+            return number_label(value)
+        return str(value)
+
+
+def check_probability(name, value, error=ValueError) -> None:
+    """``error`` naming ``value`` unless it is a number in [0, 1] (every probability of a point:
+    p, q, alpha, beta and the probability extensions)."""
+    if (not isinstance(value, (int, float, np.integer, np.floating)) or isinstance(value, (bool, np.bool_))
+            or math.isnan(value) or not 0 <= value <= 1):
+        raise error(f"{name}={value!r} is invalid: {name} must lie in [0, 1]")
 
 
 #: The extension parameters, by name (each also a field of Params, and of KernelPoint)
@@ -61,6 +91,5 @@ EXTENSIONS = {e.name: e for e in (
     Extension("p0", float, default_from="p", tag="p0",
               help="braking probability in [0,1] of a vehicle standing at the start of the step (slow-to-start, "
                    "Barlovic et al. 1998; default: p, the paper's model; docs/model.md, \"Slow-to-start and start "
-                   "configurations\")"),
-)}
+                   "configurations\")"),)}
 

@@ -10,7 +10,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .extensions import EXTENSIONS, STARTS, Extension  # noqa: F401 (STARTS, Extension: part of this API)
+from .extensions import EXTENSIONS, STARTS, Extension, check_probability  # noqa: F401 (STARTS, Extension: part of this API)
 from .fields import INT_RANGES, L_MAX, VMAX_MAX  # noqa: F401 (L_MAX, VMAX_MAX: part of this API)
 from .readings import DEFAULT, READINGS
 from .variants import DEFAULT_MODEL, MODELS
@@ -32,12 +32,12 @@ OPEN_FIELDS = ("alpha", "beta")
 OPEN_POINT_COLUMNS = ("L", "vmax", "p", "q", "alpha", "beta", "steps", "discard")
 
 
-#: The point as every kernel receives it (:meth:`Params.kernel_point`): the 32-bit thresholds
-#: (:func:`threshold`) of the random braking ``p`` and of the overtaking (lane-change) probability
-#: ``q``, the open road's entry ``alpha`` and exit ``beta`` (0 on the ring), then every extension
-#: parameter (EXTENSIONS: a threshold or a code).  What a draw decides from them is
-#: nsos.kernels.decisions'.
-KernelPoint = namedtuple("KernelPoint", ("p", "q", "alpha", "beta", *EXTENSIONS))
+#: The point as every kernel receives it (:meth:`Params.kernel_point`): ``vmax``, the 32-bit
+#: thresholds (:func:`threshold`) of the random braking ``p`` and of the overtaking (lane-change)
+#: probability ``q``, the open road's entry ``alpha`` and exit ``beta`` (0 on the ring), then every
+#: extension parameter (EXTENSIONS: a threshold or a code).  What a vehicle and a draw
+#: decide from them is nsos.kernels.decisions'.
+KernelPoint = namedtuple("KernelPoint", ("vmax", "p", "q", "alpha", "beta", *EXTENSIONS))
 
 #: What each field of :class:`Params` means, as ``nsos simulate --help`` says it (its flags are these
 #: fields; tests/test_cli.py checks that every field has a flag or is listed in NOT_FLAGS)
@@ -82,7 +82,7 @@ FIELD_FLAGS = {
     "boundary": (str, "ring", BOUNDARIES),
     "alpha": (float, None, ()),
     "beta": (float, None, ()),
-    **{e.name: (e.type, None, e.choices) for e in EXTENSIONS.values()},
+    **{e.name: (e.parser, None, e.choices) for e in EXTENSIONS.values()},
 }
 
 
@@ -118,11 +118,15 @@ class Params:
     rmax: int = 0
     rule: str = DEFAULT
     model: str = DEFAULT_MODEL
-    start: str | None = None
-    p0: float | None = None
     boundary: str = "ring"
     alpha: float | None = None
     beta: float | None = None
+    # a field for each extension parameter, in the order of EXTENSIONS (None: its default), declared
+    # there and nowhere else
+    for _name, _e in EXTENSIONS.items():
+        __annotations__[_name] = f"{_e.type.__name__} | None"
+        vars()[_name] = None
+    del _name, _e
 
     def __post_init__(self):
         if self.boundary not in BOUNDARIES:
@@ -147,7 +151,7 @@ class Params:
 
     def kernel_point(self) -> KernelPoint:
         """The point as the kernels receive it (KernelPoint; the open-road rates 0 on the ring)."""
-        return kernel_point(self.p, self.q, self.alpha or 0.0, self.beta or 0.0, **self.extensions())
+        return kernel_point(self.vmax, self.p, self.q, self.alpha or 0.0, self.beta or 0.0, **self.extensions())
 
     def extensions(self) -> dict:
         """The extension parameters that differ from the paper's model (EXTENSIONS), by name."""
@@ -183,8 +187,7 @@ class Params:
 
 
 def _prob(name, val):
-    if not isinstance(val, (int, float, np.floating)) or isinstance(val, bool) or math.isnan(val) or not 0 <= val <= 1:
-        raise ParameterError(f"{name}={val!r} is invalid: {name} must lie in [0, 1]")
+    check_probability(name, val, ParameterError)
 
 
 def _int_at_least(name, val, lo):
@@ -244,8 +247,7 @@ def check_params(L, rho, vmax, p, q, steps, discard, rmax=0, model=DEFAULT_MODEL
         raise ParameterError(f"rho={rho!r} is invalid: rho*L rounds to 0 vehicles for L={L}; need rho >= {0.5 / L:g}")
     _check_int("vmax", vmax)
     for name, val in (("p", p), ("q", q)):
-        if not isinstance(val, (int, float, np.floating)) or math.isnan(val) or not (0 <= val <= 1):
-            raise ParameterError(f"{name}={val!r} is invalid: {name} must lie in [0, 1]")
+        _prob(name, val)
     _check_int("steps", steps)
     if not _is_int(discard) or discard < 0 or discard >= steps:
         raise ParameterError(f"discard={discard!r} is invalid: discard must be an integer in [0, steps-1] = [0, {steps - 1}]")
@@ -279,17 +281,12 @@ def set_extensions(values: dict) -> dict:
             if values.get(e.name) is not None and values[e.name] != e.default_of(values)}
 
 
-def kernel_point(p, q, alpha=0.0, beta=0.0, **extensions) -> KernelPoint:
-    """The KernelPoint of these probabilities and extension parameters (by name; missing: their defaults)."""
+def kernel_point(vmax, p, q, alpha=0.0, beta=0.0, **extensions) -> KernelPoint:
+    """The KernelPoint of ``vmax``, these probabilities and extension parameters (by name; missing:
+    their defaults)."""
     ext = resolve_extensions({"p": p, "q": q, **extensions}, None)
-    return KernelPoint(threshold(p), threshold(q), threshold(alpha), threshold(beta),
-                       *(_kernel_value(e, ext[e.name]) for e in EXTENSIONS.values()))
-
-
-def _kernel_value(e: Extension, value):
-    """What the kernels receive of an extension parameter: a probability's 32-bit threshold, a
-    choice's index."""
-    return threshold(value) if e.type is float else np.int64(e.choices.index(value))
+    return KernelPoint(np.int64(vmax), threshold(p), threshold(q), threshold(alpha), threshold(beta),
+                       *(e.kernel_value(ext[e.name], threshold) for e in EXTENSIONS.values()))
 
 
 def check_rule(rule, model: str = DEFAULT_MODEL) -> None:

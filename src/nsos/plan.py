@@ -67,7 +67,7 @@ class Curve:
         if self.rmax:
             s += f"_r{self.rmax}g{self.g_every}"
         s += f"_{self.grid}"
-        s += "".join(f"_{EXTENSIONS[k].tag}{label(v) if isinstance(v, float) else v}" for k, v in self.extensions)
+        s += "".join(f"_{EXTENSIONS[k].tag}{EXTENSIONS[k].label(v, label)}" for k, v in self.extensions)
         return s + VARIANTS[self.variant].suffix
 
     def simulated_steps(self) -> int:

@@ -5,8 +5,10 @@
   lanes.py      the fast structure-of-arrays implementation of the same rules (many replicas per
                 call), bit-identical to rules.py per replica
   stream.py     the per-replica random stream and the random initial state, shared by all
-  decisions.py  what a draw decides (braking, overtaker, the flag byte) and when a point draws
-                nothing (p = q = 0), shared by all
+  decisions.py  the rules of one vehicle (acceleration, braking to the gap, random braking by
+                state, rule 2(II)'s success test and failure branch, rule 4's swap), what a draw
+                decides (braking, overtaker, the flag byte) and when a point draws nothing: called
+                by every kernel, which owns only its layout, boundary and counting
   counters.py   the counters of a ring replica and how a step adds to them, shared by all
   twolane.py    the two-lane road (a driving and a passing lane), one replica per numba task
   openroad.py   NS and NSOS between an entrance and an exit (the open road), one replica, with

@@ -1,6 +1,16 @@
-"""The random decisions of a step, each stated once for every kernel (docs/model.md, "The random
-stream"): which half of a vehicle's 64-bit draw decides what, how a probability is compared, the
-flag byte the structure-of-arrays rows read, and when a point draws no random number at all.
+"""The rules of a step, each stated once for every kernel (docs/model.md): the decisions of one
+vehicle from its local state (its velocity at t, its gap or headway, its leader's new velocity) and
+the point's record, and the random decisions (docs/model.md, "The random stream"): which half of a
+vehicle's 64-bit draw decides what, how a probability is compared, the flag byte the
+structure-of-arrays rows read, and when a point draws no random number at all.
+
+Every kernel -- the scalar ring (``rules.py``, the specification), the structure-of-arrays lanes
+(``lanes.py``), the two-lane road (``twolane.py``) and the open road (``openroad.py``) -- calls these
+functions and writes no rule line of its own; a kernel owns its layout, its boundary and its
+counting.  They are inlined (``inline="always"``: numba copies them into the caller before it
+types it, so the lanes' row loops still vectorise), and the arithmetic ones take the caller's
+integer type ``I`` (the lanes' int16 or int32, ``I64`` elsewhere): numba widens ``v + 1`` to int64,
+and the cast back keeps a lane's vector narrow.
 
 A probability ``prob`` is the 32-bit threshold ``round(prob * 2**32)`` (``params.threshold``); an
 event happens when its 32-bit half of the draw lies below it.  Bits 32..63 decide the random braking
@@ -19,7 +29,13 @@ for bit.
 import numpy as np
 from numba import int64, njit, uint64
 
-from nsos.vector_width import has_avx512  # absolute: benchmarks/ab_kernels.py loads this folder as a package of its own
+from nsos.readings import READINGS  # absolute: benchmarks/ab_kernels.py loads this folder as a package of its own
+from nsos.vector_width import has_avx512
+
+#: the kernels take a reading of rule 2(II) (nsos.readings) as its index in READINGS
+RULE_HEADWAY, RULE_GAP, RULE_NS_FAILURE = (READINGS.index(r) for r in ("headway", "gap", "ns-failure"))
+#: the integer type of the kernels that keep their state in int64 (the lanes pass int16 or int32)
+I64 = int64
 
 LOW32 = uint64(0xFFFFFFFF)
 #: AVX-512 compares unsigned 64-bit lanes into mask registers, which store bytes directly; AVX2 has
@@ -46,16 +62,25 @@ def brakes_nothing(kp):
 
 
 @njit(inline="always")
-def slow_to_start(kp):
-    """p0 != p: the braking depends on the velocity (the structure-of-arrays rows take their own path)."""
+def velocity_dependent(kp):
+    """Whether the braking of the point depends on the vehicle's velocity (:func:`brake_threshold`
+    is not p for every vehicle): the structure-of-arrays rows then take their per-lane path."""
     return kp.p0 != kp.p
 
 
 @njit(inline="always")
 def brake_threshold(v, kp):
     """The braking threshold of a vehicle whose velocity at the start of the step is ``v``: p0 if it
-    stands (v = 0), else p (Barlovic et al. 1998; docs/model.md, "Slow-to-start")."""
+    stands (v = 0; Barlovic et al. 1998; docs/model.md, "Slow-to-start"), else p."""
     return kp.p0 if v == 0 else kp.p
+
+
+@njit(inline="always")
+def brake_by_velocity(v, kp, at_p, at_p0):
+    """The random braking :func:`brake_threshold` gives a vehicle at velocity ``v`` from the
+    decisions of one draw at p (``at_p``) and at p0 (``at_p0``): for the rows that draw once for
+    lanes of different velocities (``lanes._draws_by_velocity``)."""
+    return at_p0 if v == 0 else at_p
 
 
 @njit(inline="always")
@@ -104,3 +129,85 @@ def brake_bit(flag):
 def is_overtaker(flag):
     """Whether the flag byte says overtaker (FLAG_OVERTAKER, the byte's higher bit)."""
     return flag >= FLAG_OVERTAKER
+
+
+# ---------------------------------------------------------------------------------------------------
+# The rules of one vehicle (docs/model.md, "The rules"): rule 1, 2(I), 2(II) and 3
+
+
+@njit(inline="always")
+def accelerate(I, v, vmax):
+    """Rule 1: the wished velocity min(v + 1, vmax) of a vehicle at velocity ``v``."""
+    return min(I(v + 1), vmax)
+
+
+@njit(inline="always")
+def slow_down(I, vn, brake):
+    """Rule 3: one cell less where the random braking ``brake`` (0/1 or a bool) decided so and the
+    vehicle moves."""
+    return I(vn - (brake & (vn > 0)))
+
+
+@njit(inline="always")
+def drive(I, v1, g, brake):
+    """Rules 2(I) and 3 of an ordinary vehicle: its wished velocity ``v1`` (:func:`accelerate`)
+    braked to its gap ``g`` (the empty cells ahead), then the random braking."""
+    return slow_down(I, min(v1, g), brake)
+
+
+@njit(inline="always")
+def passes(overtaker, v1, reach, lead_ok, ahead_new, target):
+    """Rule 2(II)'s success test: the vehicle is an ``overtaker`` (its draw), with its wished
+    velocity ``v1`` it would reach beyond its leader's new cell (v1 > reach, reach = headway h + the
+    leader's new velocity), its leader did not overtake in this step (``lead_ok``) and the cell
+    ``target`` in front of the leader's new cell is empty at t + 1: the nearest vehicle ahead of the
+    leader at t + 1 is not in it (its new cell ``ahead_new``)."""
+    return overtaker & (v1 > reach) & lead_ok & (ahead_new != target)
+
+
+@njit(inline="always")
+def pass_speed(I, reach):
+    """The velocity of a successful overtaker: into the cell in front of its leader's new cell."""
+    return I(reach + 1)
+
+
+@njit(inline="always")
+def reading_back(rule):
+    """How many cells further back than the headway reading the failure branch of reading ``rule``
+    stays (1 for "gap": the printed formula with d = empty cells; docs/model.md)."""
+    return rule == RULE_GAP
+
+
+@njit(inline="always")
+def reading_ns_failure(rule):
+    """Whether the failure branch of reading ``rule`` is the ordinary rule 2(I) (ns-failure)."""
+    return rule == RULE_NS_FAILURE
+
+
+@njit(inline="always")
+def failure_speed(I, h, reach, v1, lead_passed, back, ns_failure, brake):
+    """Rule 2(II)'s failure branch: the velocity of an overtaker that does not pass (headway ``h`` to
+    its leader, reach = h + the leader's new velocity, wished velocity ``v1``), braked by the same
+    random decision ``brake`` as an ordinary vehicle.  As an ordinary vehicle where ``ns_failure``
+    (:func:`reading_ns_failure`: min(v1, h - 1), the gap at t), else behind the leader's new cell,
+    or behind the vehicle it passed where the leader overtook in this step (``lead_passed``), and
+    ``back`` cells further (:func:`reading_back`)."""
+    follow = I(I(I(reach - 1) - lead_passed) - back)
+    v2 = max(min(I(h - 1) if ns_failure else follow, v1), I(0))
+    return slow_down(I, v2, brake)
+
+
+@njit(inline="always")
+def swap_successes(x, v, succ, idx, nov):
+    """Rule 4's swaps in a vehicle list: each successful overtaker among the ``nov`` slots of ``idx``
+    takes the slot ahead of the vehicle it passed (successes are never adjacent, so the swaps are
+    disjoint).  The lanes fuse the same swap into their rows (``lanes._row_overtake``)."""
+    for i in range(nov):
+        j = idx[i]
+        if succ[j] != 0:
+            tx = x[j]
+            x[j] = x[j + 1]
+            x[j + 1] = tx
+            tv = v[j]
+            v[j] = v[j + 1]
+            v[j + 1] = tv

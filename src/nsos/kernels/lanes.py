@@ -42,9 +42,9 @@ from numba.extending import overload
 
 from nsos.vector_width import vector_bytes
 from .counters import C_DRAWS, C_PAIRS, C_VSUM, C_VSUM_TRANSIENT, D_OCC, D_PASS, D_STOPPED, N_COUNTERS, step_sums
-from .decisions import (FLAG_BRAKE, FLAG_OVERTAKER, brake_bit, brakes, brakes_nothing, draws_nothing, flag_byte,
-                        is_overtaker, slow_to_start)
-from .rules import RULE_GAP, RULE_NS_FAILURE
+from .decisions import (FLAG_BRAKE, FLAG_OVERTAKER, RULE_GAP, RULE_NS_FAILURE, accelerate, brake_bit, brake_by_velocity,
+                        brake_threshold, brakes, brakes_nothing, draws_nothing, failure_speed, flag_byte, is_overtaker,
+                        pass_speed, passes, slow_down, velocity_dependent)
 from .stream import init_state, next_draw
 
 
@@ -148,24 +148,25 @@ def _draws(pthr, qthr, S0, S1, FLAGS, N, R):
 
 
 @njit(cache=True, **_ROW)
-def _draws_slow_to_start(pthr, qthr, p0thr, S0, S1, FLAGS, V, N, R):
-    """``_draws`` where p0 != p: a lane's brake bit depends on its own velocity at t (``V``), which
-    the K readings of a replica do not share.  The D drawing lanes store both decisions of their
-    high half (FLAG_BRAKE at p, bit 2 at p0), every lane copies them, and each lane then keeps the
-    one its velocity selects, so the readings still share every random number."""
+def _draws_by_velocity(kp, S0, S1, FLAGS, V, N, R):
+    """``_draws`` where the braking depends on the velocity (``decisions.velocity_dependent``): a
+    lane's brake bit depends on its own velocity at t (``V``), which the K readings of a replica do
+    not share.  The D drawing lanes store both decisions of their high half (FLAG_BRAKE at p, bit 2
+    at p0), every lane copies them, and each lane then keeps the one its velocity selects
+    (``decisions.brake_by_velocity``), so the readings still share every random number."""
     D = uint64(S0.shape[0])
     for j in range(N):
         can = (j >= 1) & (j <= N - 2)
         row = uint64(j) * R
         for r in range(D):
             rnd, S0[r], S1[r] = next_draw(S0[r], S1[r])
-            FLAGS[row + r] = np.uint8(flag_byte(rnd, pthr, qthr, can)) | np.uint8(brakes(rnd, p0thr) * 4)
+            FLAGS[row + r] = np.uint8(flag_byte(rnd, kp.p, kp.q, can)) | np.uint8(brakes(rnd, kp.p0) * 4)
         for o in range(row + D, row + R, D):
             for r in range(D):
                 FLAGS[o + r] = FLAGS[row + r]
         for r in range(R):
             fl = np.int64(FLAGS[row + r])
-            FLAGS[row + r] = np.uint8((fl & FLAG_OVERTAKER) | ((fl >> 2) if V[row + r] == 0 else (fl & FLAG_BRAKE)))
+            FLAGS[row + r] = np.uint8((fl & FLAG_OVERTAKER) | brake_by_velocity(V[row + r], kp, fl & FLAG_BRAKE, fl >> 2))
 
 
 @njit(cache=True, **_ROW)
@@ -178,11 +179,12 @@ def _row_brakes(pthr, S0, S1, FLAGS, R):
 
 
 @njit(cache=True, **_ROW)
-def _row_brakes_slow_to_start(pthr, p0thr, S0, S1, FLAGS, V, row, R):
-    """``_row_brakes`` where p0 != p: the threshold of each lane by its velocity at t (V's row)."""
+def _row_brakes_by_velocity(kp, S0, S1, FLAGS, V, row, R):
+    """``_row_brakes`` where the braking depends on the velocity: each lane's threshold by its
+    velocity at t (V's row; ``decisions.brake_threshold``)."""
     for r in range(R):
         rnd, S0[r], S1[r] = next_draw(S0[r], S1[r])
-        FLAGS[r] = brakes(rnd, p0thr if V[row + r] == 0 else pthr)
+        FLAGS[r] = brakes(rnd, brake_threshold(V[row + r], kp))
 
 
 @njit(cache=True, **_ROW)
@@ -193,9 +195,8 @@ def _row_ns(I, lead_off, vmax, X, row, X_lead, lead, V, FLAGS, vs, zeros, R):
         xr = X[row + r]
         g = I(I(X_lead[lead + r] + lead_off) - xr - 1)
         zeros[r] += g == 0
-        vn = min(I(V[row + r] + 1), vmax)
-        vn = min(vn, g)
-        vn = I(vn - (brake_bit(FLAGS[r]) & (vn > 0)))
+        vn = min(accelerate(I, V[row + r], vmax), g)
+        vn = slow_down(I, vn, brake_bit(FLAGS[r]))  # the flag loaded after the gap: the order LLVM schedules best
         V[row + r] = vn
         X[row + r] = I(xr + vn)
         vs[r] += vn
@@ -208,8 +209,7 @@ def _row_deterministic(I, lead_off, vmax, X, row, X_lead, lead, V, vs, zeros, R)
         xr = X[row + r]
         g = I(I(X_lead[lead + r] + lead_off) - xr - 1)
         zeros[r] += g == 0
-        vn = min(I(V[row + r] + 1), vmax)
-        vn = min(vn, g)
+        vn = min(accelerate(I, V[row + r], vmax), g)  # rules 1 and 2(I); no random braking
         V[row + r] = vn
         X[row + r] = I(xr + vn)
         vs[r] += vn
@@ -225,11 +225,11 @@ def _step_ns(I, L, N, vmax, kp, X, V, FLAGS, S0, S1, x0, vs, zeros):
     for r in range(R):
         x0[r] = X[r]  # slot 0 moves first; slot N-1 needs where it was
     pthr = kp.p
-    if slow_to_start(kp):
+    if velocity_dependent(kp):
         for j in range(N - 1):
-            _row_brakes_slow_to_start(pthr, kp.p0, S0, S1, FLAGS, V, uint64(j) * R, R)
+            _row_brakes_by_velocity(kp, S0, S1, FLAGS, V, uint64(j) * R, R)
             _row_ns(I, I(0), vmax_, X, uint64(j) * R, X, uint64(j + 1) * R, V, FLAGS, vs, zeros, R)
-        _row_brakes_slow_to_start(pthr, kp.p0, S0, S1, FLAGS, V, uint64(N - 1) * R, R)
+        _row_brakes_by_velocity(kp, S0, S1, FLAGS, V, uint64(N - 1) * R, R)
         _row_ns(I, L_, vmax_, X, uint64(N - 1) * R, x0, uint64(0), V, FLAGS, vs, zeros, R)
     elif not brakes_nothing(kp):
         for j in range(N - 1):
@@ -249,9 +249,8 @@ def _row_ordinary(I, lead_off, vmax, X, row, lead, V, VN, FLAGS, zeros, R):
     for r in range(R):
         g = I(I(X[lead + r] + lead_off) - X[row + r] - 1)
         zeros[r] += g == 0
-        vn = min(I(V[row + r] + 1), vmax)
-        vn = min(vn, g)
-        VN[row + r] = I(vn - (brake_bit(FLAGS[row + r]) & (vn > 0)))
+        vn = min(accelerate(I, V[row + r], vmax), g)
+        VN[row + r] = slow_down(I, vn, brake_bit(FLAGS[row + r]))
 
 
 @njit(cache=True, **_ROW)
@@ -276,14 +275,13 @@ def _row_overtake(I, vmax, BK, bk, NF, nf, B, U, VN_w, X_new, V_w, SU_w, zeros, 
         vl = B[vn_ + lead + r]
         xl = B[x + lead + r]
         h = I(xl - xo)
-        v1 = min(I(B[v + row + r] + 1), vmax)
+        v1 = accelerate(I, B[v + row + r], vmax)
         fl = U[f + row + r]
         brake = I(brake_bit(fl))
         ov = is_overtaker(fl)
         # rules 1 and 2(I): the gap is h - 1
         zeros[r] += h == 1
-        vn = min(v1, I(h - 1))
-        vn = I(vn - (brake & (vn > 0)))
+        vn = slow_down(I, min(v1, I(h - 1)), brake)
         # rule 2(II)
         reach = I(h + vl)  # distance to the leader's new cell
         lead_ok = U[lead + r] == 0
@@ -295,11 +293,9 @@ def _row_overtake(I, vmax, BK, bk, NF, nf, B, U, VN_w, X_new, V_w, SU_w, zeros, 
         xa_ahead2 = I(I(B[x + ahead2 + r] + ao2) + B[vn_ + ahead2 + r])
         xa = xa_ahead2 if ahead_passed else xa_ahead
         target = I(xl + vl + 1)  # the cell in front of the leader's new cell
-        good = ov & (v1 > reach) & lead_ok & (xa != target)
-        follow = I(I(I(reach - 1) - lead_passed) - _per_lane(BK, bk, r))
-        v2 = max(min(I(h - 1) if _per_lane(NF, nf, r) != 0 else follow, v1), I(0))
-        v2 = I(v2 - (brake & (v2 > 0)))
-        vo = I(reach + 1) if good else v2
+        good = passes(ov, v1, reach, lead_ok, xa, target)
+        v2 = failure_speed(I, h, reach, v1, lead_passed, _per_lane(BK, bk, r), _per_lane(NF, nf, r) != 0, brake)
+        vo = pass_speed(I, reach) if good else v2
         vo = vo if ov else vn
         VN_w[row + r] = vo
         SU_w[row + r] = good
@@ -361,8 +357,8 @@ def _step_nsos(I, L, N, vmax, kp, R, buf, U, x, xn, v, vn_, f, BK, bk, NF, nf, S
     vmax_ = I(vmax)
     # the draws of the step; rules 1 and 2(I) for slots N-1 and 0, which never overtake and are the
     # first ones the backward pass reads
-    if slow_to_start(kp):
-        _draws_slow_to_start(kp.p, kp.q, kp.p0, S0, S1, FLAGS, V, N, R)
+    if velocity_dependent(kp):
+        _draws_by_velocity(kp, S0, S1, FLAGS, V, N, R)
     else:
         _draws(kp.p, kp.q, S0, S1, FLAGS, N, R)
     _row_ordinary(I, L_, vmax_, X, uint64(N - 1) * R, uint64(0), V, VN, FLAGS, zeros, R)

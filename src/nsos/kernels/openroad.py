@@ -21,9 +21,9 @@ exit beta (de Gier & Nienhuis 1999; Evans, Rajewsky & Speer 1999), whose current
 import numpy as np
 from numba import njit
 
-from .decisions import brake_threshold, brakes, draws_nothing, overtakes
+from .decisions import (I64, accelerate, brake_threshold, brakes, draws_nothing, drive, failure_speed, overtakes,
+                        pass_speed, passes, reading_back, reading_ns_failure, swap_successes)
 from .counters import D_OCC, D_PASS, D_STOPPED
-from .rules import failure_speed, swap_successes
 from .stream import next_draw
 
 # counters of a run, summed over the sampled steps
@@ -74,11 +74,8 @@ def step(L, vmax, kp, rule, x, v, lo, hi, vnew, brk, ov, succ, idx, out, s0, s1,
         brk[j] = brake
         ov[j] = o
         succ[j] = 0
-        v1 = min(v[j] + 1, vmax)
         g = (x[j + 1] - x[j] - 1) if j < front else vmax
-        vn = min(v1, g)
-        vn -= brake & (vn > 0)
-        vnew[j] = vn
+        vnew[j] = drive(I64, accelerate(I64, v[j], vmax), g, brake)
         if o:
             idx[nov] = j
             nov += 1
@@ -88,7 +85,7 @@ def step(L, vmax, kp, rule, x, v, lo, hi, vnew, brk, ov, succ, idx, out, s0, s1,
     # the front vehicle at the exit
     leaves = False
     if hi > lo:
-        v1 = min(v[front] + 1, vmax)
+        v1 = accelerate(I64, v[front], vmax)
         if x[front] + v1 >= L:
             if leave_ok:
                 leaves = True
@@ -97,28 +94,29 @@ def step(L, vmax, kp, rule, x, v, lo, hi, vnew, brk, ov, succ, idx, out, s0, s1,
                 vnew[front] = L - 1 - x[front]
     # rule 2(II), from the front backwards (rules.step_nsos; the target must lie inside the road)
     nsucc = 0
+    back = reading_back(rule)
+    ns_failure = reading_ns_failure(rule)
     for i in range(nov - 1, -1, -1):
         j = idx[i]
         jl = j + 1
         vl = vnew[jl]
         h = x[jl] - x[j]
-        v1 = min(v[j] + 1, vmax)
+        v1 = accelerate(I64, v[j], vmax)
         reach = h + vl
+        # a leader that leaves the road counts as one that overtook: no target behind it
         lead_ok = succ[jl] == 0 and not (leaves and jl == front)
         target = x[jl] + vl + 1
-        if v1 > reach and lead_ok and target < L:
-            k = jl + 1
-            if k < hi and succ[k] != 0:
-                k += 1
-            free = True
-            if k < hi:
-                free = x[k] + vnew[k] != target
-            if free:
-                vnew[j] = reach + 1
-                succ[j] = 1
-                nsucc += 1
-                continue
-        v2 = failure_speed(rule, h, reach, v1, succ[jl] == 0, brk[j])
+        k = jl + 1
+        if k < hi and succ[k] != 0:
+            k += 1
+        xa = x[k] + vnew[k] if k < hi else -1  # no vehicle ahead of the leader: nothing in the target
+        # the target must lie inside the road
+        if passes(True, v1, reach, lead_ok and target < L, xa, target):
+            vnew[j] = pass_speed(I64, reach)
+            succ[j] = 1
+            nsucc += 1
+            continue
+        v2 = failure_speed(I64, h, reach, v1, succ[jl] != 0, back, ns_failure, brk[j])
         if leaves and jl == front:
             v2 = min(v2, L - 1 - x[j])  # behind a leaving vehicle: at most to the last cell
         vnew[j] = v2

@@ -15,13 +15,10 @@ random number is drawn at all (``stream.py`` describes the stream).  A point arr
 import numpy as np
 from numba import njit, uint64
 
-from nsos.readings import READINGS  # absolute: benchmarks/ab_kernels.py loads this folder as a package of its own
 from .counters import C_PAIRS, N_COUNTERS, count_step, record_ring
-from .decisions import brake_threshold, brakes, brakes_nothing, draws_nothing, overtakes
+from .decisions import (I64, accelerate, brake_threshold, brakes, brakes_nothing, draws_nothing, drive, failure_speed,
+                        overtakes, pass_speed, passes, reading_back, reading_ns_failure, swap_successes)
 from .stream import init_state, next_draw
-
-#: the kernels take a reading of rule 2(II) (nsos.readings) as its index in READINGS
-RULE_HEADWAY, RULE_GAP, RULE_NS_FAILURE = (READINGS.index(r) for r in ("headway", "gap", "ns-failure"))
 
 
 @njit(inline="always")
@@ -52,11 +49,11 @@ def step_ns(L, N, vmax, kp, x, v, s0, s1):
         if g < 0:
             g += L
         zeros += g == 0
-        vn = min(v[j] + 1, vmax)
-        vn = min(vn, g)
+        brake = False
         if use_rng:
             r, s0, s1 = next_draw(s0, s1)
-            vn -= brakes(r, brake_threshold(v[j], kp)) & (vn > 0)
+            brake = brakes(r, brake_threshold(v[j], kp))
+        vn = drive(I64, accelerate(I64, v[j], vmax), g, brake)
         v[j] = vn
         xn = x[j] + vn
         if xn >= L:
@@ -92,10 +89,7 @@ def step_nsos(L, N, vmax, kp, rule, x, v, ov, succ, vnew, brk, idx, s0, s1):
             brake = brakes(r, brake_threshold(v[j], kp))
             # slots 0 and N-1 are ordinary all the time (paper, end of section 2)
             o = overtakes(r, kp.q) & (j >= 1) & (j <= N - 2)
-        vn = min(v[j] + 1, vmax)
-        vn = min(vn, g)
-        vn -= brake & (vn > 0)
-        vnew[j] = vn
+        vnew[j] = drive(I64, accelerate(I64, v[j], vmax), g, brake)
         brk[j] = brake
         ov[j] = o
         succ[j] = 0
@@ -104,6 +98,8 @@ def step_nsos(L, N, vmax, kp, rule, x, v, ov, succ, vnew, brk, idx, s0, s1):
     # rule 2(II): overtakers from the front of each chain backwards.  Slots N-1 and 0 are
     # ordinary, so descending order always finds the leader (and the leader's leader) done.
     nsucc = 0
+    back = reading_back(rule)
+    ns_failure = reading_ns_failure(rule)
     for i in range(nov - 1, -1, -1):
         j = idx[i]
         jl = j + 1
@@ -111,31 +107,30 @@ def step_nsos(L, N, vmax, kp, rule, x, v, ov, succ, vnew, brk, idx, s0, s1):
         h = x[jl] - x[j]
         if h <= 0:
             h += L
-        v1 = min(v[j] + 1, vmax)
+        v1 = accelerate(I64, v[j], vmax)
         reach = h + vl  # distance to the leader's new cell
         lead_ok = succ[jl] == 0
-        if v1 > reach and lead_ok:
-            # the cell in front of the leader's new cell must be empty at t+1: its nearest
-            # vehicle ahead at t+1 is slot j+2, or j+3 when j+2 itself jumped over j+3
-            k = jl + 1
+        # the cell in front of the leader's new cell must be empty at t+1: its nearest vehicle
+        # ahead at t+1 is slot j+2, or j+3 when j+2 itself jumped over j+3
+        k = jl + 1
+        if k == N:
+            k = 0
+        if succ[k] != 0:
+            k += 1
             if k == N:
                 k = 0
-            if succ[k] != 0:
-                k += 1
-                if k == N:
-                    k = 0
-            xa = x[k] + vnew[k]
-            if xa >= L:
-                xa -= L
-            target = x[jl] + vl + 1
-            if target >= L:
-                target -= L
-            if xa != target:
-                vnew[j] = reach + 1
-                succ[j] = 1
-                nsucc += 1
-                continue
-        vnew[j] = failure_speed(rule, h, reach, v1, lead_ok, brk[j])
+        xa = x[k] + vnew[k]
+        if xa >= L:
+            xa -= L
+        target = x[jl] + vl + 1
+        if target >= L:
+            target -= L
+        if passes(True, v1, reach, lead_ok, xa, target):
+            vnew[j] = pass_speed(I64, reach)
+            succ[j] = 1
+            nsucc += 1
+        else:
+            vnew[j] = failure_speed(I64, h, reach, v1, not lead_ok, back, ns_failure, brk[j])
     # rule 4: movement, then successful overtakers swap slots with the vehicle they passed
     vs = 0
     for j in range(N):
@@ -149,37 +144,6 @@ def step_nsos(L, N, vmax, kp, rule, x, v, ov, succ, vnew, brk, idx, s0, s1):
     if nsucc > 0:
         swap_successes(x, v, succ, idx, nov)
     return s0, s1, vs, zeros, nov, nsucc
-
-
-@njit(inline="always")
-def failure_speed(rule, h, reach, v1, lead_ok, brake):
-    """Rule 2(II)'s failure branch: the velocity of an overtaker that does not pass, under the
-    reading ``rule`` (headway h to its leader, reach = h + the leader's new velocity, v1 = min(v + 1,
-    vmax), ``lead_ok``: the leader did not overtake in this step), braked by ``brake``."""
-    if rule == RULE_NS_FAILURE:
-        v2 = min(h - 1, v1)  # as an ordinary vehicle: the gap at time t
-    else:
-        # behind the leader's new cell (behind the vehicle it passed, if it succeeded); the
-        # printed formula with d = empty cells ("gap") stays one more cell back
-        v2 = max(0, min(reach - (1 if lead_ok else 2) - (rule == RULE_GAP), v1))
-    if brake and v2 > 0:
-        v2 -= 1
-    return v2
-
-
-@njit(inline="always")
-def swap_successes(x, v, succ, idx, nov):
-    """Rule 4's swaps: each successful overtaker among the ``nov`` of ``idx`` takes the slot ahead of
-    the vehicle it passed (successes are never adjacent, so the swaps are disjoint)."""
-    for i in range(nov):
-        j = idx[i]
-        if succ[j] != 0:
-            tx = x[j]
-            x[j] = x[j + 1]
-            x[j + 1] = tx
-            tv = v[j]
-            v[j] = v[j + 1]
-            v[j + 1] = tv
 
 
 @njit(inline="always")

@@ -29,7 +29,7 @@ import numpy as np
 from numba import njit, prange
 
 from .counters import C_PAIRS, N_COUNTERS, count_step
-from .decisions import brake_threshold, brakes, draws_nothing, overtakes
+from .decisions import I64, accelerate, brake_threshold, brakes, draws_nothing, drive, overtakes
 from .stream import init_positions, next_draw
 
 # Counter slots beyond counters.py's (which keep their meaning: C_DRAWS counts the moves to the passing
@@ -105,7 +105,7 @@ def _decide_up(L, vmax, pos, vid, cnt, v, X, flag, move, target, lap):
         g = _ahead(pos, 0, k, n, L) - x - 1
         zeros += g == 0
         i = vid[0, k]
-        cand = (flag[i] != 0) & (g < min(v[i] + 1, vmax))
+        cand = (flag[i] != 0) & (g < accelerate(I64, v[i], vmax))
         mv = False
         if cand:
             a = np.searchsorted(pos[1, :m], x)
@@ -183,9 +183,7 @@ def _drive(L, vmax, npos, nvid, n, v, X, brake, pos, vid, ln):
         xl = npos[ln, k + 1] if k + 1 < n else x0_old + L
         g = xl - x - 1
         i = nvid[ln, k]
-        vn = min(v[i] + 1, vmax)
-        vn = min(vn, g)
-        vn -= (brake[i] != 0) & (vn > 0)
+        vn = drive(I64, accelerate(I64, v[i], vmax), g, brake[i] != 0)
         v[i] = vn
         X[i] += vn
         npos[ln, k] = x + vn
