@@ -47,10 +47,11 @@ def initial_state(L, N, vmax, start, rng):
     raise ValueError(start)
 
 
-def step(L, vmax, pthr, qthr, x, v, rng, rule="headway", p0thr=None):
+def step(L, vmax, pthr, qthr, x, v, rng, rule="headway", p0thr=None, cruise=False):
     """One step of the rules; returns (x', v', overtaker flags, success flags) (flags by old slot).
     ``rule`` is the reading of the failure branch of rule 2(II) (docs/model.md); ``p0thr`` the
-    braking threshold of a vehicle standing at t (slow-to-start; None: pthr)."""
+    braking threshold of a vehicle standing at t (slow-to-start; None: pthr); ``cruise``: a vehicle
+    moving at vmax at t never brakes at random (cruise control; its draw is still made)."""
     N = len(x)
     p0thr = pthr if p0thr is None else p0thr
     use_rng = pthr != 0 or qthr != 0 or p0thr != 0
@@ -58,7 +59,7 @@ def step(L, vmax, pthr, qthr, x, v, rng, rule="headway", p0thr=None):
     for j in range(N):
         if use_rng:
             r = rng.next()
-            brake[j] = (r >> 32) < (p0thr if v[j] == 0 else pthr)
+            brake[j] = (r >> 32) < (p0thr if v[j] == 0 else pthr) and not (cruise and v[j] == vmax)
             ov[j] = qthr != 0 and (r & 0xFFFFFFFF) < qthr and 1 <= j <= N - 2
     new_v = [None] * N
     succ = [False] * N
@@ -103,12 +104,12 @@ def step(L, vmax, pthr, qthr, x, v, rng, rule="headway", p0thr=None):
     return nx, nv, ov, succ
 
 
-def run(L, N, vmax, pthr, qthr, steps, s0, s1, rule="headway", p0thr=None, start="random"):
+def run(L, N, vmax, pthr, qthr, steps, s0, s1, rule="headway", p0thr=None, start="random", cruise=False):
     """Trajectory [(x, v, ov, succ)] for t = 1..steps, after the initial (x, v) at t = 0."""
     rng = Xoroshiro128Plus(s0, s1)
     x, v = initial_state(L, N, vmax, start, rng)
     out = [(list(x), list(v), [False] * N, [False] * N)]
     for _ in range(steps):
-        x, v, ov, su = step(L, vmax, pthr, qthr, x, v, rng, rule, p0thr)
+        x, v, ov, su = step(L, vmax, pthr, qthr, x, v, rng, rule, p0thr, cruise)
         out.append((list(x), list(v), ov, su))
     return out

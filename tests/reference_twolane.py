@@ -29,7 +29,7 @@ def initial_state(L, N, rng):
             "target": list(range(N)), "ahead": [0] * N}
 
 
-def step(L, vmax, pthr, qthr, s, rng, p0thr=None):
+def step(L, vmax, pthr, qthr, s, rng, p0thr=None, cruise=False):
     """One step in place; returns the number of passes completed.  ``p0thr``: the braking threshold
     of a vehicle standing at the start of the step (slow-to-start; None: ``pthr``, the NS braking)."""
     N = len(s["x"])
@@ -39,7 +39,7 @@ def step(L, vmax, pthr, qthr, s, rng, p0thr=None):
     if pthr != 0 or qthr != 0 or p0thr != 0:
         for i in range(N):
             r = rng.next()
-            brake[i] = (r >> 32) < (p0thr if v[i] == 0 else pthr)
+            brake[i] = (r >> 32) < (p0thr if v[i] == 0 else pthr) and not (cruise and v[i] == vmax)
             flag[i] = (r & 0xFFFFFFFF) < qthr
     occ = [[None] * L, [None] * L]
     for i in range(N):
@@ -81,12 +81,12 @@ def step(L, vmax, pthr, qthr, s, rng, p0thr=None):
     return passes
 
 
-def run(L, N, vmax, pthr, qthr, steps, s0, s1, p0thr=None):
+def run(L, N, vmax, pthr, qthr, steps, s0, s1, p0thr=None, cruise=False):
     """[(x, v, lane, passes)] by vehicle id for t = 0..steps (passes of t = 0: 0)."""
     rng = Xoroshiro128Plus(s0, s1)
     s = initial_state(L, N, rng)
     out = [(list(s["x"]), list(s["v"]), list(s["lane"]), 0)]
     for _ in range(steps):
-        k = step(L, vmax, pthr, qthr, s, rng, p0thr)
+        k = step(L, vmax, pthr, qthr, s, rng, p0thr, cruise)
         out.append((list(s["x"]), list(s["v"]), list(s["lane"]), k))
     return out

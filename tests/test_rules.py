@@ -11,13 +11,13 @@ from nsos.params import STARTS, kernel_point, n_vehicles, stream_state, threshol
 from nsos.readings import READINGS as RULES
 
 
-def numba_trajectory(L, N, vmax, p, q, steps, seed, rule="headway", start="random", p0=None):
+def numba_trajectory(L, N, vmax, p, q, steps, seed, rule="headway", start="random", p0=None, cruise=False):
     s0, s1 = stream_state(L, N, vmax, p, q, seed)
     xs = np.zeros((steps + 1, N), np.int64)
     vs = np.zeros((steps + 1, N), np.int64)
     ovs = np.zeros((steps + 1, N), np.uint8)
     sus = np.zeros((steps + 1, N), np.uint8)
-    kernels.run_record(L, N, vmax, kernel_point(vmax, p, q, start=start, p0=p0), RULES.index(rule), steps, s0, s1, xs, vs,
+    kernels.run_record(L, N, vmax, kernel_point(vmax, p, q, start=start, p0=p0, cruise=cruise), RULES.index(rule), steps, s0, s1, xs, vs,
                        ovs, sus)
     return xs, vs, ovs.astype(bool), sus.astype(bool), (s0, s1)
 
@@ -31,8 +31,8 @@ points = st.tuples(
     st.integers(0, 10**6),  # seed
     st.sampled_from(RULES),  # the reading of rule 2(II)
 )
-#: the start configuration and the slow-to-start braking p0 (None: p)
-extensions = st.tuples(st.sampled_from(STARTS), st.sampled_from([None, 0.0, 0.5, 0.75, 1.0]))
+#: the start configuration, the slow-to-start braking p0 (None: p) and cruise control
+extensions = st.tuples(st.sampled_from(STARTS), st.sampled_from([None, 0.0, 0.5, 0.75, 1.0]), st.booleans())
 
 
 def _n(L, frac):
@@ -43,12 +43,12 @@ def _n(L, frac):
 @given(points, extensions)
 def test_kernel_matches_reference(pt, ext):
     L, frac, vmax, p, q, seed, rule = pt
-    start, p0 = ext
+    start, p0, cruise = ext
     N = _n(L, frac)
     steps = 25
-    xs, vs, ovs, sus, (s0, s1) = numba_trajectory(L, N, vmax, p, q, steps, seed, rule, start, p0)
+    xs, vs, ovs, sus, (s0, s1) = numba_trajectory(L, N, vmax, p, q, steps, seed, rule, start, p0, cruise)
     ref = reference.run(L, N, vmax, int(threshold(p)), int(threshold(q)), steps, int(s0), int(s1), rule,
-                        int(threshold(p if p0 is None else p0)), start)
+                        int(threshold(p if p0 is None else p0)), start, cruise)
     for t, (x, v, ov, su) in enumerate(ref):
         assert list(xs[t]) == x, f"positions differ at t={t}"
         assert list(vs[t]) == v, f"velocities differ at t={t}"

@@ -7,6 +7,7 @@ how the command line and a curve id write it -- is :class:`Extension`'s, one bra
 
 from __future__ import annotations
 
+import argparse
 import math
 from dataclasses import dataclass
 
@@ -25,7 +26,8 @@ class Extension:
     field's value (p0 = p).  A table, a curve id and ``nsos simulate`` name it only where it differs
     from its default, so the paper's tables and ids stay what they are (``Params.columns``).
     A ``float`` extension is a probability in [0, 1] and reaches the kernels as a threshold
-    (KernelPoint), a ``str`` one is one of its ``choices`` and reaches them as its index."""
+    (KernelPoint), a ``str`` one is one of its ``choices`` and reaches them as its index, a ``bool``
+    one is a switch and reaches them as 0 or 1."""
 
     name: str
     type: type
@@ -44,6 +46,9 @@ class Extension:
         """``error`` (params.ParameterError) naming a bad value."""
         if self.type is float:
             check_probability(self.name, value, error)
+        elif self.type is bool:
+            if not isinstance(value, (bool, np.bool_)):
+                raise error(f"{self.name}={value!r} is invalid: {self.name} must be true or false")
         elif value not in self.choices:
             raise error(f"{self.name}={value!r} is invalid: {self.name} must be one of {', '.join(self.choices)}")
 
@@ -51,27 +56,41 @@ class Extension:
         """Its JSON schema for a config key (nsos.config)."""
         if self.type is float:
             return {"type": "number", "minimum": 0, "maximum": 1, "description": self.help}
+        if self.type is bool:
+            return {"type": "boolean", "description": self.help}
         return {"type": "string", "enum": list(self.choices), "description": self.help}
 
     def kernel_value(self, value, threshold):
         """What the kernels receive of it (params.KernelPoint): a probability's 32-bit ``threshold``,
-        a choice's index."""
+        a switch's 0 or 1, a choice's index."""
         if self.type is float:
             return threshold(value)
+        if self.type is bool:
+            return np.int64(bool(value))
         return np.int64(self.choices.index(value))
 
     @property
     def parser(self):
         """What ``nsos simulate --<name>`` calls on the flag's text (argparse names the flag and the
-        text of a bad one, exit 2): the type itself."""
-        return self.type
+        text of a bad one, exit 2): the type itself, or for a switch :func:`switch`."""
+        return switch if self.type is bool else self.type
 
     def label(self, value, number_label) -> str:
         """How a curve id writes its value after the tag: a probability by ``number_label``
-        (plan.label), a choice as itself."""
+        (plan.label), a switch as 1, a choice as itself."""
         if self.type is float:
             return number_label(value)
+        if self.type is bool:
+            return "1" if value else "0"
         return str(value)
+
+
+def switch(text: str) -> bool:
+    """A switch's value from the command line: on/off, true/false, yes/no or 1/0."""
+    words = {"on": True, "true": True, "yes": True, "1": True, "off": False, "false": False, "no": False, "0": False}
+    if text.lower() not in words:
+        raise argparse.ArgumentTypeError(f"a switch takes on or off, not {text!r}")
+    return words[text.lower()]
 
 
 def check_probability(name, value, error=ValueError) -> None:
@@ -91,5 +110,9 @@ EXTENSIONS = {e.name: e for e in (
     Extension("p0", float, default_from="p", tag="p0",
               help="braking probability in [0,1] of a vehicle standing at the start of the step (slow-to-start, "
                    "Barlovic et al. 1998; default: p, the paper's model; docs/model.md, \"Slow-to-start and start "
-                   "configurations\")"),)}
+                   "configurations\")"),    Extension("cruise", bool, False, tag="cc",
+              help="cruise control (Nagel & Paczuski 1995): on, a vehicle moving at vmax at the start of the step does "
+                   "not brake at random (it still brakes to its gap); default off, the paper's model (docs/model.md, "
+                   "\"Cruise control\")"),
+)}
 

@@ -110,4 +110,7 @@ VARIANTS: dict[str, Variant] = {
     "vdr": Variant("vdr", "nsos", {}, "slow-to-start: a standing vehicle brakes with p0 (variants.vdr.p0), a moving "
                    "one with p (Barlovic et al. 1998; docs/model.md, \"Slow-to-start and start configurations\")",
                    configured={"p0": 0.75}, ns_at_q0=False),
+    "cruise": Variant("cruise", "nsos", {"cruise": True}, "cruise control: a vehicle moving at vmax at the start of "
+                      "the step does not brake at random (Nagel & Paczuski 1995; docs/model.md, \"Cruise control\")",
+                      ns_at_q0=False),
 }

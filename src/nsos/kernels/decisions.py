@@ -65,14 +65,24 @@ def brakes_nothing(kp):
 def velocity_dependent(kp):
     """Whether the braking of the point depends on the vehicle's velocity (:func:`brake_threshold`
     is not p for every vehicle): the structure-of-arrays rows then take their per-lane path."""
-    return kp.p0 != kp.p
+    return (kp.p0 != kp.p) | (kp.cruise != 0)
+
+
+@njit(inline="always")
+def cruising(v, kp):
+    """Cruise control (Nagel & Paczuski 1995; docs/model.md, "Cruise control"): with ``kp.cruise``
+    on, a vehicle that moves at vmax at the start of the step (``v``) does not brake at random."""
+    return (kp.cruise != 0) & (v == kp.vmax)
 
 
 @njit(inline="always")
 def brake_threshold(v, kp):
     """The braking threshold of a vehicle whose velocity at the start of the step is ``v``: p0 if it
-    stands (v = 0; Barlovic et al. 1998; docs/model.md, "Slow-to-start"), else p."""
-    return kp.p0 if v == 0 else kp.p
+    stands (v = 0; Barlovic et al. 1998; docs/model.md, "Slow-to-start"), 0 if it cruises
+    (:func:`cruising`), else p."""
+    if v == 0:
+        return kp.p0
+    return uint64(0) if cruising(v, kp) else kp.p
 
 
 @njit(inline="always")
@@ -80,7 +90,9 @@ def brake_by_velocity(v, kp, at_p, at_p0):
     """The random braking :func:`brake_threshold` gives a vehicle at velocity ``v`` from the
     decisions of one draw at p (``at_p``) and at p0 (``at_p0``): for the rows that draw once for
     lanes of different velocities (``lanes._draws_by_velocity``)."""
-    return at_p0 if v == 0 else at_p
+    if v == 0:
+        return at_p0
+    return 0 if cruising(v, kp) else at_p
 
 
 @njit(inline="always")
