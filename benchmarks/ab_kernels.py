@@ -11,6 +11,9 @@ RMAX=150 (G_EVERY=10 by default) times the runs with g(r), as the workflow sampl
 READINGS=1,2 times run_readings instead, the readings (indices into nsos.readings.READINGS) of a variants
 job in one group.  SITES=0,250,500,750 times run_detected instead (loop detectors at those cells,
 one-minute intervals, as the follow-up study's ring); RHOS=0.03,0.1 sets the densities.
+MODEL=twolane times the two-lane road's run_batch instead (the lanes' replicas as its replicas, one
+thread; RHOS are vehicles per road length), MODEL=open the open road's run (one replica per call,
+alpha = beta = 0.5 unless ALPHA, BETA are set; RHOS ignored).
 """
 import sys, os, time, shutil, importlib, inspect, statistics, tempfile, atexit
 import numpy as np
@@ -26,6 +29,9 @@ from nsos import vector_width  # noqa: E402  (before ka/kb import numba: the pro
 print(vector_width.describe())
 print(f"A = {A}\nB = {B}")
 ka = importlib.import_module("ka"); kb = importlib.import_module("kb")
+for _pkg in ("ka", "kb"):
+    for _m in ("lanes", "twolane", "openroad"):
+        importlib.import_module(f"{_pkg}.{_m}")
 import numba; numba.set_num_threads(1)
 from nsos.params import kernel_point, stream_state, threshold
 from nsos.params import n_vehicles
@@ -36,6 +42,10 @@ rmax = int(os.environ.get("RMAX", "0")); g_every = int(os.environ.get("G_EVERY",
 sites = np.array([int(x) for x in os.environ["SITES"].split(",")], np.int64) if os.environ.get("SITES") else None
 rhos = [float(x) for x in os.environ.get("RHOS", "0.1,0.17,0.5").split(",")]
 cases = [("NS", 0.0, 0.25), ("NSOS", 0.25, 0.25)] if len(sys.argv) < 4 else [(sys.argv[3], float(sys.argv[4]), float(sys.argv[5]))]
+model = os.environ.get("MODEL", "ring")
+alpha, beta = float(os.environ.get("ALPHA", "0.5")), float(os.environ.get("BETA", "0.5"))
+if model == "open":
+    rhos = [None]
 
 
 def point_args(mod, p, q):
@@ -48,7 +58,7 @@ def point_args(mod, p, q):
 
 for name, q, p in cases:
     for rho in rhos:
-        N = n_vehicles(L, rho)
+        N = n_vehicles(L, rho) if rho is not None else L // 5
         st = [stream_state(L, N, 5, p, q, s) for s in range(lanes)]
         s0 = np.array([a for a, _ in st], np.uint64); s1 = np.array([b for _, b in st], np.uint64)
         res = {}
@@ -57,9 +67,19 @@ for name, q, p in cases:
             for key, mod in (("a", ka), ("b", kb)):
                 c = np.zeros((K, lanes, mod.N_COUNTERS), np.int64); g = np.zeros((K, lanes, rmax + 1), np.int64)
                 t = time.perf_counter()
-                if sites is not None:
+                if model == "twolane":
+                    c = np.zeros((lanes, mod.twolane.N_COUNTERS_TWOLANE), np.int64)
+                    mod.twolane.run_batch(L, np.full(lanes, N, np.int64), 5, kernel_point(5, p, q), steps, steps // 2,
+                                          s0, s1, c)
+                elif model == "open":
+                    c = np.zeros((lanes, mod.openroad.N_COUNTERS), np.int64)
+                    empty = np.zeros((0, 0, 7), np.int64)
+                    for r in range(lanes):
+                        mod.openroad.run(L, 5, kernel_point(5, p, q, alpha, beta), 0, steps, steps // 2, s0[r], s1[r],
+                                         c[r], np.full(L, -1, np.int64), 1, empty)
+                elif sites is not None:
                     nint = (steps - steps // 2) // 60
-                    d = np.zeros((1, lanes, nint, len(sites), mod.lanes.D_PASS + 5), np.int64)
+                    d = np.zeros((1, lanes, nint, len(sites), mod.counters.D_PASS + 5), np.int64)
                     mod.lanes.run_detected(L, N, 5, *point_args(mod, p, q), 0, steps, steps // 2, s0, s1, sites, 60,
                                            c, d)
                     g = d

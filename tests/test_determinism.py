@@ -216,13 +216,13 @@ def test_no_early_stop_with_g_of_r():
 
 @pytest.mark.parametrize("p,q", [(0.25, 0.0), (0.25, 0.25), (0.0, 0.0)])
 def test_int16_and_int32_lanes_agree(p, q):
-    """run_group keeps the lanes in int16 when a run fits (lanes.fits_int16); the int32 lanes of
+    """run_group keeps the lanes in int16 when a run fits (layout.fits_int16); the int32 lanes of
     the same run give the same bits, and so does any padding of the group (lanes per vector)."""
-    from nsos.kernels import lanes
+    from nsos.kernels.lanes import layout, run as lanes
     from nsos.params import kernel_point, stream_state
 
     L, N, vmax, steps, rmax = 300, 90, 5, 400, 12
-    assert lanes.fits_int16(L, vmax)
+    assert layout.fits_int16(L, vmax)
     st = [stream_state(L, N, vmax, p, q, s) for s in range(20)]
     s0 = np.array([a for a, _ in st], np.uint64)
     s1 = np.array([b for _, b in st], np.uint64)
@@ -230,8 +230,8 @@ def test_int16_and_int32_lanes_agree(p, q):
     for width, per_vector in ((np.int16, 32), (np.int16, 8), (np.int32, 16), (np.int32, 64)):
         c = np.zeros((2, 20, lanes.N_COUNTERS), np.int64)
         g = np.zeros((2, 20, rmax + 1), np.int64)
-        lanes._run_lanes(width, per_vector, L, N, vmax, kernel_point(vmax, p, q), np.array([0, 2]), steps, 200, s0,
-                         s1, rmax, 1, c, g, np.zeros(0, np.int64), 1, np.zeros((2, 20, 0, 0, 0), np.int64))
+        lanes._run_lanes(width, per_vector, L, N, kernel_point(vmax, p, q), np.array([0, 2]), (steps, 200), s0, s1,
+                         c, (rmax, 1, g), (np.zeros(0, np.int64), 1, np.zeros((2, 20, 0, 0, 0), np.int64)))
         out.append((c, g))
     for c, g in out[1:]:
         assert np.array_equal(out[0][0], c) and np.array_equal(out[0][1], g)
@@ -242,7 +242,7 @@ def test_int16_and_int32_lanes_agree(p, q):
 def test_groups_are_padded_to_whole_vectors(K, per_vector):
     """lanes._group_width: the rows' K*D lanes fill whole vectors, the draws' D lanes whole vectors of
     64-bit words, with less than one padding unit added; p = q = 0 groups are never padded."""
-    from nsos.kernels import lanes
+    from nsos.kernels.lanes import layout, run as lanes
 
     words = lanes.VECTOR_BYTES // 8
     for R in (1, 5, 16, 19, 100, 112, 128, 2000):
@@ -255,10 +255,10 @@ def test_groups_are_padded_to_whole_vectors(K, per_vector):
 @pytest.mark.parametrize("q", [0.0, 0.25])
 def test_int32_lanes_equal_the_scalar_kernel(q):
     # L * vmax > 32767: run_group takes the int32 lanes
-    from nsos.kernels import lanes
+    from nsos.kernels.lanes import layout, run as lanes
 
     L, vmax = 400, 90
-    assert not lanes.fits_int16(L, vmax)
+    assert not layout.fits_int16(L, vmax)
     alone = {s: _key(simulate(L, 0.2, vmax, 0.25, q, 300, 100, s, rmax=8)) for s in range(5)}
     batch = simulate_batch(L, [0.2], range(5), vmax, 0.25, q, 300, 100, rmax=8, lanes=5)
     assert {r.seed: _key(r) for r in batch} == alone
@@ -270,7 +270,7 @@ def test_every_lanes_entry_point_runs_one_compiled_kernel():
     # integer width and reading argument; a slice or a literal argument would add a specialization
     # (docs/performance.md, "The test suite")
     from nsos.detect import detect_seeds
-    from nsos.kernels import lanes
+    from nsos.kernels.lanes import layout, run as lanes
     from nsos.params import kernel_point
 
     L, vmax = 300, 5

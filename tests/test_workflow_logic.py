@@ -84,7 +84,7 @@ def test_the_signature_follows_the_physics_not_the_layout():
 
 def _kernel_closure(*entry: str) -> set[str]:
     """The files of src/nsos/kernels that the modules ``entry`` import, themselves included (their
-    relative imports, followed: what a model's simulations execute)."""
+    relative imports, followed, into the lanes' package too: what a model's simulations execute)."""
     import ast
 
     root = Path(kernels.__file__).parent
@@ -94,9 +94,15 @@ def _kernel_closure(*entry: str) -> set[str]:
         if name in seen:
             continue
         seen.add(name)
+        here = Path(name).parent
         for node in ast.walk(ast.parse((root / name).read_text())):
-            if isinstance(node, ast.ImportFrom) and node.level == 1 and node.module:
-                todo.append(node.module + ".py")
+            if isinstance(node, ast.ImportFrom) and node.level >= 1 and node.module:
+                base = here
+                for _ in range(node.level - 1):
+                    base = base.parent
+                target = base / node.module.replace(".", "/")
+                package = target / "__init__.py"
+                todo.append(str(package if (root / package).exists() else target.with_suffix(".py")))
     return seen
 
 
@@ -105,7 +111,7 @@ def test_each_models_sources_are_the_kernels_it_executes():
     any other kernel file reruns none of its simulations (nsos.variants.Model.sources)."""
     from nsos.variants import MODELS
 
-    assert set(MODELS["nsos"].sources) == _kernel_closure("lanes.py", "rules.py")
+    assert set(MODELS["nsos"].sources) == _kernel_closure("lanes/__init__.py", "rules.py")
     assert set(MODELS["twolane"].sources) == _kernel_closure("twolane.py")
 
 
@@ -221,7 +227,7 @@ def test_twolane_compare_must_be_one_of_its_figures():
 
 
 def test_each_model_reruns_on_its_own_kernel(wf, monkeypatch):
-    """An edit of the ring's kernels (rules.py, lanes.py) changes the ring's source hash and not the
+    """An edit of the ring's kernels (rules.py, the lanes) changes the ring's source hash and not the
     two-lane road's, an edit of twolane.py the reverse: each reruns only that model's simulations
     (and the warm-up that compiles it)."""
     from nsos import workflow as wmod
@@ -237,7 +243,7 @@ def test_each_model_reruns_on_its_own_kernel(wf, monkeypatch):
             return real(*names) + ("*" if f"kernels/{name}" in names else "")
         return h
 
-    for name, moved, kept in (("lanes.py", "nsos", "twolane"), ("rules.py", "nsos", "twolane"),
+    for name, moved, kept in (("lanes/nsos.py", "nsos", "twolane"), ("rules.py", "nsos", "twolane"),
                               ("twolane.py", "twolane", "nsos")):
         monkeypatch.setattr(wmod, "source_hash", edited(name))
         after = Workflow(wf.config)

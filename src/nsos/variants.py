@@ -45,7 +45,8 @@ class Model:
 
 #: the models, by name (the API's and the CLI's ``model``)
 MODELS: dict[str, Model] = {
-    "nsos": Model("nsos", ("stream.py", "decisions.py", "counters.py", "rules.py", "lanes.py"), "nsos", 1.0, False, True, True,
+    "nsos": Model("nsos", ("stream.py", "decisions.py", "counters.py", "rules.py", *(f"lanes/{n}.py" for n in (
+        "__init__", "run", "layout", "draws", "ns", "nsos", "counting", "detectors"))), "nsos", 1.0, False, True, True,
                   doc="NS (q = 0) and NSOS on one lane, every reading of rule 2(II) (docs/model.md)"),
     "twolane": Model("twolane", ("stream.py", "decisions.py", "counters.py", "twolane.py"), "twolane", 2.0, True, False, False,
                      ("flow_driving", "flow_passing", "passing_share", "change_rate", "return_rate",

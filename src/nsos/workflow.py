@@ -60,9 +60,7 @@ CORE_SOURCES = model_sources(DEFAULT_MODEL)
 TABLE_SOURCES = ("tables.py", "analysis.py")
 REPORT_SOURCES = (*(f"report/{n.name}" for n in sorted((PACKAGE / "report").glob("*.py"))), "analysis.py", "paper.py")
 #: the follow-up study's simulations (ring and open road with detectors) and its report and figures
-FOLLOWUP_SOURCES = ("kernels/stream.py", "kernels/decisions.py", "kernels/counters.py", "kernels/rules.py",
-                    "kernels/lanes.py", "kernels/detectors.py", "kernels/openroad.py",
-                    *_API_SOURCES, "detection.py", "detect.py", "openroad.py", "grids.py", "synchronized.py",
+FOLLOWUP_SOURCES = (*CORE_SOURCES, "kernels/detectors.py", "kernels/openroad.py", "detection.py", "detect.py", "openroad.py", "grids.py", "synchronized.py",
                     "followup/study.py")
 FOLLOWUP_REPORT_SOURCES = ("followup/report.py", "followup/render.py", "synchronized.py", "detection.py",
                            "openroad.py", "report/verdicts.py", "provenance.py")

@@ -2,8 +2,9 @@
 
   rules.py      the rules, one replica at a time: the specification (docs/model.md), checked
                 step by step against the independent tests/reference.py
-  lanes.py      the fast structure-of-arrays implementation of the same rules (many replicas per
-                call), bit-identical to rules.py per replica
+  lanes/        the fast structure-of-arrays implementation of the same rules (many replicas per
+                call), bit-identical to rules.py per replica: one module per concern (layout,
+                draws, the NS step, the NSOS step, counting, detectors, the entry points in run)
   stream.py     the per-replica random stream and the random initial state, shared by all
   decisions.py  the rules of one vehicle (acceleration, braking to the gap, random braking by
                 state, rule 2(II)'s success test and failure branch, rule 4's swap), what a draw
@@ -19,7 +20,7 @@
 
 The entry points the API and the tools of benchmarks/ call are the ones exported here (and each
 model's ``run_replica``/``run_batch``); the lanes' are Python functions that choose the integer
-type and run the one numba function ``lanes._run_lanes``, the groups of a batch on threads.  The
+type and run the one numba function ``lanes.run._run_lanes``, the groups of a batch on threads.  The
 files each model's results depend on are listed in its ``nsos.variants.Model.sources``.
 """
 from .counters import C_DRAWS, C_PAIRS, C_SUCCESS, C_VSUM, C_VSUM_TRANSIENT, N_COUNTERS

@@ -1,7 +1,7 @@
 """The counters of a ring replica, summed over a run (``observables.py`` builds the observables from
 them), and how one step adds to them: shared by every kernel of the ring and the two-lane road; and
 the fields of a loop detector's per-interval aggregate (docs/model.md, "Detectors"), shared by the
-ring's kernels (``rules.py``, ``lanes.py``) and the open road's, with what a detector on the ring
+ring's kernels (``rules.py``, ``lanes/``) and the open road's, with what a detector on the ring
 reads after a step (``record_ring``)."""
 
 from numba import int64, njit

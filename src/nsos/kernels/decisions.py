@@ -5,7 +5,7 @@ vehicle's 64-bit draw decides what, how a probability is compared, the flag byte
 structure-of-arrays rows read, and when a point draws no random number at all.
 
 Every kernel -- the scalar ring (``rules.py``, the specification), the structure-of-arrays lanes
-(``lanes.py``), the two-lane road (``twolane.py``) and the open road (``openroad.py``) -- calls these
+(``lanes/``), the two-lane road (``twolane.py``) and the open road (``openroad.py``) -- calls these
 functions and writes no rule line of its own; a kernel owns its layout, its boundary and its
 counting.  They are inlined (``inline="always"``: numba copies them into the caller before it
 types it, so the lanes' row loops still vectorise), and the arithmetic ones take the caller's
@@ -42,7 +42,7 @@ LOW32 = uint64(0xFFFFFFFF)
 #: no unsigned compare and narrows its 64-bit masks to bytes with shuffles (:func:`flag_byte`)
 MASK_COMPARES = has_avx512()
 
-#: the flag byte of one vehicle's draw in ``lanes.py``'s FLAGS rows: bit 0 the brake, bit 1 the overtaker
+#: the flag byte of one vehicle's draw in the FLAGS rows of ``lanes/``: bit 0 the brake, bit 1 the overtaker
 FLAG_BRAKE = 1
 FLAG_OVERTAKER = 2
 
@@ -51,7 +51,7 @@ FLAG_OVERTAKER = 2
 def draws_nothing(kp):
     """p = p0 = q = 0 (``kp`` a KernelPoint): the point's dynamics are deterministic and no kernel of
     the ring draws a random number (the stream stays where the initial state left it, and the early
-    stop of ``lanes.py`` applies).  The cost model asks the same (``draws_nothing.py_func``)."""
+    stop of ``lanes.counting`` applies).  The cost model asks the same (``draws_nothing.py_func``)."""
     return kp.p == 0 and kp.q == 0 and kp.p0 == 0
 
 
@@ -89,7 +89,7 @@ def brake_threshold(v, kp):
 def brake_by_velocity(v, kp, at_p, at_p0):
     """The random braking :func:`brake_threshold` gives a vehicle at velocity ``v`` from the
     decisions of one draw at p (``at_p``) and at p0 (``at_p0``): for the rows that draw once for
-    lanes of different velocities (``lanes._draws_by_velocity``)."""
+    lanes of different velocities (``lanes.draws._draws_by_velocity``)."""
     if v == 0:
         return at_p0
     return 0 if cruising(v, kp) else at_p
@@ -115,7 +115,7 @@ def below(u32, thr, bits):
     The top ``bits`` bits of the 64-bit difference, i.e. ``u32 < thr`` times 2**bits - 1: a
     compare would need an unsigned 64-bit one, which AVX2 lacks, and narrowing its mask to a
     byte costs shuffles (with ``bits`` = 2 and a mask the overtaker flag needs none; the draw
-    loop of lanes.py, docs/performance.md "Why the kernels are built as they are")."""
+    loop of lanes/draws.py, docs/performance.md "Why the kernels are built as they are")."""
     return uint64(int64(u32) - int64(thr)) >> uint64(64 - bits)
 
 
@@ -213,7 +213,7 @@ def failure_speed(I, h, reach, v1, lead_passed, back, ns_failure, brake):
 def swap_successes(x, v, succ, idx, nov):
     """Rule 4's swaps in a vehicle list: each successful overtaker among the ``nov`` slots of ``idx``
     takes the slot ahead of the vehicle it passed (successes are never adjacent, so the swaps are
-    disjoint).  The lanes fuse the same swap into their rows (``lanes._row_overtake``)."""
+    disjoint).  The lanes fuse the same swap into their rows (``lanes.nsos._row_overtake``)."""
     for i in range(nov):
         j = idx[i]
         if succ[j] != 0:

@@ -3,7 +3,7 @@
 These scalar kernels are the code a reader maps onto ``docs/model.md`` (the paper's section 2 with
 rule II read with the headway ``h = gap + 1``); ``tests/reference.py`` is an independent
 pure-Python implementation of the same text and ``tests/test_rules.py`` compares them step by
-step.  The fast structure-of-arrays kernels in ``lanes.py`` must (and are tested to) give the
+step.  The fast structure-of-arrays kernels in ``lanes/`` must (and are tested to) give the
 same bits as these.
 
 State of one replica: ``x[j]`` (cell, 0 <= x < L) and ``v[j]`` of the vehicle in ring slot ``j``;
