@@ -48,12 +48,15 @@ if model == "open":
     rhos = [None]
 
 
-def point_args(mod, p, q):
-    """The point as this version of the kernels takes it: one KernelPoint, or (older kernels) the
-    thresholds of p and q."""
-    if "kp" in inspect.signature(getattr(mod.run_group, "py_func", mod.run_group)).parameters:
-        return (kernel_point(5, p, q),)
-    return (threshold(p), threshold(q))
+def point_args(fn, p, q, alpha=0.0, beta=0.0):
+    """vmax and the point as this version's kernel ``fn`` takes them: the record alone (vmax in
+    it), vmax and the record, or (older kernels) vmax and the thresholds of p and q."""
+    params = inspect.signature(getattr(fn, "py_func", fn)).parameters
+    if "vmax" not in params:
+        return (kernel_point(5, p, q, alpha, beta),)
+    if "kp" in params:
+        return (5, kernel_point(5, p, q, alpha, beta))
+    return (5, threshold(p), threshold(q))
 
 
 for name, q, p in cases:
@@ -69,25 +72,25 @@ for name, q, p in cases:
                 t = time.perf_counter()
                 if model == "twolane":
                     c = np.zeros((lanes, mod.twolane.N_COUNTERS_TWOLANE), np.int64)
-                    mod.twolane.run_batch(L, np.full(lanes, N, np.int64), 5, kernel_point(5, p, q), steps, steps // 2,
-                                          s0, s1, c)
+                    mod.twolane.run_batch(L, np.full(lanes, N, np.int64), *point_args(mod.twolane.run_batch, p, q),
+                                          steps, steps // 2, s0, s1, c)
                 elif model == "open":
                     c = np.zeros((lanes, mod.openroad.N_COUNTERS), np.int64)
                     empty = np.zeros((0, 0, 7), np.int64)
                     for r in range(lanes):
-                        mod.openroad.run(L, 5, kernel_point(5, p, q, alpha, beta), 0, steps, steps // 2, s0[r], s1[r],
+                        mod.openroad.run(L, *point_args(mod.openroad.run, p, q, alpha, beta), 0, steps, steps // 2, s0[r], s1[r],
                                          c[r], np.full(L, -1, np.int64), 1, empty)
                 elif sites is not None:
                     nint = (steps - steps // 2) // 60
                     d = np.zeros((1, lanes, nint, len(sites), mod.counters.D_PASS + 5), np.int64)
-                    mod.lanes.run_detected(L, N, 5, *point_args(mod, p, q), 0, steps, steps // 2, s0, s1, sites, 60,
+                    mod.lanes.run_detected(L, N, *point_args(mod.run_group, p, q), 0, steps, steps // 2, s0, s1, sites, 60,
                                            c, d)
                     g = d
                 elif readings is None:
-                    mod.run_group(L, N, 5, *point_args(mod, p, q), 0, steps, steps // 2, s0, s1, rmax, g_every, c[0],
+                    mod.run_group(L, N, *point_args(mod.run_group, p, q), 0, steps, steps // 2, s0, s1, rmax, g_every, c[0],
                                   g[0])
                 else:
-                    mod.run_readings(L, N, 5, *point_args(mod, p, q), readings, steps, steps // 2, s0, s1, rmax,
+                    mod.run_readings(L, N, *point_args(mod.run_group, p, q), readings, steps, steps // 2, s0, s1, rmax,
                                      g_every, c, g)
                 tt[key].append(time.perf_counter() - t)
                 res[key] = (c.copy(), g.copy())

@@ -56,8 +56,8 @@ def test_the_open_road_keeps_a_cruising_vehicle_at_vmax():
         kept = braked = 0
         for _ in range(2000):
             before = {int(x[j]): (int(v[j]), int(x[j + 1] - x[j] - 1) if j < hi - 1 else vmax) for j in range(lo, hi)}
-            s0, s1, lo, hi = kernel.step(L, vmax, kp, 0, x, v, lo, hi, vnew, brk, ov, succ, idx, out, s0, s1,
-                                         lut, acc, -1)
+            s0, s1, lo, hi = kernel.step(L, kp, 0, x, v, lo, hi, (vnew, brk, ov, succ, idx), out, s0, s1,
+                                         (lut, acc, -1))
             s0, s1 = np.uint64(s0), np.uint64(s1)  # numba hands uint64 back as Python ints
             after = {int(x[j] - v[j]): int(v[j]) for j in range(lo, hi)}
             for x0, (v0, gap) in before.items():

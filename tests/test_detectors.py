@@ -65,7 +65,7 @@ def _scalar_counts(L, rho, vmax, p, q, steps, discard, seed, sites, interval, ru
     s0, s1 = P.stream(seed)
     counters = np.zeros(kernels.N_COUNTERS, np.int64)
     acc = accumulator(sites, interval, steps - discard, vmax)
-    detectors.run_ring(L, P.N, vmax, P.kernel_point(), P.rule_code, steps, discard, s0, s1, lookup(sites, L),
+    detectors.run_ring(L, P.N, P.kernel_point(), P.rule_code, steps, discard, s0, s1, lookup(sites, L),
                        interval, counters, acc)
     return counters, acc
 

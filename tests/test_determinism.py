@@ -166,7 +166,7 @@ def _det_group(L, N, vmax, steps, discard, seeds, rmax=0):
     s1 = np.array([b for _, b in st], np.uint64)
     c = np.zeros((len(seeds), kernels.N_COUNTERS), np.int64)
     g = np.zeros((len(seeds), rmax + 1), np.int64)
-    return c, kernels.run_group(L, N, vmax, kernel_point(vmax, 0.0, 0.0), 0, steps, discard, s0, s1, rmax, 1, c, g)
+    return c, kernels.run_group(L, N, kernel_point(vmax, 0.0, 0.0), 0, steps, discard, s0, s1, rmax, 1, c, g)
 
 
 def _scalar_counters(L, N, vmax, steps, discard, seed):
@@ -175,8 +175,8 @@ def _scalar_counters(L, N, vmax, steps, discard, seed):
 
     s0, s1 = stream_state(L, N, vmax, 0.0, 0.0, seed)
     c = np.zeros(kernels.N_COUNTERS, np.int64)
-    kernels.run_replica(L, N, vmax, kernel_point(vmax, 0.0, 0.0), 0, steps, discard, s0, s1, 0, 1, c, np.zeros(1, np.int64),
-                        np.zeros(0, np.int64), 0)
+    kernels.run_replica(L, N, kernel_point(vmax, 0.0, 0.0), 0, (steps, discard), s0, s1, c, (0, 1, np.zeros(1, np.int64)),
+                        (np.zeros(0, np.int64), 0))
     return c
 
 
@@ -281,7 +281,7 @@ def test_every_lanes_entry_point_runs_one_compiled_kernel():
     detect_seeds(L, 0.1, vmax, 0.25, 0.25, 200, 50, range(4), [0, 150], 30, threads=2)
     s0, s1 = np.arange(1, 5, dtype=np.uint64), np.arange(11, 15, dtype=np.uint64)
     c, g = np.zeros((4, lanes.N_COUNTERS), np.int64), np.zeros((4, 3), np.int64)
-    lanes.run_group(L, 30, vmax, kernel_point(vmax, 0.25, 0.25), 0, 100, 50, s0, s1, 2, 1, c, g)
+    lanes.run_group(L, 30, kernel_point(vmax, 0.25, 0.25), 0, 100, 50, s0, s1, 2, 1, c, g)
     c, g = np.zeros((2, 4, lanes.N_COUNTERS), np.int64), np.zeros((2, 4, 3), np.int64)
-    lanes.run_readings(L, 30, vmax, kernel_point(vmax, 0.25, 0.25), np.array([0, 2]), 100, 50, s0, s1, 2, 1, c, g)
+    lanes.run_readings(L, 30, kernel_point(vmax, 0.25, 0.25), np.array([0, 2]), 100, 50, s0, s1, 2, 1, c, g)
     assert set(lanes._run_lanes.signatures) == known

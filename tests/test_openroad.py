@@ -73,8 +73,8 @@ def test_invariants_step_by_step(vmax, q, rule):
     successes = 0
     for _ in range(400):
         n = hi - lo
-        s0, s1, lo, hi = kernel.step(L, vmax, kernel_point(vmax, 0.3, q, 0.7, 0.6), rule, x, v,
-                                     lo, hi, vnew, brk, ov, succ, idx, out, s0, s1, lut, acc, -1)
+        s0, s1, lo, hi = kernel.step(L, kernel_point(vmax, 0.3, q, 0.7, 0.6), rule, x, v, lo, hi,
+                                     (vnew, brk, ov, succ, idx), out, s0, s1, (lut, acc, -1))
         s0, s1 = np.uint64(s0), np.uint64(s1)
         xs, vs = x[lo:hi], v[lo:hi]
         assert (np.diff(xs) > 0).all() and (xs >= 0).all() and (xs < L).all()

@@ -17,7 +17,7 @@ def numba_trajectory(L, N, vmax, p, q, steps, seed, rule="headway", start="rando
     vs = np.zeros((steps + 1, N), np.int64)
     ovs = np.zeros((steps + 1, N), np.uint8)
     sus = np.zeros((steps + 1, N), np.uint8)
-    kernels.run_record(L, N, vmax, kernel_point(vmax, p, q, start=start, p0=p0, cruise=cruise), RULES.index(rule), steps, s0, s1, xs, vs,
+    kernels.run_record(L, N, kernel_point(vmax, p, q, start=start, p0=p0, cruise=cruise), RULES.index(rule), steps, s0, s1, xs, vs,
                        ovs, sus)
     return xs, vs, ovs.astype(bool), sus.astype(bool), (s0, s1)
 

@@ -183,8 +183,8 @@ def _kernel_passes(L, vmax, cars, steps):
     s0, s1 = np.uint64(1), np.uint64(2)
     passes = []
     for _ in range(steps):
-        s0, s1 = twolane.step(L, N, vmax, kernel_point(vmax, 0.0, 1.0), pos, vid, cnt, npos, nvid, ncnt, v,
-                              X, target, lap, brake, flag, move, out, s0, s1)
+        s0, s1 = twolane.step(L, N, kernel_point(vmax, 0.0, 1.0),
+                              (pos, vid, cnt, npos, nvid, ncnt, v, X, target, lap, brake, flag, move, out), s0, s1)
         s0, s1 = np.uint64(s0), np.uint64(s1)  # numba returns Python ints, which it would type as int64
         passes.append(int(out[5]))
     return passes, cnt.tolist()

@@ -75,7 +75,7 @@ def group_call(rho, q, steps, lanes=LANES, p=P_BRAKE, L=L, vmax=VMAX, rmax=0, g_
     discard = steps // 2 if discard is None else discard
 
     def fn():
-        simulated.append(kernels.run_group(L, N, vmax, kernel_point(vmax, p, q, **extensions), rule, steps, discard, s0, s1,
+        simulated.append(kernels.run_group(L, N, kernel_point(vmax, p, q, **extensions), rule, steps, discard, s0, s1,
                                            rmax, g_every, c, g))
 
     return fn, N, simulated
@@ -91,7 +91,7 @@ def readings_call(rho, q, steps, rules, lanes=LANES, p=P_BRAKE, L=L, vmax=VMAX, 
     g = np.zeros((len(rules), lanes, 1), np.int64)
 
     def fn():
-        kernels.run_readings(L, N, vmax, kernel_point(vmax, p, q, **extensions), codes, steps, steps // 2, s0, s1, 0, 1, c, g)
+        kernels.run_readings(L, N, kernel_point(vmax, p, q, **extensions), codes, steps, steps // 2, s0, s1, 0, 1, c, g)
 
     return fn, N
 
@@ -104,7 +104,7 @@ def twolane_call(rho, q, steps, replicas=TWOLANE_REPLICAS, p=P_BRAKE, L=L, vmax=
     Ns = np.full(replicas, N, np.int64)
 
     def fn():
-        twolane.run_batch(L, Ns, vmax, kernel_point(vmax, p, q, **extensions), steps, steps // 2, s0, s1, c)
+        twolane.run_batch(L, Ns, kernel_point(vmax, p, q, **extensions), steps, steps // 2, s0, s1, c)
 
     return fn, N
 
@@ -141,7 +141,7 @@ def time_scalar(rho, q, steps, repeats=3):
     e = np.zeros(0, np.int64)
 
     def fn():
-        kernels.run_replica(L, N, VMAX, kernel_point(VMAX, P_BRAKE, q), 0, steps, steps // 2, s0, s1, 0, 1, c, g, e, 0)
+        kernels.run_replica(L, N, kernel_point(VMAX, P_BRAKE, q), 0, (steps, steps // 2), s0, s1, c, (0, 1, g), (e, 0))
 
     return median_time(fn, repeats) / (N * steps) * 1e9
 
@@ -162,14 +162,14 @@ def detector_calls(rho, q, steps, lanes=LANES, sites=DETECTOR_SITES, interval=MI
     lut = lookup(sites, L)
 
     def plain():
-        kernels.run_readings(L, N, VMAX, kp, 0, steps, steps // 2, s0, s1, 0, 1, c, g)
+        kernels.run_readings(L, N, kp, 0, steps, steps // 2, s0, s1, 0, 1, c, g)
 
     def detected():
-        lanes_kernel.run_detected(L, N, VMAX, kp, 0, steps, steps // 2, s0, s1, site_array, interval, c, acc)
+        lanes_kernel.run_detected(L, N, kp, 0, steps, steps // 2, s0, s1, site_array, interval, c, acc)
 
     def scalar():
         acc1[:] = 0
-        detectors.run_ring(L, N, VMAX, kp, 0, steps, steps // 2, s0[0], s1[0], lut, interval, c1, acc1)
+        detectors.run_ring(L, N, kp, 0, steps, steps // 2, s0[0], s1[0], lut, interval, c1, acc1)
 
     return plain, detected, scalar, N
 

@@ -46,7 +46,7 @@ def detect_seeds(L: int, rho: float, vmax: int, p: float, q: float, steps: int, 
     s0s = np.array([a for a, _ in states], np.uint64)
     s1s = np.array([b for _, b in states], np.uint64)
     nint = (steps - discard) // int(interval)
-    counters, acc = lanes.run_batch_detected(L, P.N, starts, vmax, P.kernel_point(), np.int64(P.rule_code),
+    counters, acc = lanes.run_batch_detected(L, P.N, starts, P.kernel_point(), np.int64(P.rule_code),
                                              steps, discard, s0s, s1s, np.array(sites, np.int64), int(interval), nint)
     return [(_result(P, s, counters[0, i], np.zeros(1, np.int64)), DetectorSeries(sites, int(interval), acc[0, i], s))
             for i, s in enumerate(seeds)]

@@ -98,7 +98,7 @@ def run_open(P: Params, seed: int, sites: Sequence[int] = (), interval: int = MI
         acc = accumulator(sites, interval, T, P.vmax)
     else:
         acc, interval = accumulator((), 1, 0, P.vmax), 1
-    openroad.run(L, P.vmax, P.kernel_point(), P.rule_code, P.steps, P.discard, s0, s1, c, lookup(sites, L),
+    openroad.run(L, P.kernel_point(), P.rule_code, P.steps, P.discard, s0, s1, c, lookup(sites, L),
                  int(interval), acc)
     series = DetectorSeries(tuple(sites), int(interval), acc, int(seed)) if len(sites) else None
     on = c[openroad.C_ON_ROAD]

@@ -100,13 +100,14 @@ def run(P: Params, seed: int, *, series_every: int = 0, g_every: int = 1) -> Res
 def _ring_replica(P, g_every, s0, s1, series, series_every):
     counters = np.zeros(kernels.N_COUNTERS, np.int64)
     gcount = np.zeros(P.rmax + 1, np.int64)
-    kernels.run_replica(P.L, P.N, P.vmax, P.kernel_point(), P.rule_code, P.steps, P.discard, s0, s1, P.rmax, g_every, counters, gcount, series, series_every)
+    kernels.run_replica(P.L, P.N, P.kernel_point(), P.rule_code, (P.steps, P.discard), s0, s1, counters,
+                        (P.rmax, g_every, gcount), (series, series_every))
     return counters, gcount
 
 
 def _twolane_replica(P, g_every, s0, s1, series, series_every):
     counters = np.zeros(twolane.N_COUNTERS_TWOLANE, np.int64)
-    twolane.run_replica(P.L, P.N, P.vmax, P.kernel_point(), P.steps, P.discard, s0, s1, counters, series,
+    twolane.run_replica(P.L, P.N, P.kernel_point(), P.steps, P.discard, s0, s1, counters, series,
                         series_every)
     return counters, np.zeros(1, np.int64)
 
@@ -219,7 +220,7 @@ def run_points(points: Sequence[Params], seeds: Sequence[int], *, g_every: int =
 def _ring_batch(P0, pairs, Ns, starts, s0s, s1s, rules, g_every):
     # one reading as an integer: the kernels' code for it is compiled apart from that for several
     codes = np.int64(READINGS.index(rules[0])) if len(rules) == 1 else np.array([READINGS.index(r) for r in rules], np.int64)
-    counters, gcount = kernels.run_batch(P0.L, np.array(Ns, np.int64), np.array(starts, np.int64), P0.vmax,
+    counters, gcount = kernels.run_batch(P0.L, np.array(Ns, np.int64), np.array(starts, np.int64),
                                          P0.kernel_point(), codes, P0.steps, P0.discard, s0s, s1s, P0.rmax, g_every)
     return {rule: [_result(replace(P, rule=rule), s, counters[k, i], gcount[k, i]) for i, (P, s) in enumerate(pairs)]
             for k, rule in enumerate(rules)}
@@ -227,7 +228,7 @@ def _ring_batch(P0, pairs, Ns, starts, s0s, s1s, rules, g_every):
 
 def _twolane_batch(P0, pairs, Ns, starts, s0s, s1s, rules, g_every):
     counters = np.zeros((len(pairs), twolane.N_COUNTERS_TWOLANE), np.int64)
-    twolane.run_batch(P0.L, np.array([P.N for P, _ in pairs], np.int64), P0.vmax, P0.kernel_point(), P0.steps,
+    twolane.run_batch(P0.L, np.array([P.N for P, _ in pairs], np.int64), P0.kernel_point(), P0.steps,
                       P0.discard, s0s, s1s, counters)
     return {rules[0]: [_result(P, s, counters[i], None) for i, (P, s) in enumerate(pairs)]}
 
@@ -300,7 +301,7 @@ def record(L: int, rho: float, vmax: int, p: float, q: float, steps: int, seed: 
     vs = np.zeros((steps + 1, N), np.int64)
     ovs = np.zeros((steps + 1, N), np.uint8)
     sus = np.zeros((steps + 1, N), np.uint8)
-    kernels.run_record(L, N, vmax, P.kernel_point(), P.rule_code, steps, s0, s1, xs, vs, ovs, sus)
+    kernels.run_record(L, N, P.kernel_point(), P.rule_code, steps, s0, s1, xs, vs, ovs, sus)
     # the kernel reports flags by the slot a vehicle had *before* its step; a successful
     # overtaker and the vehicle it passed swap slots, so move their flags along
     ov_after = ovs.astype(bool)
@@ -339,5 +340,5 @@ def record_twolane(L: int, rho: float, vmax: int, p: float, q: float, steps: int
     vs = np.zeros((steps + 1, N), np.int64)
     lanes = np.zeros((steps + 1, N), np.int64)
     passes = np.zeros(steps + 1, np.int64)
-    twolane.run_record(L, N, vmax, P.kernel_point(), steps, s0, s1, xs, vs, lanes, passes)
+    twolane.run_record(L, N, P.kernel_point(), steps, s0, s1, xs, vs, lanes, passes)
     return TwoLaneRecord(P, int(seed), xs, vs, lanes, passes)

@@ -47,6 +47,23 @@ def count_step(counters, t, discard, vs, zeros, draws, successes):
 
 
 @njit(inline="always")
+def count_crossing(acc, k, d, v):
+    """A vehicle crossed the bond of detector ``d`` (-1: no detector there) with speed ``v`` in a
+    step of interval k (the lanes' detectors, ``lanes.detectors``, add the same to their records)."""
+    if d >= 0:
+        acc[k, d, D_PASS + v - 1] += 1
+
+
+@njit(inline="always")
+def count_occupant(acc, k, d, v):
+    """After a step of interval k a vehicle with speed ``v`` occupies the cell of detector ``d``
+    (-1: none): the cell is occupied, and by a standing vehicle where v = 0."""
+    if d >= 0:
+        acc[k, d, D_OCC] += 1
+        acc[k, d, D_STOPPED] += v == 0
+
+
+@njit(inline="always")
 def record_ring(x, v, N, L, lut, acc, k):
     """Add the ring's configuration after a step (positions x, speeds = displacements v) to interval
     k of the detectors: a detector at site s counts the vehicles that crossed the bond (s - 1, s) in
@@ -56,14 +73,9 @@ def record_ring(x, v, N, L, lut, acc, k):
     for j in range(N):
         xj = x[j]
         vj = v[j]
-        d = lut[xj]
-        if d >= 0:
-            acc[k, d, D_OCC] += 1
-            acc[k, d, D_STOPPED] += vj == 0
+        count_occupant(acc, k, lut[xj], vj)
         for c in range(vj):  # the cells xj - vj + 1 .. xj were entered in this step
             cell = xj - c
             if cell < 0:
                 cell += L
-            d = lut[cell]
-            if d >= 0:
-                acc[k, d, D_PASS + vj - 1] += 1
+            count_crossing(acc, k, lut[cell], vj)

@@ -21,12 +21,12 @@ from .rules import run_observed
 
 
 @njit(cache=True)
-def run_ring(L, N, vmax, kp, rule, steps, discard, s0, s1, lut, interval, counters, acc):
+def run_ring(L, N, kp, rule, steps, discard, s0, s1, lut, interval, counters, acc):
     """One ring replica of the point ``kp`` (``params.KernelPoint``) from its start configuration with detectors.
 
     ``counters`` as ``rules.run_replica`` fills them; ``acc`` (intervals, detectors, n_fields(vmax)) the
     aggregates of the sampled steps t = discard + 1 .. discard + intervals * interval.
     """
     empty = np.empty(0, np.int64)
-    return run_observed(L, N, vmax, kp, rule, steps, discard, s0, s1, 0, 1, counters, empty, empty, 0,
-                        lut, interval, acc)
+    return run_observed(L, N, kp, rule, (steps, discard), s0, s1, counters, (0, 1, empty), (empty, 0),
+                        (lut, interval, acc))

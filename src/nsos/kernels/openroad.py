@@ -23,7 +23,7 @@ from numba import njit
 
 from .decisions import (I64, accelerate, brake_threshold, brakes, draws_nothing, drive, failure_speed, overtakes,
                         pass_speed, passes, reading_back, reading_ns_failure, swap_successes)
-from .counters import D_OCC, D_PASS, D_STOPPED
+from .counters import count_crossing, count_occupant
 from .stream import next_draw
 
 # counters of a run, summed over the sampled steps
@@ -54,13 +54,12 @@ def _recentre(x, v, lo, hi):
     return new_lo, new_lo + n
 
 
-@njit(cache=True)
-def step(L, vmax, kp, rule, x, v, lo, hi, vnew, brk, ov, succ, idx, out, s0, s1, lut, acc, slot):
-    """One step in place; returns (s0, s1, lo, hi).  ``out`` (int64[6]): bond crossings, entries,
-    exits, speed sum, overtaker draws, successes of the step.  vnew, brk, ov, succ, idx: scratch of
-    the buffer's size.  With slot >= 0 the detectors (``lut``, kernels.detectors) add the step to
-    interval ``slot`` of ``acc``: the vehicles crossing their bonds (the leaving one included) and, after
-    the entry, their cells' occupation."""
+@njit(inline="always")
+def _ordinary(L, kp, x, v, lo, hi, scratch, s0, s1):
+    """Step 1 and the ordinary rules: each vehicle's draw (rear to front), its overtaker flag (never
+    the rear or the front vehicle) and its velocity by rules 1-3 (the front vehicle as on an empty
+    road); returns (overtakers, s0, s1), their slots in idx."""
+    vnew, brk, ov, succ, idx = scratch
     use_rng = not draws_nothing(kp)
     nov = 0
     front = hi - 1
@@ -74,25 +73,35 @@ def step(L, vmax, kp, rule, x, v, lo, hi, vnew, brk, ov, succ, idx, out, s0, s1,
         brk[j] = brake
         ov[j] = o
         succ[j] = 0
-        g = (x[j + 1] - x[j] - 1) if j < front else vmax
-        vnew[j] = drive(I64, accelerate(I64, v[j], vmax), g, brake)
+        g = (x[j + 1] - x[j] - 1) if j < front else kp.vmax
+        vnew[j] = drive(I64, accelerate(I64, v[j], kp.vmax), g, brake)
         if o:
             idx[nov] = j
             nov += 1
-    rb, s0, s1 = next_draw(s0, s1)
-    enter = brakes(rb, kp.alpha)  # the entry takes the draw's high half, the exit its low half
-    leave_ok = overtakes(rb, kp.beta)
-    # the front vehicle at the exit
-    leaves = False
+    return nov, s0, s1
+
+
+@njit(inline="always")
+def _exit(L, kp, x, v, lo, hi, vnew, leave_ok):
+    """Step 2: the front vehicle, if min(v + 1, vmax) takes it past cell L - 1, leaves (``leave_ok``,
+    no braking) or stops in cell L - 1; returns whether it leaves."""
+    front = hi - 1
     if hi > lo:
-        v1 = accelerate(I64, v[front], vmax)
+        v1 = accelerate(I64, v[front], kp.vmax)
         if x[front] + v1 >= L:
             if leave_ok:
-                leaves = True
                 vnew[front] = v1
-            else:
-                vnew[front] = L - 1 - x[front]
-    # rule 2(II), from the front backwards (rules.step_nsos; the target must lie inside the road)
+                return True
+            vnew[front] = L - 1 - x[front]
+    return False
+
+
+@njit(inline="always")
+def _overtake(L, kp, rule, x, v, hi, scratch, nov, leaves):
+    """Rule 2(II), from the front backwards (rules.step_nsos; the target must lie inside the road,
+    and a leaving leader leaves no target behind it); returns the successes."""
+    vnew, brk, ov, succ, idx = scratch
+    front = hi - 1
     nsucc = 0
     back = reading_back(rule)
     ns_failure = reading_ns_failure(rule)
@@ -101,16 +110,14 @@ def step(L, vmax, kp, rule, x, v, lo, hi, vnew, brk, ov, succ, idx, out, s0, s1,
         jl = j + 1
         vl = vnew[jl]
         h = x[jl] - x[j]
-        v1 = accelerate(I64, v[j], vmax)
+        v1 = accelerate(I64, v[j], kp.vmax)
         reach = h + vl
-        # a leader that leaves the road counts as one that overtook: no target behind it
         lead_ok = succ[jl] == 0 and not (leaves and jl == front)
         target = x[jl] + vl + 1
         k = jl + 1
         if k < hi and succ[k] != 0:
             k += 1
         xa = x[k] + vnew[k] if k < hi else -1  # no vehicle ahead of the leader: nothing in the target
-        # the target must lie inside the road
         if passes(True, v1, reach, lead_ok and target < L, xa, target):
             vnew[j] = pass_speed(I64, reach)
             succ[j] = 1
@@ -120,21 +127,42 @@ def step(L, vmax, kp, rule, x, v, lo, hi, vnew, brk, ov, succ, idx, out, s0, s1,
         if leaves and jl == front:
             v2 = min(v2, L - 1 - x[j])  # behind a leaving vehicle: at most to the last cell
         vnew[j] = v2
-    # movement: crossings of the bonds inside the road, then the swaps of the successful overtakers
+    return nsucc
+
+
+@njit(inline="always")
+def _move(L, x, v, lo, hi, scratch, nov, nsucc, det):
+    """Rule 4: every vehicle moves, the detectors count the bonds crossed inside the road, the
+    successful overtakers swap slots; returns the bond crossings."""
+    vnew, brk, ov, succ, idx = scratch
+    lut, acc, slot = det
     cross = 0
-    vs = 0
     for j in range(lo, hi):
         xn = x[j] + vnew[j]
         cross += min(xn, L - 1) - x[j]
         if slot >= 0:
             for c in range(x[j] + 1, min(xn, L - 1) + 1):
-                d = lut[c]
-                if d >= 0:
-                    acc[slot, d, D_PASS + vnew[j] - 1] += 1
+                count_crossing(acc, slot, lut[c], vnew[j])
         x[j] = xn
         v[j] = vnew[j]
     if nsucc > 0:
         swap_successes(x, v, succ, idx, nov)
+    return cross
+
+
+@njit(cache=True)
+def step(L, kp, rule, x, v, lo, hi, scratch, out, s0, s1, det):
+    """One step in place; returns (s0, s1, lo, hi).  ``out`` (int64[6]): bond crossings, entries,
+    exits, speed sum, overtaker draws, successes of the step.  ``scratch`` = (vnew, brk, ov, succ,
+    idx), of the buffer's size.  With ``det`` = (lut, acc, slot), slot >= 0, the detectors (``lut``,
+    kernels.detectors) add the step to interval ``slot`` of ``acc``: the vehicles crossing their
+    bonds (the leaving one included) and, after the entry, their cells' occupation."""
+    nov, s0, s1 = _ordinary(L, kp, x, v, lo, hi, scratch, s0, s1)
+    rb, s0, s1 = next_draw(s0, s1)
+    enter = brakes(rb, kp.alpha)  # the entry takes the draw's high half, the exit its low half
+    leaves = _exit(L, kp, x, v, lo, hi, scratch[0], overtakes(rb, kp.beta))
+    nsucc = _overtake(L, kp, rule, x, v, hi, scratch, nov, leaves)
+    cross = _move(L, x, v, lo, hi, scratch, nov, nsucc, det)
     exits = 0
     if leaves:
         hi -= 1
@@ -148,15 +176,14 @@ def step(L, vmax, kp, rule, x, v, lo, hi, vnew, brk, ov, succ, idx, out, s0, s1,
                 lo, hi = _recentre(x, v, lo, hi)
             lo -= 1
             x[lo] = 0
-            v[lo] = vmax
+            v[lo] = kp.vmax
             entries = 1
+    lut, acc, slot = det
+    vs = 0
     for j in range(lo, hi):
         vs += v[j]
         if slot >= 0:
-            d = lut[x[j]]
-            if d >= 0:
-                acc[slot, d, D_OCC] += 1
-                acc[slot, d, D_STOPPED] += v[j] == 0
+            count_occupant(acc, slot, lut[x[j]], v[j])
     out[0] = cross
     out[1] = entries
     out[2] = exits
@@ -167,7 +194,7 @@ def step(L, vmax, kp, rule, x, v, lo, hi, vnew, brk, ov, succ, idx, out, s0, s1,
 
 
 @njit(cache=True)
-def run(L, vmax, kp, rule, steps, discard, s0, s1, counters, lut, interval, acc):
+def run(L, kp, rule, steps, discard, s0, s1, counters, lut, interval, acc):
     """One replica from the empty road; ``counters`` (N_COUNTERS) summed over t > discard; the
     detectors (``lut``) fill ``acc`` (intervals, detectors, counters.n_fields(vmax)) with the sampled steps
     t = discard + 1 .. discard + intervals * interval (an empty ``acc``: no detectors)."""
@@ -190,8 +217,7 @@ def run(L, vmax, kp, rule, steps, discard, s0, s1, counters, lut, interval, acc)
         slot = (t - discard - 1) // interval if t > discard else -1
         if slot >= nint:
             slot = -1
-        s0, s1, lo, hi = step(L, vmax, kp, rule, x, v, lo, hi, vnew, brk, ov, succ, idx, out,
-                              s0, s1, lut, acc, slot)
+        s0, s1, lo, hi = step(L, kp, rule, x, v, lo, hi, (vnew, brk, ov, succ, idx), out, s0, s1, (lut, acc, slot))
         if t > discard:
             counters[C_CROSSINGS] += out[0]
             counters[C_ENTRIES] += out[1]

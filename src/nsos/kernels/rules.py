@@ -33,12 +33,14 @@ def _gap(x, j, N, L):
 
 
 @njit(cache=True)
-def step_ns(L, N, vmax, kp, x, v, s0, s1):
-    """One parallel NS step (q = 0) in place; a vehicle standing at t brakes with p0, a moving one with p.
+def step_ns(L, N, kp, x, v, s0, s1):
+    """One parallel NS step (q = 0) in place; a vehicle's random braking by its state at t
+    (``decisions.brake_threshold``).
 
     Returns (s0, s1, sum of new v, number of zero gaps *before* the step = sum_i n_i n_{i+1} at t).
     """
     x0_old = x[0]
+    vmax = kp.vmax
     vs = 0
     zeros = 0
     use_rng = not brakes_nothing(kp)
@@ -63,15 +65,38 @@ def step_ns(L, N, vmax, kp, x, v, s0, s1):
     return s0, s1, vs, zeros
 
 
+@njit(inline="always")
+def _target(x, vnew, succ, jl, N, L):
+    """(new cell of the nearest vehicle ahead of leader slot ``jl`` at t+1, the cell in front of the
+    leader's new cell): that vehicle is slot jl+1, or jl+2 when jl+1 itself jumped over jl+2."""
+    k = jl + 1
+    if k == N:
+        k = 0
+    if succ[k] != 0:
+        k += 1
+        if k == N:
+            k = 0
+    xa = x[k] + vnew[k]
+    if xa >= L:
+        xa -= L
+    target = x[jl] + vnew[jl] + 1
+    if target >= L:
+        target -= L
+    return xa, target
+
+
 @njit(cache=True)
-def step_nsos(L, N, vmax, kp, rule, x, v, ov, succ, vnew, brk, idx, s0, s1):
+def step_nsos(L, N, kp, rule, x, v, scratch, s0, s1):
     """One parallel NSOS step in place (rules 1-4 of docs/model.md; ``rule`` indexes READINGS, the
     reading of the failure branch).
 
-    ``ov``/``succ`` (uint8, length N) come back with the overtaker and success flags of this step,
-    indexed by the ring slots *before* the swaps; ``vnew``, ``brk``, ``idx`` are scratch arrays.
+    ``scratch`` = (ov, succ, vnew, brk, idx): ``ov``/``succ`` (uint8, length N) come back with the
+    overtaker and success flags of this step, indexed by the ring slots *before* the swaps;
+    ``vnew``, ``brk``, ``idx`` are scratch arrays.
     Returns (s0, s1, sum of new v, zero gaps before the step, draws, successes).
     """
+    ov, succ, vnew, brk, idx = scratch
+    vmax = kp.vmax
     use_rng = not draws_nothing(kp)
     nov = 0
     zeros = 0
@@ -110,21 +135,7 @@ def step_nsos(L, N, vmax, kp, rule, x, v, ov, succ, vnew, brk, idx, s0, s1):
         v1 = accelerate(I64, v[j], vmax)
         reach = h + vl  # distance to the leader's new cell
         lead_ok = succ[jl] == 0
-        # the cell in front of the leader's new cell must be empty at t+1: its nearest vehicle
-        # ahead at t+1 is slot j+2, or j+3 when j+2 itself jumped over j+3
-        k = jl + 1
-        if k == N:
-            k = 0
-        if succ[k] != 0:
-            k += 1
-            if k == N:
-                k = 0
-        xa = x[k] + vnew[k]
-        if xa >= L:
-            xa -= L
-        target = x[jl] + vl + 1
-        if target >= L:
-            target -= L
+        xa, target = _target(x, vnew, succ, jl, N, L)
         if passes(True, v1, reach, lead_ok, xa, target):
             vnew[j] = pass_speed(I64, reach)
             succ[j] = 1
@@ -174,49 +185,53 @@ def accumulate_g(x, N, L, rmax, gcount):
 
 
 @njit(inline="always")
-def _initial_state(L, N, vmax, start, s0, s1):
-    """The start configuration ``start`` (``stream.init_state``), the scratch arrays of ``step_nsos``
+def _initial_state(L, N, kp, s0, s1):
+    """The start configuration of ``kp`` (``stream.init_state``), the scratch arrays of ``step_nsos``
     (ov, succ, vnew, brk, idx) and the stream after it."""
     x = np.empty(N, np.int64)
     v = np.empty(N, np.int64)
-    s0, s1 = init_state(L, N, vmax, start, s0, s1, x, v)
+    s0, s1 = init_state(L, N, kp.vmax, kp.start, s0, s1, x, v)
     scratch = (np.zeros(N, np.uint8), np.zeros(N, np.uint8), np.zeros(N, np.int64), np.zeros(N, np.uint8),
                np.zeros(N, np.int64))
     return x, v, scratch, s0, s1
 
 
 @njit(inline="always")
-def _step(L, N, vmax, kp, rule, x, v, scratch, s0, s1):
+def _step(L, N, kp, rule, x, v, scratch, s0, s1):
     """One step of the NS (q = 0) or NSOS model: (s0, s1, sum of new v, zero gaps before the step,
     overtaker draws, successes); the flags of the step are in scratch[0], scratch[1]."""
-    ov, succ, vnew, brk, idx = scratch
     if kp.q == 0:
-        s0, s1, vs, zeros = step_ns(L, N, vmax, kp, x, v, s0, s1)
+        s0, s1, vs, zeros = step_ns(L, N, kp, x, v, s0, s1)
         return s0, s1, vs, zeros, 0, 0
-    return step_nsos(L, N, vmax, kp, rule, x, v, ov, succ, vnew, brk, idx, s0, s1)
+    return step_nsos(L, N, kp, rule, x, v, scratch, s0, s1)
 
 
 @njit(cache=True)
-def run_replica(L, N, vmax, kp, rule, steps, discard, s0, s1, rmax, g_every, counters, gcount, series, series_every):
-    """Run one replica of the point ``kp`` from its start configuration for ``steps`` steps.
+def run_replica(L, N, kp, rule, span, s0, s1, counters, g, series):
+    """Run one replica of the point ``kp`` from its start configuration for ``steps`` steps, the
+    last ``steps - discard`` sampled (``span`` = (steps, discard)).
 
-    Fills ``counters`` (N_COUNTERS int64), ``gcount`` (rmax+1 int64, only when rmax > 0, every
-    ``g_every``-th sampled step) and, when ``series_every > 0``, ``series[k] = sum_j v_j(t)`` at
-    t = k * series_every (t = 0, the start configuration, included).
+    Fills ``counters`` (N_COUNTERS int64); with ``g`` = (rmax, g_every, gcount), ``gcount`` (rmax+1
+    int64, only when rmax > 0, every ``g_every``-th sampled step); with ``series`` = (its array,
+    series_every), when ``series_every > 0``, ``series[k] = sum_j v_j(t)`` at t = k * series_every
+    (t = 0, the start configuration, included).
     """
-    return run_observed(L, N, vmax, kp, rule, steps, discard, s0, s1, rmax, g_every, counters, gcount, series,
-                        series_every, np.empty(0, np.int64), 1, np.zeros((0, 0, 1), np.int64))
+    return run_observed(L, N, kp, rule, span, s0, s1, counters, g, series,
+                        (np.empty(0, np.int64), 1, np.zeros((0, 0, 1), np.int64)))
 
 
 @njit(cache=True)
-def run_observed(L, N, vmax, kp, rule, steps, discard, s0, s1, rmax, g_every, counters, gcount, series, series_every,
-                 lut, interval, acc):
-    """``run_replica`` with loop detectors: ``lut`` the detector index of each cell (-1: none), and
-    ``acc`` (intervals, detectors, counters.n_fields(vmax)) the aggregates of the sampled steps
-    t = discard + 1 .. discard + intervals * interval (``counters.record_ring``; no intervals: no
-    detectors).  The detectors only read the state: the stream, the steps and the other counters
-    are ``run_replica``'s."""
-    x, v, scratch, s0, s1 = _initial_state(L, N, vmax, kp.start, s0, s1)
+def run_observed(L, N, kp, rule, span, s0, s1, counters, g, series, det):
+    """``run_replica`` with loop detectors, ``det`` = (lut, interval, acc): ``lut`` the detector
+    index of each cell (-1: none), and ``acc`` (intervals, detectors, counters.n_fields(vmax)) the
+    aggregates of the sampled steps t = discard + 1 .. discard + intervals * interval
+    (``counters.record_ring``; no intervals: no detectors).  The detectors only read the state:
+    the stream, the steps and the other counters are ``run_replica``'s."""
+    steps, discard = span
+    rmax, g_every, gcount = g
+    series, series_every = series
+    lut, interval, acc = det
+    x, v, scratch, s0, s1 = _initial_state(L, N, kp, s0, s1)
     for c in range(N_COUNTERS):
         counters[c] = 0
     if series_every > 0 and series.shape[0] > 0:
@@ -224,7 +239,7 @@ def run_observed(L, N, vmax, kp, rule, steps, discard, s0, s1, rmax, g_every, co
     nint = acc.shape[0]
     for t in range(1, steps + 1):
         # the step reports the adjacent pairs of the configuration it starts from (time t-1)
-        s0, s1, vs, zeros, dr, ns = _step(L, N, vmax, kp, rule, x, v, scratch, s0, s1)
+        s0, s1, vs, zeros, dr, ns = _step(L, N, kp, rule, x, v, scratch, s0, s1)
         count_step(counters, t, discard, vs, zeros, dr, ns)
         if rmax > 0 and t > discard and (t - discard - 1) % g_every == 0:
             accumulate_g(x, N, L, rmax, gcount)
@@ -241,18 +256,18 @@ def run_observed(L, N, vmax, kp, rule, steps, discard, s0, s1, rmax, g_every, co
 
 
 @njit(cache=True)
-def run_record(L, N, vmax, kp, rule, steps, s0, s1, xs, vs, ovs, succs):
+def run_record(L, N, kp, rule, steps, s0, s1, xs, vs, ovs, succs):
     """Like ``run_replica`` but stores the state of every step (space-time diagrams, tests).
 
     Row t of ``xs``/``vs`` is the configuration at time t in ring-slot order (t = 0 is the initial
     one); row t of ``ovs``/``succs`` holds the flags drawn in step t, indexed by the slot order of
     row t-1 (row 0 is unused; all zero for q = 0).
     """
-    x, v, scratch, s0, s1 = _initial_state(L, N, vmax, kp.start, s0, s1)
+    x, v, scratch, s0, s1 = _initial_state(L, N, kp, s0, s1)
     xs[0, :] = x
     vs[0, :] = v
     for t in range(1, steps + 1):
-        s0, s1, _, _, _, _ = _step(L, N, vmax, kp, rule, x, v, scratch, s0, s1)
+        s0, s1, _, _, _, _ = _step(L, N, kp, rule, x, v, scratch, s0, s1)
         xs[t, :] = x
         vs[t, :] = v
         ovs[t, :] = scratch[0]

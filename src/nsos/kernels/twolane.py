@@ -205,11 +205,13 @@ def _drive(L, vmax, npos, nvid, n, v, X, brake, pos, vid, ln):
 
 
 @njit(cache=True)
-def step(L, N, vmax, kp, pos, vid, cnt, npos, nvid, ncnt, v, X, target, lap, brake, flag, move,
-         out, s0, s1):
-    """One step of the two-lane road in place.  ``out`` (int64[8]) receives: sum of new v, its
-    passing-lane part, zero gaps at t (both lanes), their passing-lane part, moves to the passing
-    lane, completed passes, moves back, vehicles on the passing lane at t+1.  Returns the stream."""
+def step(L, N, kp, state, s0, s1):
+    """One step of the two-lane road in place; ``state`` is :func:`_state`'s tuple.  Its ``out``
+    (int64[8]) receives: sum of new v, its passing-lane part, zero gaps at t (both lanes), their
+    passing-lane part, moves to the passing lane, completed passes, moves back, vehicles on the
+    passing lane at t+1.  Returns the stream."""
+    pos, vid, cnt, npos, nvid, ncnt, v, X, target, lap, brake, flag, move, out = state
+    vmax = kp.vmax
     use_rng = not draws_nothing(kp)
     for i in range(N):
         if use_rng:
@@ -264,7 +266,8 @@ def _zero_gaps(L, pos, cnt, ln):
 
 @njit(inline="always")
 def _state(L, N):
-    """Zeroed state and scratch arrays of one replica."""
+    """Zeroed state and scratch arrays of one replica: (pos, vid, cnt, npos, nvid, ncnt, v, X, target,
+    lap, brake, flag, move, out)."""
     cap = max(N, 1)
     return (np.zeros((2, cap), np.int64), np.zeros((2, cap), np.int64), np.zeros(2, np.int64),
             np.zeros((2, cap), np.int64), np.zeros((2, cap), np.int64), np.zeros(2, np.int64),
@@ -273,19 +276,19 @@ def _state(L, N):
 
 
 @njit(cache=True)
-def run_replica(L, N, vmax, kp, steps, discard, s0, s1, counters, series, series_every):
+def run_replica(L, N, kp, steps, discard, s0, s1, counters, series, series_every):
     """One replica for ``steps`` steps from the initial state: ``counters`` (N_COUNTERS_TWOLANE)
     accumulated over the sampled steps as rules.run_replica does, and the decimated series of the
     summed speeds when ``series_every > 0``."""
-    pos, vid, cnt, npos, nvid, ncnt, v, X, target, lap, brake, flag, move, out = _state(L, N)
+    state = _state(L, N)
+    pos, vid, cnt, npos, nvid, ncnt, v, X, target, lap, brake, flag, move, out = state
     s0, s1 = initial_state(L, N, s0, s1, pos, vid, cnt, v, X, target, lap)
     for c in range(N_COUNTERS_TWOLANE):
         counters[c] = 0
     if series_every > 0 and series.shape[0] > 0:
         series[0] = v.sum()  # the start's speeds
     for t in range(1, steps + 1):
-        s0, s1 = step(L, N, vmax, kp, pos, vid, cnt, npos, nvid, ncnt, v, X, target, lap, brake,
-                      flag, move, out, s0, s1)
+        s0, s1 = step(L, N, kp, state, s0, s1)
         count_step(counters, t, discard, out[0], out[2], out[4], out[5])
         if t - 1 > discard:
             counters[C_PAIRS_PASSING] += out[3]
@@ -305,24 +308,24 @@ def run_replica(L, N, vmax, kp, steps, discard, s0, s1, counters, series, series
 
 
 @njit(cache=True, parallel=True)
-def run_batch(L, Ns, vmax, kp, steps, discard, S0, S1, counters):
+def run_batch(L, Ns, kp, steps, discard, S0, S1, counters):
     """Replica r (N = Ns[r], stream (S0[r], S1[r])) into counters[r]; each replica owns its stream,
     so the result does not depend on how replicas are batched or on the thread count."""
     empty = np.zeros(0, np.int64)
     for r in prange(Ns.shape[0]):
-        run_replica(L, Ns[r], vmax, kp, steps, discard, S0[r], S1[r], counters[r], empty, 0)
+        run_replica(L, Ns[r], kp, steps, discard, S0[r], S1[r], counters[r], empty, 0)
 
 
 @njit(cache=True)
-def run_record(L, N, vmax, kp, steps, s0, s1, xs, vs, lanes, passes):
+def run_record(L, N, kp, steps, s0, s1, xs, vs, lanes, passes):
     """Every step of one replica, by vehicle id: position, speed and lane (row 0: the initial
     state), and the completed passes of each step (``passes[t]``)."""
-    pos, vid, cnt, npos, nvid, ncnt, v, X, target, lap, brake, flag, move, out = _state(L, N)
+    state = _state(L, N)
+    pos, vid, cnt, npos, nvid, ncnt, v, X, target, lap, brake, flag, move, out = state
     s0, s1 = initial_state(L, N, s0, s1, pos, vid, cnt, v, X, target, lap)
     for t in range(steps + 1):
         if t > 0:
-            s0, s1 = step(L, N, vmax, kp, pos, vid, cnt, npos, nvid, ncnt, v, X, target, lap,
-                          brake, flag, move, out, s0, s1)
+            s0, s1 = step(L, N, kp, state, s0, s1)
             passes[t] = out[5]
         for ln in range(2):
             for k in range(cnt[ln]):

@@ -36,12 +36,12 @@ def _row_deterministic(I, lead_off, vmax, X, row, X_lead, lead, V, vs, zeros, R)
 
 
 @njit(inline="always")
-def _step_ns(I, L, N, vmax, kp, X, V, FLAGS, S0, S1, x0, vs, zeros):
+def _step_ns(I, L, N, kp, X, V, FLAGS, S0, S1, x0, vs, zeros):
     """One NS step of all replicas in place; slot N-1 reads slot 0's position of time t from x0.
     Each row draws before it moves, so V's row is still the velocity at t when slow-to-start reads it."""
     R = uint64(S0.shape[0])
     L_ = I(L)
-    vmax_ = I(vmax)
+    vmax_ = I(kp.vmax)
     for r in range(R):
         x0[r] = X[r]  # slot 0 moves first; slot N-1 needs where it was
     pthr = kp.p

@@ -21,11 +21,14 @@ def _row_ordinary(I, lead_off, vmax, X, row, lead, V, VN, FLAGS, zeros, R):
 
 
 @njit(cache=True, **_ROW)
-def _row_overtake(I, vmax, BK, bk, NF, nf, B, U, VN_w, X_new, V_w, SU_w, zeros, x, v, vn_, f, row, lead, ahead,
-                  ahead2, ao, ao2, R):
+def _row_overtake(I, vmax, reading, B, U, out, offsets, rows, wraps, R):
     """Rules 1, 2(I) and 2(II) of one row of slots 1 … N-2, branch-free, fused with rule 4 for
     the new slot ``lead``, whose inputs are all final once this row is: the values are in
-    registers already.  The failure branch's reading (nsos.readings): ``NF`` (ns-failure:
+    registers already.  ``reading`` = (BK, bk, NF, nf), ``out`` = (VN_w, X_new, V_w, SU_w, zeros)
+    the arrays written, ``offsets`` = (x, v, vn_, f), ``rows`` = (row, lead, ahead, ahead2), ``wraps``
+    = (ao, ao2): numba passes a tuple as its members' arguments, so the tuples cost the call
+    nothing (the row's machine code is the one of 24 separate arguments, objdump-identical).
+    The failure branch's reading (nsos.readings): ``NF`` (ns-failure:
     min(v1, gap)) or else ``BK`` cells behind the leader's new cell beyond the headway reading's (1
     for "gap", 0 for "headway"); scalars for a group of one reading, else the buffers B and U,
     which hold each lane's at offsets ``bk`` and ``nf`` (``_per_lane``).  Rows ``ahead``/``ahead2``
@@ -37,6 +40,11 @@ def _row_overtake(I, vmax, BK, bk, NF, nf, B, U, VN_w, X_new, V_w, SU_w, zeros, 
     store through the read buffer, or two stores through one pointer at unrelated offsets, would
     stop the vectoriser).  Seven arrays instead of ten: numba passes an array as seven words, so
     the call costs less."""
+    BK, bk, NF, nf = reading
+    VN_w, X_new, V_w, SU_w, zeros = out
+    x, v, vn_, f = offsets
+    row, lead, ahead, ahead2 = rows
+    ao, ao2 = wraps
     for r in range(R):
         xo = B[x + row + r]
         vl = B[vn_ + lead + r]
@@ -108,11 +116,13 @@ def _step_sums(VN, SU, FLAGS, vs, draws, nsucc, N, R):
 
 
 @njit(inline="always")
-def _step_nsos(I, L, N, vmax, kp, R, buf, U, x, xn, v, vn_, f, BK, bk, NF, nf, S0, S1, vs, zeros, draws,
-               nsucc):
+def _step_nsos(I, L, N, kp, R, buf, U, offsets, reading, S0, S1, sums):
     """One NSOS step of all R lanes; the new positions go to X_new (the caller swaps buffers).
-    ``buf``/``U``, the region offsets and the readings: see ``_row_overtake``; the other arrays are
-    views."""
+    ``buf``/``U``, the region ``offsets`` (x, xn, v, vn_, f) and the ``reading`` (BK, bk, NF, nf):
+    see ``_row_overtake``; ``sums`` = (vs, zeros, draws, nsucc), the step's per-lane sums."""
+    x, xn, v, vn_, f = offsets
+    BK, bk, NF, nf = reading
+    vs, zeros, draws, nsucc = sums
     n = N * R
     X = buf[x:x + n]
     X_new = buf[xn:xn + n]
@@ -121,7 +131,7 @@ def _step_nsos(I, L, N, vmax, kp, R, buf, U, x, xn, v, vn_, f, BK, bk, NF, nf, S
     SU = U[:n]
     FLAGS = U[f:f + n]
     L_ = I(L)
-    vmax_ = I(vmax)
+    vmax_ = I(kp.vmax)
     # the draws of the step; rules 1 and 2(I) for slots N-1 and 0, which never overtake and are the
     # first ones the backward pass reads
     if velocity_dependent(kp):
@@ -138,8 +148,9 @@ def _step_nsos(I, L, N, vmax, kp, R, buf, U, x, xn, v, vn_, f, BK, bk, NF, nf, S
         k2 = k + 1 if k + 1 < N else 0
         if k2 == j:  # only for N = 3, where slot k = 0 never jumped, so row k2 is never used
             k2 = k
-        _row_overtake(I, vmax_, BK, bk, NF, nf, buf, U, VN, X_new, V, SU, zeros, x, v, vn_, f, uint64(j) * R,
-                      uint64(j + 1) * R, uint64(k) * R, uint64(k2) * R, I(L * (j + 2 >= N)), I(L * (j + 3 >= N)), R)
+        _row_overtake(I, vmax_, reading, buf, U, (VN, X_new, V, SU, zeros), (x, v, vn_, f),
+                      (uint64(j) * R, uint64(j + 1) * R, uint64(k) * R, uint64(k2) * R),
+                      (I(L * (j + 2 >= N)), I(L * (j + 3 >= N))), R)
     # rule 4 for slots 1 and 0 (SU of slots 0 and N-1 is always 0, so the wrapped rows are inert)
     for j in range(min(N - 1, 1), -1, -1):
         jp = j - 1 if j > 0 else N - 1

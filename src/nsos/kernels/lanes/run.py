@@ -18,7 +18,7 @@ from .ns import _step_ns
 from .nsos import _step_nsos
 
 
-def run_group(L, N, vmax, kp, rule, steps, discard, S0in, S1in, rmax, g_every, counters, gcount):
+def run_group(L, N, kp, rule, steps, discard, S0in, S1in, rmax, g_every, counters, gcount):
     """Run R = len(S0in) replicas of the point ``kp`` (``params.KernelPoint``) together from its start
     configuration under the reading ``rule`` of rule 2(II);
     fills counters[R, :], gcount[R, :] and returns the steps it simulated: ``steps``, or fewer when
@@ -31,13 +31,13 @@ def run_group(L, N, vmax, kp, rule, steps, discard, S0in, S1in, rmax, g_every, c
     """
     c = np.zeros((1,) + counters.shape, np.int64)
     g = np.zeros((1,) + gcount.shape, np.int64)
-    last = run_readings(L, N, vmax, kp, rule, steps, discard, S0in, S1in, rmax, g_every, c, g)
+    last = run_readings(L, N, kp, rule, steps, discard, S0in, S1in, rmax, g_every, c, g)
     counters[:, :] = c[0]
     gcount[:, :] = g[0]
     return last
 
 
-def run_readings(L, N, vmax, kp, rules, steps, discard, S0in, S1in, rmax, g_every, counters, gcount):
+def run_readings(L, N, kp, rules, steps, discard, S0in, S1in, rmax, g_every, counters, gcount):
     """``run_group`` for the same R = len(S0in) replicas under each reading rules[k] at once:
     counters[k, r, :], gcount[k, r, :] are replica r's under rules[k], bit-identical to
     run_group(..., rules[k], ...); ``rules`` may also be one reading (an integer, K = 1).  The K*R
@@ -45,20 +45,20 @@ def run_readings(L, N, vmax, kp, rules, steps, discard, S0in, S1in, rmax, g_ever
     them), and the rows are K times wider (per update, a row's fixed cost shrinks;
     docs/performance.md).  At q = 0 every reading is the NS model: it
     runs once and the counters are copied."""
-    I = lane_type(L, vmax)
+    I = lane_type(L, kp.vmax)
     sites = np.zeros(0, np.int64)  # no detectors
     dacc = np.zeros((counters.shape[0], counters.shape[1], 0, 0, 0), np.int64)
     return _run_lanes(I, lanes_per_vector(I), L, N, kp, rules, (steps, discard), S0in, S1in, counters,
                       (rmax, g_every, gcount), (sites, 1, dacc))
 
 
-def run_detected(L, N, vmax, kp, rules, steps, discard, S0in, S1in, sites, interval, counters, dacc):
+def run_detected(L, N, kp, rules, steps, discard, S0in, S1in, sites, interval, counters, dacc):
     """``run_readings`` without g(r), with loop detectors at ``sites`` (distinct cells) aggregating
     every ``interval`` sampled steps: dacc[k, r] (intervals, detectors, counters.n_fields(vmax)) is
     replica r's under rules[k], bit-identical to the ``acc`` of ``detectors.run_ring`` (the
     specification; ``record_lanes``), counters[k, r] to run_readings'.  Every step is simulated
     (no early stop: the detectors read each one)."""
-    I = lane_type(L, vmax)
+    I = lane_type(L, kp.vmax)
     gcount = np.zeros((counters.shape[0], counters.shape[1], 1), np.int64)
     return _run_lanes(I, lanes_per_vector(I), L, N, kp, rules, (steps, discard), S0in, S1in, counters,
                       (0, 1, gcount), (sites, interval, dacc))
@@ -193,10 +193,10 @@ def _run_lanes(I, per_vector, L, N, kp, rules, span, S0in, S1in, counters, g, de
         draws[:] = 0
         nsucc[:] = 0
         if kp.q == 0:
-            _step_ns(I, L, N, vmax, kp, X, V, FLAGS, S0, S1, x0, vs, zeros)
+            _step_ns(I, L, N, kp, X, V, FLAGS, S0, S1, x0, vs, zeros)
         else:
-            _step_nsos(I, L, N, vmax, kp, uint64(R), buf, U, x, xn, v, vn_, f, BK, bk, NF, nf, S0, S1, vs,
-                       zeros, draws, nsucc)
+            _step_nsos(I, L, N, kp, uint64(R), buf, U, (x, xn, v, vn_, f), (BK, bk, NF, nf), S0, S1,
+                       (vs, zeros, draws, nsucc))
             x, xn = xn, x
             X = buf[x:x + n]
         # positions are unwrapped, x_0 <= x_1 <= … < x_0 + L in slot order, so that no row needs a
@@ -244,7 +244,7 @@ def _over_groups(starts, run):
             f.result()
 
 
-def run_batch(L, Ns, starts, vmax, kp, rules, steps, discard, s0s, s1s, rmax, g_every):
+def run_batch(L, Ns, starts, kp, rules, steps, discard, s0s, s1s, rmax, g_every):
     """Many groups of replicas in one call: group i is replicas starts[i]:starts[i+1], all with
     Ns[i] vehicles, advanced together under every reading of ``rules`` (an array, or one reading
     as an integer) by ``run_readings``; the groups run side by side (``_over_groups``).
@@ -263,7 +263,7 @@ def run_batch(L, Ns, starts, vmax, kp, rules, steps, discard, s0s, s1s, rmax, g_
         # compile the kernel once more
         c = np.zeros((K, b - a, N_COUNTERS), np.int64)
         g = np.zeros((K, b - a, rmax + 1), np.int64)
-        run_readings(L, int(Ns[i]), vmax, kp, rules, steps, discard, s0s[a:b], s1s[a:b], rmax, g_every, c, g)
+        run_readings(L, int(Ns[i]), kp, rules, steps, discard, s0s[a:b], s1s[a:b], rmax, g_every, c, g)
         counters[:, a:b] = c
         gcount[:, a:b] = g
 
@@ -271,19 +271,19 @@ def run_batch(L, Ns, starts, vmax, kp, rules, steps, discard, s0s, s1s, rmax, g_
     return counters, gcount
 
 
-def run_batch_detected(L, N, starts, vmax, kp, rules, steps, discard, s0s, s1s, sites, interval, nint):
+def run_batch_detected(L, N, starts, kp, rules, steps, discard, s0s, s1s, sites, interval, nint):
     """``run_batch`` of one density (every group has N vehicles) with loop detectors
     (``run_detected``): returns (counters[K, R, N_COUNTERS], dacc[K, R, nint, len(sites),
     counters.n_fields(vmax)]), each replica's the same in any batch, group and thread count."""
     K = np.size(rules)
     R = int(starts[-1])
     counters = np.zeros((K, R, N_COUNTERS), np.int64)
-    dacc = np.zeros((K, R, nint, len(sites), D_PASS + vmax), np.int64)
+    dacc = np.zeros((K, R, nint, len(sites), D_PASS + kp.vmax), np.int64)
 
     def group(i, a, b):
         c = np.zeros((K, b - a, N_COUNTERS), np.int64)
-        d = np.zeros((K, b - a, nint, len(sites), D_PASS + vmax), np.int64)
-        run_detected(L, N, vmax, kp, rules, steps, discard, s0s[a:b], s1s[a:b], sites, interval, c, d)
+        d = np.zeros((K, b - a, nint, len(sites), D_PASS + kp.vmax), np.int64)
+        run_detected(L, N, kp, rules, steps, discard, s0s[a:b], s1s[a:b], sites, interval, c, d)
         counters[:, a:b] = c
         dacc[:, a:b] = d
 

@@ -1,0 +1,59 @@
+"""The kernels' shape: small files and functions, and the rules in one place
+(nsos.kernels.decisions; docs/extending.md, "Where the facts live")."""
+
+import ast
+import io
+import re
+import tokenize
+from pathlib import Path
+
+import pytest
+
+from nsos import kernels
+
+ROOT = Path(kernels.__file__).parent
+FILES = sorted(p for p in ROOT.rglob("*.py"))
+
+
+@pytest.mark.parametrize("path", FILES, ids=lambda p: str(p.relative_to(ROOT)))
+def test_files_and_functions_are_small(path):
+    """No kernel file over 450 lines, no function over 80 lines or 12 arguments (a record or a
+    tuple where there are more: numba passes a tuple as its members, so it costs the call nothing)."""
+    text = path.read_text()
+    assert text.count("\n") <= 450
+    for node in ast.walk(ast.parse(text)):
+        if isinstance(node, ast.FunctionDef):
+            assert node.end_lineno - node.lineno + 1 <= 80, node.name
+            assert len(node.args.args) <= 12, node.name
+
+
+#: the lines of a rule, written out (what a kernel calls decisions for instead)
+RULE_LINES = {
+    "rule 1's acceleration": r"min\((I\()?\w+(\[[^]]*\])? \+ 1\)?, vmax",
+    "the slow-to-start threshold": r"p0\w* if \w+(\[[^]]*\])? == 0",
+    "the random braking of a velocity": r"-= .*\(\w+ > 0\)",
+    "a successful overtaker's velocity": r"reach \+ 1",
+}
+
+
+def _code(text: str) -> str:
+    """The source without its comments and strings (docstrings may state a rule)."""
+    toks = [t for t in tokenize.generate_tokens(io.StringIO(text).readline)
+            if t.type not in (tokenize.COMMENT, tokenize.STRING)]
+    return tokenize.untokenize(toks)
+
+
+@pytest.mark.parametrize("path", [p for p in FILES if p.name not in ("decisions.py", "reference.py")],
+                         ids=lambda p: str(p.relative_to(ROOT)))
+def test_no_kernel_writes_a_rule_of_its_own(path):
+    """Every kernel calls the rules of kernels/decisions.py (reference.py, the plain baseline of
+    ``nsos bench``, writes them out on purpose)."""
+    code = _code(path.read_text())
+    for what, pattern in RULE_LINES.items():
+        assert not re.search(pattern, code), f"{what} written out in {path.name}"
+
+
+def test_the_patterns_find_the_rules():
+    """The control: each pattern finds its rule in the plain baseline, which writes them out."""
+    base = _code((ROOT / "reference.py").read_text() + "\nvn -= brake & (vn > 0)\nv = reach + 1\nt = p0thr if v[j] == 0\n")
+    assert all(re.search(p, base) for p in RULE_LINES.values())
