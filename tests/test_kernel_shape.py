@@ -15,16 +15,23 @@ ROOT = Path(kernels.__file__).parent
 FILES = sorted(p for p in ROOT.rglob("*.py"))
 
 
+#: the functions that keep more than 12 arguments, and the measurement that says why
+MANY_ARGUMENTS = {
+    "_row_overtake": "called N times a step; as five tuples NSOS took 1.15-1.22x the time (paired, "
+                     "benchmarks/ab_kernels.py): the caller builds the tuples at every call",
+}
+
+
 @pytest.mark.parametrize("path", FILES, ids=lambda p: str(p.relative_to(ROOT)))
 def test_files_and_functions_are_small(path):
     """No kernel file over 450 lines, no function over 80 lines or 12 arguments (a record or a
-    tuple where there are more: numba passes a tuple as its members, so it costs the call nothing)."""
+    tuple where there are more, unless a measurement says the call costs: MANY_ARGUMENTS)."""
     text = path.read_text()
     assert text.count("\n") <= 450
     for node in ast.walk(ast.parse(text)):
         if isinstance(node, ast.FunctionDef):
             assert node.end_lineno - node.lineno + 1 <= 80, node.name
-            assert len(node.args.args) <= 12, node.name
+            assert len(node.args.args) <= 12 or node.name in MANY_ARGUMENTS, node.name
 
 
 #: the lines of a rule, written out (what a kernel calls decisions for instead)

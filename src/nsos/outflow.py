@@ -29,7 +29,7 @@ from typing import Sequence
 import numpy as np
 
 from .detect import detect_seeds
-from .params import ParameterError, check_rule
+from .params import ParameterError, check_probability, check_rule
 from .readings import DEFAULT
 
 #: cells between the jam's front vehicle and the detector (chosen: several vmax, so that the
@@ -59,9 +59,7 @@ def check(N, vmax, p, q, p0, detector, skip, steps) -> tuple[float, int]:
         raise ParameterError(f"N={N!r} is invalid: a jam needs N >= 2 vehicles (an integer)")
     p0 = p if p0 is None else p0
     for name, val in (("p", p), ("q", q), ("p0", p0)):
-        if (not isinstance(val, (int, float, np.floating)) or isinstance(val, bool) or math.isnan(val)
-                or not 0 <= val <= 1):
-            raise ParameterError(f"{name}={val!r} is invalid: {name} must lie in [0, 1]")
+        check_probability(name, val, ParameterError)
     if isinstance(detector, bool) or not isinstance(detector, (int, np.integer)) or detector < 1:
         raise ParameterError(f"detector={detector!r} is invalid: the jam fills cells 0 .. N-1, so the detector "
                              "must stand ahead of its front vehicle: an integer >= 1 (cells ahead of cell N-1)")

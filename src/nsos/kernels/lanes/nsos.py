@@ -21,14 +21,11 @@ def _row_ordinary(I, lead_off, vmax, X, row, lead, V, VN, FLAGS, zeros, R):
 
 
 @njit(cache=True, **_ROW)
-def _row_overtake(I, vmax, reading, B, U, out, offsets, rows, wraps, R):
+def _row_overtake(I, vmax, BK, bk, NF, nf, B, U, VN_w, X_new, V_w, SU_w, zeros, x, v, vn_, f, row, lead, ahead,
+                  ahead2, ao, ao2, R):
     """Rules 1, 2(I) and 2(II) of one row of slots 1 … N-2, branch-free, fused with rule 4 for
     the new slot ``lead``, whose inputs are all final once this row is: the values are in
-    registers already.  ``reading`` = (BK, bk, NF, nf), ``out`` = (VN_w, X_new, V_w, SU_w, zeros)
-    the arrays written, ``offsets`` = (x, v, vn_, f), ``rows`` = (row, lead, ahead, ahead2), ``wraps``
-    = (ao, ao2): numba passes a tuple as its members' arguments, so the tuples cost the call
-    nothing (the row's machine code is the one of 24 separate arguments, objdump-identical).
-    The failure branch's reading (nsos.readings): ``NF`` (ns-failure:
+    registers already.  The failure branch's reading (nsos.readings): ``NF`` (ns-failure:
     min(v1, gap)) or else ``BK`` cells behind the leader's new cell beyond the headway reading's (1
     for "gap", 0 for "headway"); scalars for a group of one reading, else the buffers B and U,
     which hold each lane's at offsets ``bk`` and ``nf`` (``_per_lane``).  Rows ``ahead``/``ahead2``
@@ -39,12 +36,9 @@ def _row_overtake(I, vmax, reading, B, U, out, offsets, rows, wraps, R):
     ``vn_``; uint8 ``U``: SU at 0, FLAGS at ``f``); each array written is passed on its own (a
     store through the read buffer, or two stores through one pointer at unrelated offsets, would
     stop the vectoriser).  Seven arrays instead of ten: numba passes an array as seven words, so
-    the call costs less."""
-    BK, bk, NF, nf = reading
-    VN_w, X_new, V_w, SU_w, zeros = out
-    x, v, vn_, f = offsets
-    row, lead, ahead, ahead2 = rows
-    ao, ao2 = wraps
+    the call costs less.  Its 24 arguments stay separate: as five tuples the row compiles to the
+    same code, but each of the N calls a step builds them, and NSOS took 1.15-1.22x the time
+    (paired, benchmarks/ab_kernels.py, AMD EPYC Zen 3)."""
     for r in range(R):
         xo = B[x + row + r]
         vl = B[vn_ + lead + r]
@@ -148,9 +142,8 @@ def _step_nsos(I, L, N, kp, R, buf, U, offsets, reading, S0, S1, sums):
         k2 = k + 1 if k + 1 < N else 0
         if k2 == j:  # only for N = 3, where slot k = 0 never jumped, so row k2 is never used
             k2 = k
-        _row_overtake(I, vmax_, reading, buf, U, (VN, X_new, V, SU, zeros), (x, v, vn_, f),
-                      (uint64(j) * R, uint64(j + 1) * R, uint64(k) * R, uint64(k2) * R),
-                      (I(L * (j + 2 >= N)), I(L * (j + 3 >= N))), R)
+        _row_overtake(I, vmax_, BK, bk, NF, nf, buf, U, VN, X_new, V, SU, zeros, x, v, vn_, f, uint64(j) * R,
+                      uint64(j + 1) * R, uint64(k) * R, uint64(k2) * R, I(L * (j + 2 >= N)), I(L * (j + 3 >= N)), R)
     # rule 4 for slots 1 and 0 (SU of slots 0 and N-1 is always 0, so the wrapped rows are inert)
     for j in range(min(N - 1, 1), -1, -1):
         jp = j - 1 if j > 0 else N - 1
