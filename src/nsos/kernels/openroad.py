@@ -150,13 +150,15 @@ def _move(L, x, v, lo, hi, scratch, nov, nsucc, det):
     return cross
 
 
-@njit(cache=True)
+@njit(inline="always")
 def step(L, kp, rule, x, v, lo, hi, scratch, out, s0, s1, det):
     """One step in place; returns (s0, s1, lo, hi).  ``out`` (int64[6]): bond crossings, entries,
     exits, speed sum, overtaker draws, successes of the step.  ``scratch`` = (vnew, brk, ov, succ,
     idx), of the buffer's size.  With ``det`` = (lut, acc, slot), slot >= 0, the detectors (``lut``,
     kernels.detectors) add the step to interval ``slot`` of ``acc``: the vehicles crossing their
-    bonds (the leaving one included) and, after the entry, their cells' occupation."""
+    bonds (the leaving one included) and, after the entry, their cells' occupation.  Inlined into
+    :func:`run`: a call would build the tuples at every step (the open road took 1.17x the time,
+    paired, benchmarks/ab_kernels.py MODEL=open)."""
     nov, s0, s1 = _ordinary(L, kp, x, v, lo, hi, scratch, s0, s1)
     rb, s0, s1 = next_draw(s0, s1)
     enter = brakes(rb, kp.alpha)  # the entry takes the draw's high half, the exit its low half

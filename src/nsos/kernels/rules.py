@@ -85,14 +85,15 @@ def _target(x, vnew, succ, jl, N, L):
     return xa, target
 
 
-@njit(cache=True)
+@njit(inline="always")
 def step_nsos(L, N, kp, rule, x, v, scratch, s0, s1):
     """One parallel NSOS step in place (rules 1-4 of docs/model.md; ``rule`` indexes READINGS, the
     reading of the failure branch).
 
     ``scratch`` = (ov, succ, vnew, brk, idx): ``ov``/``succ`` (uint8, length N) come back with the
     overtaker and success flags of this step, indexed by the ring slots *before* the swaps;
-    ``vnew``, ``brk``, ``idx`` are scratch arrays.
+    ``vnew``, ``brk``, ``idx`` are scratch arrays.  Inlined into the replica loops: a call would
+    build the scratch tuple at every step.
     Returns (s0, s1, sum of new v, zero gaps before the step, draws, successes).
     """
     ov, succ, vnew, brk, idx = scratch

@@ -204,9 +204,10 @@ def _drive(L, vmax, npos, nvid, n, v, X, brake, pos, vid, ln):
     return vs
 
 
-@njit(cache=True)
+@njit(inline="always")
 def step(L, N, kp, state, s0, s1):
-    """One step of the two-lane road in place; ``state`` is :func:`_state`'s tuple.  Its ``out``
+    """One step of the two-lane road in place; ``state`` is :func:`_state`'s tuple (inlined into the
+    replica loops: a call would build the tuple at every step).  Its ``out``
     (int64[8]) receives: sum of new v, its passing-lane part, zero gaps at t (both lanes), their
     passing-lane part, moves to the passing lane, completed passes, moves back, vehicles on the
     passing lane at t+1.  Returns the stream."""
