@@ -37,6 +37,7 @@ int32), the 64-bit random stream in a loop of its own, loads instead of gathers,
 movement fused into the backward overtaking pass.  docs/performance.md has the numbers.
 """
 
+from .layout import lane_type
 from .run import run_batch, run_batch_detected, run_detected, run_group, run_readings
 
-__all__ = ["run_batch", "run_batch_detected", "run_detected", "run_group", "run_readings"]
+__all__ = ["lane_type", "run_batch", "run_batch_detected", "run_detected", "run_group", "run_readings"]
