@@ -144,7 +144,7 @@ def is_overtaker(flag):
 
 
 # ---------------------------------------------------------------------------------------------------
-# The rules of one vehicle (docs/model.md, "The rules"): rule 1, 2(I), 2(II) and 3
+# The rules of one vehicle (docs/model.md, "One time step t → t+1"): rules 1, 2(I), 2(II), 3 and 4
 
 
 @njit(inline="always")
