@@ -140,7 +140,7 @@ def test_the_decisions_agree():
             assert decisions.velocity_dependent.py_func(kp) == (cruise or p0 != 0.25)
 
 
-@pytest.mark.parametrize("value", ["yes", 1, 0.0, None.__class__])
+@pytest.mark.parametrize("value", ["yes", "on", 1, 0.0])
 def test_a_bad_switch_is_named(value):
     with pytest.raises(ParameterError, match="cruise="):
         Params(100, 0.2, 5, 0.25, 0.0, 100, 50, cruise=value)
