@@ -24,7 +24,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from numba import njit
 
-from ..params import ParameterError
+from ..params import ParameterError, check_probability
 
 #: the largest partial-sum array ``_advance`` may hold (floats): n = 3 at vmax = 5 holds 93 312,
 #: n = 4 at vmax = 5 would hold 3.4e6 and take minutes per density
@@ -175,8 +175,7 @@ def check_cluster(rho, vmax, p, n) -> None:
         raise ParameterError(f"n={n!r} is invalid: the cluster size n must be an integer >= 1")
     if not isinstance(vmax, (int, np.integer)) or isinstance(vmax, bool) or vmax < 1:
         raise ParameterError(f"vmax={vmax!r} is invalid: vmax must be an integer >= 1")
-    if not isinstance(p, (int, float, np.floating)) or isinstance(p, bool) or math.isnan(p) or not 0 <= p <= 1:
-        raise ParameterError(f"p={p!r} is invalid: p must lie in [0, 1]")
+    check_probability("p", p, ParameterError)
     if not isinstance(rho, (int, float, np.floating)) or isinstance(rho, bool) or math.isnan(rho) or not 0 < rho <= 1:
         raise ParameterError(f"rho={rho!r} is invalid: rho must lie in (0, 1]")
     if n_states(n, vmax) > MAX_STATES:

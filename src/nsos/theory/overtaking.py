@@ -30,7 +30,7 @@ import math
 import numpy as np
 from numba import njit
 
-from ..params import ParameterError
+from ..params import ParameterError, check_probability
 from ..readings import DEFAULT, READINGS
 from .cluster import (ClusterState, chain_steps, chain_weights, check_cluster, cluster_marginals, ns_cluster_flow,
                       random_start)
@@ -143,8 +143,7 @@ def n_states(n: int, vmax: int) -> int:
 
 def check_overtaking(q, rule) -> None:
     """ParameterError naming a bad q or reading."""
-    if not isinstance(q, (int, float, np.floating)) or isinstance(q, bool) or math.isnan(q) or not 0 <= q <= 1:
-        raise ParameterError(f"q={q!r} is invalid: q must lie in [0, 1]")
+    check_probability("q", q, ParameterError)
     if rule not in READINGS:
         raise ParameterError(f"rule={rule!r} is invalid: rule must be one of {', '.join(READINGS)}")
 
