@@ -40,23 +40,20 @@ def test_homogeneous_free_flow_is_exact(q, rule):
 def test_the_open_road_keeps_a_cruising_vehicle_at_vmax():
     """On the open road (q = 0) a vehicle at vmax with at least vmax empty cells ahead (the front
     vehicle: an empty road) keeps vmax under cruise control, step by step; without it some brake."""
+    from test_openroad import empty_road
+
     from nsos.kernels import openroad as kernel
     from nsos.openroad import open_stream_state
 
     L, vmax, p = 60, 5, 0.5
     for cruise, must_keep in ((True, True), (False, False)):
-        cap = 2 * L + 4
-        x, v, vnew, idx = (np.zeros(cap, np.int64) for _ in range(4))
-        brk, ov, succ = (np.zeros(cap, np.uint8) for _ in range(3))
-        out = np.zeros(6, np.int64)
-        lut, acc = np.full(L, -1, np.int64), np.zeros((0, 0, 2 + vmax), np.int64)
-        lo = hi = cap // 2
+        x, v, scratch, out, (lut, acc), lo, hi = empty_road(L, vmax)
         s0, s1 = open_stream_state(L, vmax, p, 0.0, 0.3, 1.0, 5)
         kp = kernel_point(vmax, p, 0.0, 0.3, 1.0, cruise=cruise)
         kept = braked = 0
         for _ in range(2000):
             before = {int(x[j]): (int(v[j]), int(x[j + 1] - x[j] - 1) if j < hi - 1 else vmax) for j in range(lo, hi)}
-            s0, s1, lo, hi = kernel.step(L, kp, 0, x, v, lo, hi, (vnew, brk, ov, succ, idx), out, s0, s1,
+            s0, s1, lo, hi = kernel.step(L, kp, 0, x, v, lo, hi, scratch, out, s0, s1,
                                          (lut, acc, -1))
             s0, s1 = np.uint64(s0), np.uint64(s1)  # numba hands uint64 back as Python ints
             after = {int(x[j] - v[j]): int(v[j]) for j in range(lo, hi)}

@@ -50,17 +50,17 @@ def _code(text: str) -> str:
     return tokenize.untokenize(toks)
 
 
-@pytest.mark.parametrize("path", [p for p in FILES if p.name not in ("decisions.py", "reference.py")],
+@pytest.mark.parametrize("path", [p for p in FILES if p.name != "decisions.py"],
                          ids=lambda p: str(p.relative_to(ROOT)))
 def test_no_kernel_writes_a_rule_of_its_own(path):
-    """Every kernel calls the rules of kernels/decisions.py (reference.py, the plain baseline of
-    ``nsos bench``, writes them out on purpose)."""
+    """Every kernel calls the rules of kernels/decisions.py."""
     code = _code(path.read_text())
     for what, pattern in RULE_LINES.items():
         assert not re.search(pattern, code), f"{what} written out in {path.name}"
 
 
 def test_the_patterns_find_the_rules():
-    """The control: each pattern finds its rule in the plain baseline, which writes them out."""
-    base = _code((ROOT / "reference.py").read_text() + "\nvn -= brake & (vn > 0)\nv = reach + 1\nt = p0thr if v[j] == 0\n")
+    """The control: each pattern finds its rule written out (the lines the kernels had before)."""
+    base = _code("vn = min(v[j] + 1, vmax)\nv1 = min(I(V[row + r] + 1), vmax)\nvn -= brake & (vn > 0)\n"
+                 "v = reach + 1\nt = p0thr if v[j] == 0\n")
     assert all(re.search(p, base) for p in RULE_LINES.values())

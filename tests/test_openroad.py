@@ -58,17 +58,22 @@ def test_the_headway_reading_is_not_the_tasep():
     assert all(r.success_rate == 0 for r in _runs(100, 0.5, 0.8, 0.9, "headway", steps=2000, discard=500))
 
 
+def empty_road(L, vmax):
+    """The state and scratch arrays of ``openroad.step`` on an empty road without detectors:
+    (x, v, (vnew, brk, ov, succ, idx), out, (lut, acc), lo, hi)."""
+    cap = 2 * L + 4
+    x, v, vnew, idx = (np.zeros(cap, np.int64) for _ in range(4))
+    brk, ov, succ = (np.zeros(cap, np.uint8) for _ in range(3))
+    lut, acc = np.full(L, -1, np.int64), np.zeros((0, 0, 2 + vmax), np.int64)
+    return x, v, (vnew, brk, ov, succ, idx), np.zeros(6, np.int64), (lut, acc), cap // 2, cap // 2
+
+
 @pytest.mark.parametrize("vmax,q,rule", [(1, 0.0, 0), (5, 0.0, 0), (5, 0.5, 0), (5, 1.0, 1), (3, 0.5, 2)])
 def test_invariants_step_by_step(vmax, q, rule):
     """Every step: positions inside the road, strictly ascending (no two vehicles in a cell, order
     kept), speeds in [0, vmax], and vehicles conserved up to the entries and exits."""
     L = 40
-    cap = 2 * L + 4
-    x, v, vnew, idx = (np.zeros(cap, np.int64) for _ in range(4))
-    brk, ov, succ = (np.zeros(cap, np.uint8) for _ in range(3))
-    out = np.zeros(6, np.int64)
-    lut, acc = np.full(L, -1, np.int64), np.zeros((0, 0, 2 + vmax), np.int64)
-    lo = hi = cap // 2
+    x, v, (vnew, brk, ov, succ, idx), out, (lut, acc), lo, hi = empty_road(L, vmax)
     s0, s1 = open_stream_state(L, vmax, 0.3, q, 0.7, 0.6, 3)
     successes = 0
     for _ in range(400):

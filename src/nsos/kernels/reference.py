@@ -1,12 +1,15 @@
 """A plain reference implementation of the NS/NSOS step, for speed comparisons only.
 
-Straightforward numba: numba's global ``np.random`` for every vehicle, the rules written as in
-docs/model.md without any layout tricks.  It is *not* reproducible across thread counts and is
+Straightforward numba: numba's global ``np.random`` for every vehicle, the rules of
+``decisions`` (rule 1, 2(I) and 3) and rule 2(II) written as in docs/model.md, without any layout
+tricks.  It is *not* reproducible across thread counts and is
 never used for results; ``nsos bench`` times it next to the production kernels.
 """
 
 import numpy as np
 from numba import njit
+
+from .decisions import I64, accelerate, drive
 
 
 @njit(cache=True)
@@ -28,10 +31,7 @@ def run(L, N, vmax, p, q, steps, discard, seed):
             su[j] = False
             if not ov[j]:
                 gap = (x[(j + 1) % N] - x[j] - 1) % L
-                w = min(v[j] + 1, vmax, gap)
-                if np.random.random() < p:
-                    w = max(w - 1, 0)
-                vn[j] = w
+                vn[j] = drive(I64, accelerate(I64, v[j], vmax), gap, np.random.random() < p)
         for j in range(N - 2, 0, -1):
             if ov[j]:
                 lead = j + 1
@@ -39,7 +39,7 @@ def run(L, N, vmax, p, q, steps, discard, seed):
                 if h == 0:
                     h = L
                 vl = vn[lead]
-                v1 = min(v[j] + 1, vmax)
+                v1 = accelerate(I64, v[j], vmax)
                 k = (j + 2) % N
                 if su[k]:
                     k = (k + 1) % N
