@@ -24,7 +24,7 @@ def detect(L: int, rho: float, vmax: int, p: float, q: float, steps: int, discar
     (``nsos.detection``).  The run is :func:`nsos.simulate.simulate`'s, bit for bit (same stream, same
     steps; the detectors only read the state): its Result equals ``simulate(L, rho, vmax, p, q, steps,
     discard, seed, rule=rule, **extensions)``.  NS (q = 0) and NSOS under every reading of rule 2(II), every
-    extension parameter (nsos.params.EXTENSIONS: ``p0``, ``start``)."""
+    extension parameter (nsos.extensions.EXTENSIONS: ``start``, ``p0``, ``cruise``)."""
     return detect_seeds(L, rho, vmax, p, q, steps, discard, [seed], sites, interval, rule, **extensions)[0]
 
 

@@ -117,7 +117,7 @@ def simulate(L: int, rho: float, vmax: int, p: float, q: float, steps: int, disc
              model: str = DEFAULT_MODEL, **extensions) -> Result:
     """Run one replica of the NSOS model (q = 0: the NS model) from its start configuration: :func:`run`
     of ``Params(L, rho, vmax, p, q, steps, discard, rmax, rule, model, **extensions)`` (the extension
-    parameters by name: ``p0``, ``start``; nsos.params.EXTENSIONS).
+    parameters by name: ``start``, ``p0``, ``cruise``; nsos.extensions.EXTENSIONS).
 
     ``rule`` is the reading of rule 2(II) (``nsos.readings.READINGS``: "headway", the default, "gap" or
     "ns-failure"; docs/model.md).  The random stream of a (point, seed) is the same for every rule.
