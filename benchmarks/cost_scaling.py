@@ -18,6 +18,7 @@ import sys
 
 import numba
 
+from nsos import Params
 from nsos import simulate_batch
 from nsos.bench import group_call, median_time, pin_to_cpu
 
@@ -25,7 +26,8 @@ STEPS = 4000
 
 
 def job_seconds(L, rhos, seeds, p, q, repeats=3):
-    return median_time(lambda: simulate_batch(L, rhos, range(seeds), 5, p, q, STEPS, STEPS // 2, threads=1), repeats)
+    return median_time(lambda: simulate_batch(Params(L, rhos[0], 5, p, q, STEPS, STEPS // 2),
+                                              range(seeds), rhos=rhos, threads=1), repeats)
 
 
 def relaxation_run(L, seeds=100, repeats=3):

@@ -14,11 +14,7 @@ so a new rule's default must give the same hash.
 import sys
 import hashlib
 import numpy as np
-from nsos.params import Params
-from nsos import simulate as S
-from nsos.simulate import run_points, run, record
-from nsos.openroad import run_open, open_point
-from nsos.detect import detect_seeds
+from nsos import Params, detect_seeds, open_point, record, run_points, simulate, simulate_open
 
 out = {}
 seeds = list(range(7))
@@ -43,20 +39,20 @@ for model in ("nsos", "twolane"):
 # scalar replica with series
 for rule in ("headway", "gap", "ns-failure"):
     P = Params(200, 0.2, 5, 0.25, 0.5, 400, 100, 5, rule, p0=0.5)
-    r = run(P, 3, series_every=7)
+    r = simulate(P, 3, series_every=7)
     add(f"run|{rule}", np.concatenate([r.vbar, [v for v in r.row().values() if isinstance(v, (int, float))]]))
-    rec = record(100, 0.3, 5, 0.25, 0.6, 50, 11, rule=rule, p0=0.5)
+    rec = record(Params(100, 0.3, 5, 0.25, 0.6, 50, 0, rule=rule, p0=0.5), 11)
     add(f"rec|{rule}", np.concatenate([np.asarray(a, float).ravel() for a in (rec.x, rec.v)]))
 # open road
 for (p, q, a, b, ext) in [(0.25, 0.0, 0.6, 0.7, {}), (0.25, 0.5, 0.8, 0.9, {}), (0.3, 0.5, 0.5, 0.4, {"p0": 0.7})]:
     for rule in ("headway", "gap", "ns-failure"):
         P = open_point(200, 5, p, q, a, b, 600, 200, rule, **ext)
-        r = run_open(P, 5, sites=[20, 100], interval=30)
+        r = simulate_open(P, 5, sites=[20, 100], interval=30)
         add(f"open|{p}|{q}|{ext}|{rule}", np.array([v for v in r.row().values() if isinstance(v, (int, float))], float))
 # detectors
 for rule in ("headway", "gap", "ns-failure"):
     for ext in ({}, {"p0": 0.6}):
-        res = detect_seeds(300, 0.2, 5, 0.25, 0.5, 500, 200, [1, 2, 3], [10, 150], 20, rule, **ext)
+        res = detect_seeds(Params(300, 0.2, 5, 0.25, 0.5, 500, 200, rule=rule, **ext), [1, 2, 3], [10, 150], 20)
         for i, (r, ds) in enumerate(res):
             add(f"det|{rule}|{ext}|{i}", np.concatenate([np.asarray(ds.counts, float).ravel(), [v for v in r.row().values() if isinstance(v, (int, float))]]))
 np.savez(sys.argv[1], **out)

@@ -6,8 +6,9 @@ import sys
 
 import pytest
 
+from nsos import Params
 from nsos import cli, figures
-from nsos.simulate import CSV_COLUMNS
+from nsos.simulation import CSV_COLUMNS
 
 
 def nsos(*args, **kw):
@@ -85,7 +86,7 @@ def test_simulate_rule_agrees_with_the_api(tmp_path, rule):
              "--discard", "100", "--seeds", "0-2", "--rule", rule, "--out", str(out))
     assert r.returncode == 0, r.stderr
     rows = list(csv.DictReader(out.open()))
-    want = [api.simulate(200, 0.3, 5, 0.25, 0.5, 300, 100, s, rule=rule) for s in range(3)]
+    want = [api.simulate(Params(200, 0.3, 5, 0.25, 0.5, 300, 100, rule=rule), s) for s in range(3)]
     assert [float(x["flow"]) for x in rows] == [w.flow for w in want]
     assert [float(x["success_rate"]) for x in rows] == [w.success_rate for w in want]
 

@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 
 from nsos import config as nsconfig
-from nsos import costmodel, estimate, paths, plan
+from nsos import Params, costmodel, estimate, paths, plan
 from nsos.workflow import Workflow
 
 REPO = Path(__file__).resolve().parents[1]
@@ -114,7 +114,7 @@ def test_close_tables_needs_the_same_rows_columns_and_text(tmp_path):
 
 
 def test_a_plan_costs_what_the_model_says():
-    c = plan.Curve(1000, 5, 0.25, 0.25, 2000, 1000, "x", (0.1, 0.2), seeds=10)
+    c = plan.Curve(Params(1000, 0.1, 5, 0.25, 0.25, 2000, 1000), "x", (0.1, 0.2), seeds=10)
     b = plan.Block((0, 9))
     assert costmodel.block_updates(c, b) == (100 + 200) * 2000 * 10
     assert costmodel.job_cost_s(c, b) == pytest.approx(6e6 * costmodel.LOADED_NS_PER_UPDATE["nsos"] * 1e-9)

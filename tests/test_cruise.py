@@ -8,11 +8,11 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import reference_twolane
-from nsos import ParameterError, Params
+from nsos import ParameterError, Params, record
 from nsos.kernels import decisions
 from nsos.params import kernel_point, stream_state, threshold
 from nsos.readings import READINGS
-from nsos.simulate import record_twolane, run, simulate, simulate_batch
+from nsos.simulation import simulate, simulate_batch
 
 
 def _same(a: dict, b: dict) -> bool:
@@ -29,11 +29,12 @@ def test_homogeneous_free_flow_is_exact(q, rule):
     is 10 + 5 cells ahead, and its failure branch keeps vmax).  Without cruise control the same
     start brakes (the control)."""
     L, rho, vmax, p, steps, discard = 1000, 0.1, 5, 0.5, 400, 100
-    on = simulate_batch(L, [rho], range(8), vmax, p, q, steps, discard, rule=rule, start="homogeneous", cruise=True)
+    on = simulate_batch(Params(L, rho, vmax, p, q, steps, discard, rule=rule, start="homogeneous", cruise=True),
+                        range(8))
     assert all(r.flow == rho * vmax for r in on)
-    scalar = simulate(L, rho, vmax, p, q, steps, discard, 3, rule=rule, start="homogeneous", cruise=True)
+    scalar = simulate(Params(L, rho, vmax, p, q, steps, discard, rule=rule, start="homogeneous", cruise=True), 3)
     assert scalar.flow == rho * vmax
-    off = simulate_batch(L, [rho], range(8), vmax, p, q, steps, discard, rule=rule, start="homogeneous")
+    off = simulate_batch(Params(L, rho, vmax, p, q, steps, discard, rule=rule, start="homogeneous"), range(8))
     assert all(r.flow < rho * vmax for r in off)
 
 
@@ -76,7 +77,7 @@ def test_two_lane_road_matches_reference_step_by_step(pt):
     """The two-lane road with cruise control against tests/reference_twolane.py, step by step."""
     L, frac, vmax, p, q, seed, p0 = pt
     N = max(1, min(2 * L - 1, int(round(frac * (2 * L - 1)))))
-    rec = record_twolane(L, N / L, vmax, p, q, 25, seed, p0=p0, cruise=True)
+    rec = record(Params(L, N / L, vmax, p, q, 25, 0, p0=p0, cruise=True, model="twolane"), seed)
     s0, s1 = stream_state(L, N, vmax, p, q, seed)
     ref = reference_twolane.run(L, N, vmax, int(threshold(p)), int(threshold(q)), 25, int(s0), int(s1),
                                 int(threshold(p if p0 is None else p0)), cruise=True)
@@ -88,32 +89,33 @@ def test_two_lane_road_matches_reference_step_by_step(pt):
 def test_lanes_match_the_scalar_kernel(q, p0):
     """The structure-of-arrays lanes (every reading in one group) give each replica the scalar
     kernel's counters bit for bit under cruise control, with and without slow-to-start."""
-    from nsos.simulate import simulate_readings
+    from nsos.simulation import simulate_readings
 
     ext = {"cruise": True, **({"p0": p0} if p0 is not None else {})}
-    batch = simulate_readings(200, [0.08, 0.3], range(5), 5, 0.25, q, 300, 100, rules=READINGS, **ext)
+    batch = simulate_readings(Params(200, 0.08, 5, 0.25, q, 300, 100, **ext),
+                              range(5), rules=READINGS, rhos=[0.08, 0.3])
     for rule, results in batch.items():
         for r in results:
-            one = run(Params(200, r.params.rho, 5, 0.25, q, 300, 100, 0, rule, **ext), r.seed)
+            one = simulate(Params(200, r.params.rho, 5, 0.25, q, 300, 100, 0, rule, **ext), r.seed)
             assert _same(r.row(), one.row()), (rule, r.seed)
 
 
 def test_off_is_the_paper_model_bit_for_bit():
     """cruise=False is the default: the same runs, the same point, no table column."""
-    a = simulate_batch(300, [0.1, 0.4], range(4), 5, 0.25, 0.5, 300, 100, cruise=False)
-    b = simulate_batch(300, [0.1, 0.4], range(4), 5, 0.25, 0.5, 300, 100)
+    a = simulate_batch(Params(300, 0.1, 5, 0.25, 0.5, 300, 100, cruise=False), range(4), rhos=[0.1, 0.4])
+    b = simulate_batch(Params(300, 0.1, 5, 0.25, 0.5, 300, 100), range(4), rhos=[0.1, 0.4])
     assert all(_same(x.row(), y.row()) for x, y in zip(a, b))
     assert Params(300, 0.1, 5, 0.25, 0.5, 300, 100, cruise=False) == Params(300, 0.1, 5, 0.25, 0.5, 300, 100)
     assert "cruise" not in a[0].row()
-    assert simulate_batch(300, [0.1], [0], 5, 0.25, 0.5, 300, 100, cruise=True)[0].row()["cruise"] is True
+    assert simulate_batch(Params(300, 0.1, 5, 0.25, 0.5, 300, 100, cruise=True), [0])[0].row()["cruise"] is True
 
 
 @pytest.mark.parametrize("q,rule", [(0.0, "headway"), (0.5, "headway"), (0.5, "ns-failure")])
 def test_jammed_ring_is_within_half_a_percent_of_ns(q, rule):
     """At rho = 0.5 few vehicles reach vmax: the flow moves by less than 0.5 % of NS's (paired on
     the same streams; the bound holds with 4 standard errors of the paired difference)."""
-    a = simulate_batch(1000, [0.5], range(16), 5, 0.5, q, 2000, 1000, rule=rule)
-    b = simulate_batch(1000, [0.5], range(16), 5, 0.5, q, 2000, 1000, rule=rule, cruise=True)
+    a = simulate_batch(Params(1000, 0.5, 5, 0.5, q, 2000, 1000, rule=rule), range(16))
+    b = simulate_batch(Params(1000, 0.5, 5, 0.5, q, 2000, 1000, rule=rule, cruise=True), range(16))
     fa = np.array([r.flow for r in a])
     d = np.array([r.flow for r in b]) - fa
     se = d.std(ddof=1) / np.sqrt(len(d))
@@ -167,5 +169,5 @@ def test_the_variant_runs_it():
 
     v = VARIANTS["cruise"]
     assert v.extensions({}) == (("cruise", True),) and not v.ns_at_q0
-    c = Curve(1000, 5, 0.25, 0.0, 2000, 1000, "g", (0.1,), variant="cruise", extensions=v.extensions({}))
-    assert c.id.endswith("_cc1_cruise") and c.point()["cruise"] is True
+    c = Curve(Params(1000, 0.1, 5, 0.25, 0.0, 2000, 1000), "g", (0.1,)).under("cruise", {})
+    assert c.id.endswith("_cc1_cruise") and c.job_point()["cruise"] is True

@@ -7,15 +7,16 @@ import numpy as np
 import pandas as pd
 import pytest
 
+from nsos import open_point
 from nsos import cli
 from nsos import kernels
-from nsos.detect import detect, detect_seeds
+from nsos.detectors import detect, detect_seeds
 from nsos.detection import accumulator, lookup
 from nsos.kernels import detectors
 from nsos.openroad import simulate_open
 from nsos.params import ParameterError, Params
 from nsos.readings import READINGS
-from nsos.simulate import simulate
+from nsos.simulation import simulate
 
 
 def test_deterministic_free_flow_is_constant_and_exact():
@@ -23,7 +24,7 @@ def test_deterministic_free_flow_is_constant_and_exact():
     vmax * interval = L every vehicle passes every detector once per interval: J = rho vmax,
     v = vmax, occupancy = J/v = rho in every interval at every site."""
     L, rho, vmax = 300, 0.1, 5
-    res, s = detect(L, rho, vmax, 0.0, 0.0, 3000, 1200, 4, sites=[0, 17, 150, 299], interval=60)
+    res, s = detect(Params(L, rho, vmax, 0.0, 0.0, 3000, 1200), 4, [0, 17, 150, 299], 60)
     assert res.flow == rho * vmax
     assert (s.flow() == rho * vmax).all() and (s.speed() == vmax).all()
     assert np.allclose(s.occupancy(), rho, rtol=0, atol=1e-15) and np.allclose(s.density(), rho, rtol=0, atol=1e-15)
@@ -35,7 +36,7 @@ def test_every_site_of_the_ring_sums_to_the_global_flow(q, rule):
     """Detectors at all L sites: every vehicle moving v cells crosses v bonds, so the mean detector
     flow is the global flow (eq. f) exactly; the cell and loop occupancies average to rho."""
     L, rho = 200, 0.3
-    res, s = detect(L, rho, 5, 0.25, q, 1700, 500, 7, sites=range(L), interval=60)
+    res, s = detect(Params(L, rho, 5, 0.25, q, 1700, 500), 7, range(L), 60)
     assert s.intervals == 20
     assert abs(s.flow().mean() - res.flow) < 1e-12
     assert abs(s.cell().mean() - rho) < 1e-12 and abs(s.occupancy().mean() - rho) < 1e-12
@@ -43,8 +44,9 @@ def test_every_site_of_the_ring_sums_to_the_global_flow(q, rule):
 
 @pytest.mark.parametrize("q,rule", [(0.0, "headway"), *((0.5, r) for r in READINGS), (1.0, "gap")])
 def test_detectors_leave_the_ring_run_bit_identical(q, rule):
-    res, _ = detect(150, 0.25, 5, 0.3, q, 800, 300, 3, sites=[5, 70], interval=50, rule=rule)
-    np.testing.assert_equal(res.row(), simulate(150, 0.25, 5, 0.3, q, 800, 300, 3, rule=rule).row())  # NaN == NaN
+    res, _ = detect(Params(150, 0.25, 5, 0.3, q, 800, 300, rule=rule), 3, [5, 70], 50)
+    np.testing.assert_equal(res.row(), simulate(Params(150, 0.25, 5, 0.3, q, 800, 300, rule=rule),
+                                                3).row())  # NaN == NaN
 
 
 @pytest.mark.parametrize("q,rule", [(0.0, "headway"), (0.5, "headway"), (0.5, "ns-failure"), (1.0, "gap")])
@@ -52,8 +54,8 @@ def test_open_road_detectors_sum_to_the_bond_current(q, rule):
     """On the open road detectors at cells 1 .. L-1 see every bond crossing inside the road: their
     mean flow is the road's current J exactly; the run is the same with and without them."""
     L = 120
-    with_ = simulate_open(L, 5, 0.25, q, 0.6, 0.7, 3000, 600, 2, rule, sites=range(1, L), interval=60)
-    without = simulate_open(L, 5, 0.25, q, 0.6, 0.7, 3000, 600, 2, rule)
+    with_ = simulate_open(open_point(L, 5, 0.25, q, 0.6, 0.7, 3000, 600, rule), 2, sites=range(1, L), interval=60)
+    without = simulate_open(open_point(L, 5, 0.25, q, 0.6, 0.7, 3000, 600, rule), 2)
     np.testing.assert_equal(with_.row(), without.row())
     assert without.detectors is None
     assert abs(with_.detectors.flow().mean() - with_.flow) < 1e-12
@@ -99,28 +101,29 @@ def test_lanes_detectors_match_the_scalar_specification(L, rho, vmax, p, q, rule
     near each site) count what the scalar specification counts (every vehicle, every step), bit
     for bit, seed by seed; the counters are the scalar run's too."""
     seeds = range(5)
-    got = detect_seeds(L, rho, vmax, p, q, 400, 100, seeds, sites, 30, rule, **ext)
+    P = Params(L, rho, vmax, p, q, 400, 100, rule=rule, **ext)
+    got = detect_seeds(P, seeds, sites, 30)
     for seed, (res, series) in zip(seeds, got):
         counters, acc = _scalar_counts(L, rho, vmax, p, q, 400, 100, seed, tuple(sorted(sites)), 30, rule, **ext)
         np.testing.assert_array_equal(series.counts, acc)
-        np.testing.assert_equal(res.row(), simulate(L, rho, vmax, p, q, 400, 100, seed, rule=rule, **ext).row())
+        np.testing.assert_equal(res.row(), simulate(P, seed).row())
 
 
 def test_lanes_detectors_do_not_depend_on_the_grouping():
     """A replica's detector counts are the same alone, in one group of all seeds, in groups of 3
     (padded lanes) and spread over threads."""
-    args = (300, 0.2, 5, 0.25, 0.5, 1000, 200)
+    P = Params(300, 0.2, 5, 0.25, 0.5, 1000, 200)
     seeds = [4, 9, 1, 7, 0, 3, 11]
-    alone = [detect(*args, s, [0, 150], 40)[1].counts for s in seeds]
+    alone = [detect(P, s, [0, 150], 40)[1].counts for s in seeds]
     for kw in ({}, {"lanes_max": 3}, {"lanes_max": 1, "threads": 2}):
-        for a, (_, b) in zip(alone, detect_seeds(*args, seeds, [0, 150], 40, **kw)):
+        for a, (_, b) in zip(alone, detect_seeds(P, seeds, [0, 150], 40, **kw)):
             np.testing.assert_array_equal(a, b.counts)
 
 
 def test_detector_flow_is_stationary():
     """Disjoint halves of the sampled intervals agree within 4σ (σ over seeds): the detectors' flow
     in a stationary state does not drift with the window (NSOS, p = 0.25, q = 0.5, rho = 0.2)."""
-    got = detect_seeds(400, 0.2, 5, 0.25, 0.5, 8000, 2000, range(16), [0, 100, 200, 300], 60)
+    got = detect_seeds(Params(400, 0.2, 5, 0.25, 0.5, 8000, 2000), range(16), [0, 100, 200, 300], 60)
     halves = np.array([[s.flow()[:50].mean(), s.flow()[50:].mean()] for _, s in got])
     diff = halves[:, 0] - halves[:, 1]
     assert abs(diff.mean()) < 4 * diff.std(ddof=1) / np.sqrt(len(diff))
@@ -131,11 +134,11 @@ def test_detector_flow_is_stationary():
 def test_bad_batch_settings_are_named(kw, needle):
     args = {"seeds": [0], **kw}
     with pytest.raises(ParameterError, match=needle):
-        detect_seeds(200, 0.2, 5, 0.25, 0.0, 1500, 500, sites=[0], interval=60, **args)
+        detect_seeds(Params(200, 0.2, 5, 0.25, 0.0, 1500, 500), sites=[0], interval=60, **args)
 
 
 def test_series_frame_has_one_row_per_site_and_interval():
-    _, s = detect(200, 0.2, 5, 0.25, 0.5, 1300, 100, 0, sites=[10, 20, 30], interval=100)
+    _, s = detect(Params(200, 0.2, 5, 0.25, 0.5, 1300, 100), 0, [10, 20, 30], 100)
     f = s.frame()
     assert len(f) == 3 * 12 and set(f["site"]) == {10, 20, 30}
     assert (f["count"] == np.round(f["flow"] * 100)).all()
@@ -147,12 +150,12 @@ def test_series_frame_has_one_row_per_site_and_interval():
 def test_bad_detector_settings_are_named(kw, needle):
     args = {"sites": [0], "interval": 60, **kw}
     with pytest.raises(ParameterError, match=needle):
-        detect(200, 0.2, 5, 0.25, 0.0, 1500, 500, 0, **args)
+        detect(Params(200, 0.2, 5, 0.25, 0.0, 1500, 500), 0, **args)
 
 
 def test_open_road_site_0_is_refused():
     with pytest.raises(ParameterError, match="1 .. L-1 on the open road"):
-        simulate_open(100, 5, 0.25, 0.0, 0.5, 0.5, 500, 100, 0, sites=[0])
+        simulate_open(open_point(100, 5, 0.25, 0.0, 0.5, 0.5, 500, 100), 0, sites=[0])
 
 
 @pytest.mark.parametrize("argv,needle", [
@@ -233,7 +236,7 @@ def test_lanes_detectors_drop_the_incomplete_last_interval():
     """Sampled steps that do not fill a last interval are not counted, by the lanes (which gather
     an interval's counts apart and write them at its end) as by the specification."""
     L, rho, vmax, p, q, sites = 200, 0.2, 5, 0.25, 0.5, (0, 100)
-    for seed, (_, series) in zip(range(3), detect_seeds(L, rho, vmax, p, q, 400, 100, range(3), sites, 70)):
+    for seed, (_, series) in zip(range(3), detect_seeds(Params(L, rho, vmax, p, q, 400, 100), range(3), sites, 70)):
         _, acc = _scalar_counts(L, rho, vmax, p, q, 400, 100, seed, sites, 70, "headway")
         assert series.counts.shape[0] == 300 // 70
         np.testing.assert_array_equal(series.counts, acc)

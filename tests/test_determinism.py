@@ -9,8 +9,9 @@ import sys
 import numpy as np
 import pytest
 
+from nsos import Params
 from nsos import simulate, simulate_batch
-from nsos.simulate import simulate_readings
+from nsos.simulation import simulate_readings
 from nsos.readings import READINGS as RULES
 
 POINTS = [(0.1, 0.25, 0.0), (0.3, 0.25, 0.25), (0.6, 0.0, 0.5), (0.17, 0.008, 0.1)]
@@ -25,11 +26,11 @@ def _key(r):
 @pytest.mark.parametrize("rho,p,q", POINTS)
 def test_alone_vs_batch_vs_threads(rho, p, q, rule):
     L, steps, discard, rmax = 300, 400, 200, 25
-    alone = {s: _key(simulate(L, rho, 5, p, q, steps, discard, s, rmax=rmax, rule=rule)) for s in range(6)}
+    alone = {s: _key(simulate(Params(L, rho, 5, p, q, steps, discard, rmax=rmax, rule=rule), s)) for s in range(6)}
     for threads in (1, 2):
         for lanes in (1, 4, 128):
-            batch = simulate_batch(L, [0.05, rho], range(6), 5, p, q, steps, discard, rmax=rmax,
-                                   threads=threads, lanes=lanes, rule=rule)
+            batch = simulate_batch(Params(L, 0.05, 5, p, q, steps, discard, rmax=rmax, rule=rule),
+                                   range(6), rhos=[0.05, rho], threads=threads, lanes=lanes)
             got = {r.seed: _key(r) for r in batch if r.params.rho == rho}
             assert got == alone
 
@@ -42,10 +43,10 @@ def test_readings_run_together_equal_each_alone(rules, L, rho, p, q):
     wider rows): each reading's results are those of its own run, padding, small rings (the
     wrap-around rows), q = 0 (run once) and int32 lanes (L = 40000) included."""
     seeds = range(19)  # 19 seeds: padded to 32 lanes per reading
-    together = simulate_readings(L, [rho], seeds, 5, p, q, 300, 100, rmax=min(L - 1, 12), g_every=3, rules=rules)
+    together = simulate_readings(Params(L, rho, 5, p, q, 300, 100, rmax=min(L - 1, 12)), seeds, g_every=3, rules=rules)
     assert list(together) == list(rules)
     for rule in rules:
-        alone = simulate_batch(L, [rho], seeds, 5, p, q, 300, 100, rmax=min(L - 1, 12), g_every=3, rule=rule)
+        alone = simulate_batch(Params(L, rho, 5, p, q, 300, 100, rmax=min(L - 1, 12), rule=rule), seeds, g_every=3)
         assert [_key(r) for r in together[rule]] == [_key(r) for r in alone]
         assert {r.params.rule for r in together[rule]} == {rule}
 
@@ -53,37 +54,37 @@ def test_readings_run_together_equal_each_alone(rules, L, rho, p, q):
 def test_readings_are_checked():
     for bad in ((), ("gap", "gap")):
         with pytest.raises(ValueError, match=r"rules=.* is invalid: need one or more distinct readings"):
-            simulate_readings(300, [0.3], range(2), 5, 0.25, 0.5, 30, 10, rules=bad)
+            simulate_readings(Params(300, 0.3, 5, 0.25, 0.5, 30, 10), range(2), rules=bad)
     with pytest.raises(ValueError, match=r"rule='lane' is invalid"):
-        simulate_readings(300, [0.3], range(2), 5, 0.25, 0.5, 30, 10, rules=("gap", "lane"))
+        simulate_readings(Params(300, 0.3, 5, 0.25, 0.5, 30, 10), range(2), rules=("gap", "lane"))
 
 
 def test_seed_subset_is_independent_of_the_rest():
-    a = simulate_batch(200, [0.3], [5, 6, 7], 5, 0.25, 0.25, 300, 100)
-    b = simulate_batch(200, [0.3], range(10), 5, 0.25, 0.25, 300, 100)
+    a = simulate_batch(Params(200, 0.3, 5, 0.25, 0.25, 300, 100), [5, 6, 7])
+    b = simulate_batch(Params(200, 0.3, 5, 0.25, 0.25, 300, 100), range(10))
     assert [_key(r) for r in a] == [_key(r) for r in b[5:8]]
 
 
 def test_across_processes():
-    code = ("import json,nsos;r=nsos.simulate(300,0.3,5,0.25,0.25,300,100,7,rmax=10);"
+    code = ("import json,nsos;r=nsos.simulate(nsos.Params(300,0.3,5,0.25,0.25,300,100,rmax=10),7);"
             "print(json.dumps([r.row(), list(r.g)]))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
     row, g = json.loads(out)
-    r = simulate(300, 0.3, 5, 0.25, 0.25, 300, 100, 7, rmax=10)
+    r = simulate(Params(300, 0.3, 5, 0.25, 0.25, 300, 100, rmax=10), 7)
     assert row == json.loads(json.dumps(r.row())) and g == list(r.g)
 
 
 def test_the_rules_differ_and_are_checked():
-    a, b, c = (simulate(300, 0.3, 5, 0.25, 0.5, 300, 100, 1, rule=r).flow for r in RULES)
+    a, b, c = (simulate(Params(300, 0.3, 5, 0.25, 0.5, 300, 100, rule=r), 1).flow for r in RULES)
     assert len({a, b, c}) == 3
     with pytest.raises(ValueError, match=r"rule='lane' is invalid: rule must be one of headway, gap, ns-failure"):
-        simulate(300, 0.3, 5, 0.25, 0.5, 300, 100, 1, rule="lane")
+        simulate(Params(300, 0.3, 5, 0.25, 0.5, 300, 100, rule="lane"), 1)
 
 
 def test_different_seeds_and_points_differ():
-    a = simulate(300, 0.3, 5, 0.25, 0.25, 300, 100, 1)
-    b = simulate(300, 0.3, 5, 0.25, 0.25, 300, 100, 2)
-    c = simulate(300, 0.3, 5, 0.25, 0.26, 300, 100, 1)
+    a = simulate(Params(300, 0.3, 5, 0.25, 0.25, 300, 100), 1)
+    b = simulate(Params(300, 0.3, 5, 0.25, 0.25, 300, 100), 2)
+    c = simulate(Params(300, 0.3, 5, 0.25, 0.26, 300, 100), 1)
     assert a.row()["flow"] != b.row()["flow"] and a.row()["flow"] != c.row()["flow"]
     assert np.isfinite(a.success_rate)
 
@@ -95,15 +96,15 @@ def test_small_rings_soa_equals_scalar(N, p, q, rule):
     # the SoA step special-cases the wrap-around rows (slots 0, 1, N-1 and N = 3); a ring of L = 10
     # puts them next to each other and makes successful overtakes frequent
     L, rho = 10, N / 10
-    alone = {s: _key(simulate(L, rho, 5, p, q, 300, 100, s, rmax=4, rule=rule)) for s in range(5)}
-    batch = simulate_batch(L, [rho], range(5), 5, p, q, 300, 100, rmax=4, lanes=4, rule=rule)
+    alone = {s: _key(simulate(Params(L, rho, 5, p, q, 300, 100, rmax=4, rule=rule), s)) for s in range(5)}
+    batch = simulate_batch(Params(L, rho, 5, p, q, 300, 100, rmax=4, rule=rule), range(5), lanes=4)
     assert {r.seed: _key(r) for r in batch} == alone
 
 
 def test_vector_width_does_not_change_results():
     # kernels are integer code: 256- and 512-bit vectors (nsos.vector_width) must agree bit for bit
     # (on a CPU without AVX-512 both runs use the same code and this only checks the env switch)
-    code = ("import json,nsos;rs=nsos.simulate_batch(300,[0.1,0.3],range(8),5,0.25,0.25,300,100,rmax=10);"
+    code = ("import json,nsos;rs=nsos.simulate_batch(nsos.Params(300,0.1,5,0.25,0.25,300,100,rmax=10),range(8),rhos=[0.1,0.3]);"
             "print(json.dumps([[r.row(), [int(x) for x in r.g]] for r in rs]))")
     outs = []
     for bits in ("256", "512"):
@@ -151,8 +152,8 @@ def test_g_of_r_of_the_lanes_equals_the_scalar_walk(L, rmax):
     """kernels.lanes counts g(r) by dense windows over an occupancy ring (W >= rmax + 1 cells, a
     multiple of 16, which exceeds L for the smallest ring); rules.accumulate_g walks the vehicles."""
     for rho, q in ((0.2, 0.0), (0.8, 0.3)):
-        alone = {s: _key(simulate(L, rho, 5, 0.25, q, 200, 100, s, rmax=rmax, g_every=3)) for s in range(5)}
-        batch = simulate_batch(L, [rho], range(5), 5, 0.25, q, 200, 100, rmax=rmax, g_every=3, lanes=5)
+        alone = {s: _key(simulate(Params(L, rho, 5, 0.25, q, 200, 100, rmax=rmax), s, g_every=3)) for s in range(5)}
+        batch = simulate_batch(Params(L, rho, 5, 0.25, q, 200, 100, rmax=rmax), range(5), g_every=3, lanes=5)
         assert {r.seed: _key(r) for r in batch} == alone
 
 
@@ -259,8 +260,8 @@ def test_int32_lanes_equal_the_scalar_kernel(q):
 
     L, vmax = 400, 90
     assert not layout.fits_int16(L, vmax)
-    alone = {s: _key(simulate(L, 0.2, vmax, 0.25, q, 300, 100, s, rmax=8)) for s in range(5)}
-    batch = simulate_batch(L, [0.2], range(5), vmax, 0.25, q, 300, 100, rmax=8, lanes=5)
+    alone = {s: _key(simulate(Params(L, 0.2, vmax, 0.25, q, 300, 100, rmax=8), s)) for s in range(5)}
+    batch = simulate_batch(Params(L, 0.2, vmax, 0.25, q, 300, 100, rmax=8), range(5), lanes=5)
     assert {r.seed: _key(r) for r in batch} == alone
 
 
@@ -269,16 +270,16 @@ def test_every_lanes_entry_point_runs_one_compiled_kernel():
     # lanes._run_lanes with the same argument types, so a process compiles (or loads) it once per
     # integer width and reading argument; a slice or a literal argument would add a specialization
     # (docs/performance.md, "The test suite")
-    from nsos.detect import detect_seeds
+    from nsos.detectors import detect_seeds
     from nsos.kernels.lanes import layout, run as lanes
     from nsos.params import kernel_point
 
     L, vmax = 300, 5
     assert lanes.lane_type(L, vmax) is np.int16 and lanes.lane_type(400, 90) is np.int32
-    simulate_batch(L, [0.1, 0.2], range(6), vmax, 0.25, 0.25, 100, 50, threads=2, lanes=2)
-    simulate_readings(L, [0.1], range(2), vmax, 0.25, 0.25, 100, 50, rules=("gap", "ns-failure"))
+    simulate_batch(Params(L, 0.1, vmax, 0.25, 0.25, 100, 50), range(6), rhos=[0.1, 0.2], threads=2, lanes=2)
+    simulate_readings(Params(L, 0.1, vmax, 0.25, 0.25, 100, 50), range(2), rules=("gap", "ns-failure"))
     known = set(lanes._run_lanes.signatures)
-    detect_seeds(L, 0.1, vmax, 0.25, 0.25, 200, 50, range(4), [0, 150], 30, threads=2)
+    detect_seeds(Params(L, 0.1, vmax, 0.25, 0.25, 200, 50), range(4), [0, 150], 30, threads=2)
     s0, s1 = np.arange(1, 5, dtype=np.uint64), np.arange(11, 15, dtype=np.uint64)
     c, g = np.zeros((4, lanes.N_COUNTERS), np.int64), np.zeros((4, 3), np.int64)
     lanes.run_group(L, 30, kernel_point(vmax, 0.25, 0.25), 0, 100, 50, s0, s1, 2, 1, c, g)

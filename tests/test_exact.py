@@ -3,6 +3,7 @@
 import numpy as np
 import pytest
 
+from nsos import Params
 from nsos import simulate, simulate_batch
 
 
@@ -11,7 +12,7 @@ from nsos import simulate, simulate_batch
 def test_deterministic_flow_is_exact(vmax, rho):
     """p = q = 0: after the transient f = min(rho*vmax, 1-rho) (Nagel & Herrmann), with rho = N/L."""
     L = 500
-    for r in simulate_batch(L, [rho], range(3), vmax, 0.0, 0.0, 3000, 2000):
+    for r in simulate_batch(Params(L, rho, vmax, 0.0, 0.0, 3000, 2000), range(3)):
         N = r.N
         assert r.flow == pytest.approx(min(N * vmax, L - N) / L, rel=1e-12, abs=0)
         # free flow: nobody stands bumper to bumper; jammed: mean velocity = (L-N)/N exactly
@@ -26,7 +27,7 @@ def test_deterministic_correlation_at_rho_c():
     rr = np.arange(41)
     expect = np.where(rr % (vmax + 1) == 0, rho_c - rho_c**2, -(rho_c**2))
     for g_every in (1, 7):
-        r = simulate(L, rho_c, vmax, 0.0, 0.0, 4000, 3000, seed=4, rmax=40, g_every=g_every)
+        r = simulate(Params(L, rho_c, vmax, 0.0, 0.0, 4000, 3000, rmax=40), 4, g_every=g_every)
         np.testing.assert_allclose(r.g, expect, atol=1e-12)
 
 
@@ -35,7 +36,7 @@ def test_vmax1_flow_and_order_parameter(p, rho):
     """vmax = 1 (stochastic rule 184): f = (1 - sqrt(1 - 4(1-p) rho (1-rho)))/2 and m = rho - f/(1-p),
     within 4 standard errors of the mean over seeds."""
     L, seeds = 1000, 20
-    rs = simulate_batch(L, [rho], range(seeds), 1, p, 0.0, 6000, 1000)
+    rs = simulate_batch(Params(L, rho, 1, p, 0.0, 6000, 1000), range(seeds))
     f = np.array([r.flow for r in rs])
     m = np.array([r.order_parameter for r in rs])
     rho_ = rs[0].N / L
@@ -48,18 +49,18 @@ def test_vmax1_flow_and_order_parameter(p, rho):
 
 def test_order_parameter_counts_neighbours_exactly():
     """rho = 1: every cell occupied, nobody moves: f = 0, m = 1, and S = 0 although overtakers are drawn."""
-    r = simulate(50, 1.0, 5, 0.3, 0.5, 100, 50, seed=0)
+    r = simulate(Params(50, 1.0, 5, 0.3, 0.5, 100, 50), 0)
     assert r.flow == 0 and r.order_parameter == 1.0 and r.draws > 0 and r.success_rate == 0.0
 
 
 def test_success_rate_nan_without_overtakers():
-    r = simulate(100, 0.3, 5, 0.25, 0.0, 200, 100, seed=0)
+    r = simulate(Params(100, 0.3, 5, 0.25, 0.0, 200, 100), 0)
     assert np.isnan(r.success_rate) and r.draws == 0
 
 
 def test_relaxation_scalars():
     """The per-seed sums behind eq. (2): v̄(t) series and transient sum agree; v̄_inf = mean velocity."""
-    r = simulate(300, 0.1, 5, 0.0, 0.0, 400, 300, seed=1, series_every=1)
+    r = simulate(Params(300, 0.1, 5, 0.0, 0.0, 400, 300), 1, series_every=1)
     vbar = r.vbar
     assert vbar[0] == 0.0
     assert r.transient_velocity_sum == pytest.approx(vbar[:300].sum(), rel=1e-12)
@@ -71,11 +72,11 @@ def test_relaxation_scalars():
 def test_transient_velocity_sum_every_start(start, p, p0):
     """sum_{t<discard} v̄(t) equals the recorded series for every start configuration: v̄(0) is 0
     for the random start and the jam, the moving homogeneous start's own speeds otherwise."""
-    r = simulate(97, 0.13, 5, p, 0.0, 60, 20, seed=3, series_every=1, start=start, p0=p0)
+    r = simulate(Params(97, 0.13, 5, p, 0.0, 60, 20, start=start, p0=p0), 3, series_every=1)
     vbar = r.vbar
     assert (vbar[0] == 0.0) == (start != "homogeneous")
     assert r.transient_velocity_sum == pytest.approx(vbar[:20].sum(), rel=1e-12)
-    assert simulate(97, 0.13, 5, p, 0.0, 60, 0, seed=3, start=start, p0=p0).transient_velocity_sum == 0.0
+    assert simulate(Params(97, 0.13, 5, p, 0.0, 60, 0, start=start, p0=p0), 3).transient_velocity_sum == 0.0
 
 
 def test_start_speed_sum_by_hand():
@@ -97,7 +98,7 @@ def test_vmax1_overtakers_under_each_reading(rho):
     (below).  docs/model.md, "Readings of rule II"."""
     p, L = 0.25, 1000
     exact = (1 - np.sqrt(1 - 4 * (1 - p) * rho * (1 - rho))) / 2  # the ring's exact vmax = 1 NS flow
-    by = {rule: simulate_batch(L, [rho], range(4), 1, p, 0.5, 3000, 1000, rule=rule)
+    by = {rule: simulate_batch(Params(L, rho, 1, p, 0.5, 3000, 1000, rule=rule), range(4))
           for rule in ("headway", "gap", "ns-failure")}
     assert all(r.successes == 0 for rs in by.values() for r in rs)
     mean_se = {k: (np.mean([r.flow for r in v]), np.std([r.flow for r in v], ddof=1) / 2) for k, v in by.items()}

@@ -6,7 +6,7 @@ import math
 import pytest
 
 from nsos import config as nsconfig
-from nsos import costmodel, estimate, plan
+from nsos import Params, costmodel, estimate, plan
 from nsos.figures import FIGURES
 
 
@@ -56,7 +56,7 @@ def test_more_cores_split_the_longest_curves_below_the_cap():
 
 
 def test_a_single_long_density_is_split_into_seed_blocks_of_whole_vectors():
-    c = plan.Curve(20000, 5, 0.0, 0.0, 100000, 50000, "x", (1 / 6,), seeds=100)
+    c = plan.Curve(Params(20000, 1 / 6, 5, 0.0, 0.0, 100000, 50000), "x", (1 / 6,), seeds=100)
     pl = plan.Plan({"seeds": 100, "seeds_per_job": 100, "plan_cores": 8, "min_job_s": 0}, cap_s=costmodel.curve_cost_s(c) / 3)
     pl.curves[c.id] = c
     blocks = pl.blocks(c.id)

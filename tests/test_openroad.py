@@ -7,6 +7,7 @@ import re
 import numpy as np
 import pytest
 
+from nsos import open_point
 from nsos import cli
 from nsos.kernels import openroad as kernel
 from nsos.openroad import extrapolate_current, open_stream_state, simulate_open, tasep_current
@@ -17,7 +18,7 @@ SEEDS = range(8)
 
 
 def _runs(L, q, alpha, beta, rule="headway", steps=20000, discard=5000, vmax=1):
-    return [simulate_open(L, vmax, P, q, alpha, beta, steps, discard, s, rule) for s in SEEDS]
+    return [simulate_open(open_point(L, vmax, P, q, alpha, beta, steps, discard, rule), s) for s in SEEDS]
 
 
 def _mean_se(runs, col="flow"):
@@ -114,8 +115,8 @@ def test_cli_writes_flow_and_density(tmp_path):
 
 def test_an_open_road_point_is_one_params_value():
     """The open road is a Params with boundary="open": its stream, kernel point and columns come from
-    the value, simulate_open is run_open of it, and a ring point takes no boundary rates."""
-    from nsos.openroad import OPEN_COLUMNS, open_point, run_open
+    the value, simulate_open runs it and takes nothing else, and a ring point takes no boundary rates."""
+    from nsos.openroad import OPEN_COLUMNS
     from nsos.params import Params
 
     P = open_point(100, 5, 0.25, 0.5, 0.6, 0.7, 400, 100, "gap", p0=0.5)
@@ -124,12 +125,14 @@ def test_an_open_road_point_is_one_params_value():
     assert P.stream(3) == open_stream_state(100, 5, 0.25, 0.5, 0.6, 0.7, 3) != P.stream(4)
     assert P.kernel_point() == kernel_point(5, 0.25, 0.5, 0.6, 0.7, p0=0.5)
     assert list(P.columns()) == OPEN_COLUMNS[:8] + ["p0"]
-    a, b = run_open(P, 3), simulate_open(100, 5, 0.25, 0.5, 0.6, 0.7, 400, 100, 3, "gap", p0=0.5)
-    assert a.row() == b.row() and a.row()["p0"] == 0.5
+    a = simulate_open(P, 3)
+    assert a.row() == simulate_open(Params(**{**P.__dict__}), 3).row() and a.row()["p0"] == 0.5
     with pytest.raises(ParameterError, match=r"alpha=0.6 applies only to boundary='open'"):
         Params(100, 0.3, 5, 0.25, 0.5, 400, 100, alpha=0.6)
-    with pytest.raises(ParameterError, match="run_open runs open-road points"):
-        run_open(Params(100, 0.3, 5, 0.25, 0.5, 400, 100), 0)
+    with pytest.raises(ParameterError, match="boundary='ring': simulate_open runs open-road points"):
+        simulate_open(Params(100, 0.3, 5, 0.25, 0.5, 400, 100), 0)
+    with pytest.raises(ParameterError, match="the point must be an nsos.Params"):
+        simulate_open({"L": 100}, 0)
 
 
 @pytest.mark.parametrize("kw,needle", [

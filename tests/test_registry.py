@@ -9,10 +9,11 @@ import matplotlib.pyplot as plt
 import pytest
 import yaml
 
+from nsos import Params
 from nsos import config as nsconfig
 from nsos import figures, paper, plan, render, report, tables, workflow
 from nsos.io import write_csv
-from nsos.simulate import curve_frame
+from nsos.simulation import curve_frame
 
 REPO = Path(__file__).resolve().parents[1]
 CONFIGS = [REPO / "config.yaml", REPO / "config" / "ci.yaml"]
@@ -47,7 +48,7 @@ def test_a_toy_figure_end_to_end(tmp_path):
     assert list(pl.figure_curves) == [99] and len(pl.curves) == 1
     c = next(iter(pl.curves.values()))
     assert (c.L, c.p, c.q, c.rhos) == (cfg["L"], 0.25, 0.0, (0.1, 0.2, 0.3))
-    runs = curve_frame(c.L, c.rhos, range(c.seeds), c.vmax, c.p, c.q, c.steps, c.discard)
+    runs = curve_frame(Params(c.L, c.rhos[0], c.vmax, c.p, c.q, c.steps, c.discard), range(c.seeds), rhos=c.rhos)
     out = TOY.table(runs, figures.table_config(TOY, cfg))
     assert list(out) == ["table"] and (out["table"]["n_seeds"] == 3).all()
     table = tmp_path / TOY.table_path

@@ -6,6 +6,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import reference
+from nsos import Params
 from nsos import kernels
 from nsos.params import STARTS, kernel_point, n_vehicles, stream_state, threshold
 from nsos.readings import READINGS as RULES
@@ -150,7 +151,7 @@ def test_q1_platoons_move_rigidly_only_under_headway():
     from nsos import simulate
 
     rho = 0.5
-    f = {rule: simulate(200, rho, 5, 0.0, 1.0, 3000, 2000, seed=5, rule=rule).flow for rule in RULES}
+    f = {rule: simulate(Params(200, rho, 5, 0.0, 1.0, 3000, 2000, rule=rule), 5).flow for rule in RULES}
     assert f["headway"] == pytest.approx(5 * rho, abs=1e-12)
     assert f["gap"] < 5 * rho and f["ns-failure"] < 5 * rho
 
@@ -159,7 +160,7 @@ def test_deterministic_free_flow_state_has_no_successes():
     # an overtaker needs v1 > h + vl: impossible when everybody drives at vmax with gaps >= vmax
     from nsos import simulate
 
-    r = simulate(600, 0.1, 5, 0.0, 0.5, 4000, 3000, seed=2)
+    r = simulate(Params(600, 0.1, 5, 0.0, 0.5, 4000, 3000), 2)
     assert r.draws > 0 and r.successes == 0 and r.flow == 0.5
 
 

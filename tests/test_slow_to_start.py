@@ -14,12 +14,13 @@ import sys
 import numpy as np
 import pytest
 
-from nsos.detect import detect
+from nsos import open_point
+from nsos.detectors import detect
 from nsos.detection import D_PASS
 from nsos.openroad import simulate_open
 from nsos.params import ParameterError, Params
 
-S = importlib.import_module("nsos.simulate")
+S = importlib.import_module("nsos.simulation")
 
 
 def _key(r):
@@ -30,35 +31,36 @@ def _key(r):
 
 @pytest.mark.parametrize("model,q", [("nsos", 0.0), ("nsos", 0.5), ("twolane", 0.0), ("twolane", 0.5)])
 def test_p0_equal_to_p_is_the_model_without_it(model, q):
-    base = S.simulate_batch(200, [0.1, 0.4], range(6), 5, 0.25, q, 400, 100, model=model)
-    same = S.simulate_batch(200, [0.1, 0.4], range(6), 5, 0.25, q, 400, 100, model=model, p0=0.25)
+    base = S.simulate_batch(Params(200, 0.1, 5, 0.25, q, 400, 100, model=model), range(6), rhos=[0.1, 0.4])
+    same = S.simulate_batch(Params(200, 0.1, 5, 0.25, q, 400, 100, model=model, p0=0.25), range(6), rhos=[0.1, 0.4])
     assert [_key(a) for a in base] == [_key(b) for b in same]
-    other = S.simulate_batch(200, [0.1, 0.4], range(6), 5, 0.25, q, 400, 100, model=model, p0=0.75)
+    other = S.simulate_batch(Params(200, 0.1, 5, 0.25, q, 400, 100, model=model, p0=0.75), range(6), rhos=[0.1, 0.4])
     assert [_key(a) for a in base] != [_key(b) for b in other]
 
 
 def test_p0_equal_to_p_on_the_open_road_and_with_detectors():
-    a = simulate_open(200, 5, 0.25, 0.5, 0.6, 0.8, 1000, 200, 3, sites=[50], interval=60)
-    b = simulate_open(200, 5, 0.25, 0.5, 0.6, 0.8, 1000, 200, 3, sites=[50], interval=60, p0=0.25)
+    a = simulate_open(open_point(200, 5, 0.25, 0.5, 0.6, 0.8, 1000, 200), 3, sites=[50], interval=60)
+    b = simulate_open(open_point(200, 5, 0.25, 0.5, 0.6, 0.8, 1000, 200, p0=0.25), 3, sites=[50], interval=60)
     assert a == b and np.array_equal(a.detectors.counts, b.detectors.counts)
     assert a.row() == b.row() and "p0" not in a.row()
-    c = simulate_open(200, 5, 0.25, 0.5, 0.6, 0.8, 1000, 200, 3, p0=0.9)
+    c = simulate_open(open_point(200, 5, 0.25, 0.5, 0.6, 0.8, 1000, 200, p0=0.9), 3)
     assert c.flow != a.flow and c.row()["p0"] == 0.9
     for p0 in (None, 0.25, 0.75):
         ext = {} if p0 is None else {"p0": p0}
-        r, _ = detect(300, 0.3, 5, 0.25, 0.5, 1000, 200, 4, [10], 60, **ext)
-        assert _key(r) == _key(S.simulate(300, 0.3, 5, 0.25, 0.5, 1000, 200, 4, **ext))
+        P = Params(300, 0.3, 5, 0.25, 0.5, 1000, 200, **ext)
+        r, _ = detect(P, 4, [10], 60)
+        assert _key(r) == _key(S.simulate(P, 4))
 
 
 @pytest.mark.parametrize("start", ["random", "homogeneous", "jam"])
 @pytest.mark.parametrize("p,q", [(1 / 64, 0.0), (1 / 64, 0.5), (0.25, 1.0), (0.0, 0.25), (0.0, 0.0)])
 def test_the_structure_of_arrays_lanes_match_the_scalar_kernel(p, q, start):
     """p0 != p: every reading of a batch (which share their draws) equals its scalar run bit for bit."""
-    out = S.simulate_readings(150, [0.1, 0.35], range(5), 5, p, q, 300, 100, rules=("headway", "gap", "ns-failure"),
-                              p0=0.75, start=start)
+    out = S.simulate_readings(Params(150, 0.1, 5, p, q, 300, 100, p0=0.75, start=start),
+                              range(5), rhos=[0.1, 0.35], rules=("headway", "gap", "ns-failure"))
     for rule, res in out.items():
         for r in res:
-            s = S.simulate(150, r.params.rho, 5, p, q, 300, 100, r.seed, rule=rule, p0=0.75, start=start)
+            s = S.simulate(Params(150, r.params.rho, 5, p, q, 300, 100, rule=rule, p0=0.75, start=start), r.seed)
             assert _key(s) == _key(r), (rule, r.params.rho, r.seed)
 
 
@@ -69,7 +71,7 @@ def test_the_homogeneous_start_stays_free_at_p_0(vmax, p0):
     every step moves every vehicle by vmax (the counters exactly)."""
     L = 600
     for N in (L // (vmax + 1), L // (2 * vmax + 2)):
-        r = S.simulate(L, N / L, vmax, 0.0, 0.0, 300, 100, 0, start="homogeneous", p0=p0)
+        r = S.simulate(Params(L, N / L, vmax, 0.0, 0.0, 300, 100, start="homogeneous", p0=p0), 0)
         assert r.mean_velocity == vmax and r.order_parameter == 0.0
 
 
@@ -77,8 +79,8 @@ def test_the_homogeneous_start_stays_free_at_p_0(vmax, p0):
 def test_p0_1_from_rest_nothing_moves(model, q):
     starts = ("random", "jam") if model == "nsos" else ("random",)
     for start in starts:
-        for r in S.simulate_batch(100, [0.05, 0.3, 0.9], range(4), 5, 0.3, q, 300, 50, model=model, p0=1.0,
-                                  start=start):
+        for r in S.simulate_batch(Params(100, 0.05, 5, 0.3, q, 300, 50, model=model, p0=1.0, start=start),
+                                  range(4), rhos=[0.05, 0.3, 0.9]):
             assert r.flow == 0.0 and r.transient_velocity_sum == 0.0
 
 
@@ -86,7 +88,7 @@ def test_free_flow_is_exact_without_randomness():
     """p = p0 = 0 (no random number drawn, p0 set explicitly): the homogeneous start and the jam's
     deterministic release both end in free flow at rho vmax when rho <= 1/(vmax + 1)."""
     for start in ("homogeneous", "jam"):
-        r = S.simulate(600, 0.1, 5, 0.0, 0.0, 2000, 1000, 0, start=start, p0=0.0)
+        r = S.simulate(Params(600, 0.1, 5, 0.0, 0.0, 2000, 1000, start=start, p0=0.0), 0)
         assert r.flow == pytest.approx(0.5, abs=1e-12) and r.draws == 0
 
 
@@ -97,7 +99,7 @@ def _outflow(vmax, p0, seeds, window=(300, 1500)):
     a, b = window
     out = []
     for s in seeds:
-        _, ser = detect(L, rho, vmax, 0.0, 0.0, b, a, s, [N + 100], 50, p0=p0, start="jam")
+        _, ser = detect(Params(L, rho, vmax, 0.0, 0.0, b, a, p0=p0, start="jam"), s, [N + 100], 50)
         out.append(ser.counts[:, 0, D_PASS:D_PASS + vmax].sum() / (b - a))
     return np.array(out)
 
@@ -122,8 +124,8 @@ def test_the_jam_outflow_is_stationary():
 def test_the_phase_separated_flow(vmax, p0, rho):
     """The jam start at p = 0 above the outflow's density stays phase separated: f = (1 - p0)(1 - rho)."""
     assert rho > (1 - p0) / (vmax + 1 - p0)
-    f = np.array([r.flow for r in S.simulate_batch(2000, [rho], range(16), vmax, 0.0, 0.0, 12000, 4000, p0=p0,
-                                                   start="jam")])
+    f = np.array([r.flow for r in S.simulate_batch(Params(2000, rho, vmax, 0.0, 0.0, 12000, 4000, p0=p0, start="jam"),
+                                                   range(16))])
     se = f.std(ddof=1) / 4
     assert abs(f.mean() - (1 - p0) * (1 - rho)) <= 4 * se, (f.mean(), se)
 
@@ -142,9 +144,9 @@ def test_the_vdr_variant_takes_p0_from_its_config_and_owns_its_ns_curves():
 
     v = VARIANTS["vdr"]
     assert v.extensions({}) == (("p0", 0.75),) and v.extensions({"variants": {"vdr": {"p0": 0.5}}}) == (("p0", 0.5),)
-    ns = Curve(100, 5, 0.25, 0.0, 100, 50, "g", (0.2,), variant="vdr", extensions=v.extensions({}))
-    assert ns.variant == "vdr" and ns.point()["p0"] == 0.75 and ns.id.endswith("_g_p00.75_vdr")
-    gap = Curve(100, 5, 0.25, 0.0, 100, 50, "g", (0.2,), variant="gap")
+    ns = Curve(Params(100, 0.2, 5, 0.25, 0.0, 100, 50), "g", (0.2,)).under("vdr", {})
+    assert ns.variant == "vdr" and ns.job_point()["p0"] == 0.75 and ns.id.endswith("_g_p00.75_vdr")
+    gap = Curve(Params(100, 0.2, 5, 0.25, 0.0, 100, 50), "g", (0.2,)).under("gap", {})
     assert gap.variant == "headway"  # a reading at q = 0 is the NS model: the main run's curve
 
 

@@ -9,10 +9,11 @@ import sys
 import pandas as pd
 import pytest
 
+from nsos import open_point
 from nsos.params import EXTENSIONS, ParameterError, Params, kernel_point
 from nsos.plan import Curve
 
-S = importlib.import_module("nsos.simulate")
+S = importlib.import_module("nsos.simulation")
 
 
 def _key(r):
@@ -24,10 +25,10 @@ def _key(r):
 def test_start_configurations_by_hand():
     """L = 10, N = 3: homogeneous x = 0, 3, 6 with gaps 2, 2, 3 (the last across the seam), v = min(vmax, gap);
     jam x = 0, 1, 2 at rest."""
-    h = S.record(10, 0.3, 5, 0.0, 0.0, 1, 0, start="homogeneous")
+    h = S.record(Params(10, 0.3, 5, 0.0, 0.0, 1, 0, start="homogeneous"), 0)
     assert list(h.x[0]) == [0, 3, 6] and list(h.v[0]) == [2, 2, 3]
-    assert list(S.record(10, 0.3, 2, 0.0, 0.0, 1, 0, start="homogeneous").v[0]) == [2, 2, 2]
-    j = S.record(10, 0.3, 5, 0.0, 0.0, 1, 0, start="jam")
+    assert list(S.record(Params(10, 0.3, 2, 0.0, 0.0, 1, 0, start="homogeneous"), 0).v[0]) == [2, 2, 2]
+    j = S.record(Params(10, 0.3, 5, 0.0, 0.0, 1, 0, start="jam"), 0)
     assert list(j.x[0]) == [0, 1, 2] and list(j.v[0]) == [0, 0, 0]
     # deterministic: the front of the jam starts (gap 7), the others wait: one step moves only it
     assert list(j.x[1]) == [0, 1, 3] and list(j.v[1]) == [0, 0, 1]
@@ -40,13 +41,13 @@ def test_the_homogeneous_start_stays_free_at_p_0(vmax):
     L = 600
     for N in (L // (vmax + 1), L // (2 * vmax + 2)):
         for q in (0.0, 0.5):
-            r = S.simulate(L, N / L, vmax, 0.0, q, 300, 100, 0, start="homogeneous")
+            r = S.simulate(Params(L, N / L, vmax, 0.0, q, 300, 100, start="homogeneous"), 0)
             assert r.mean_velocity == vmax and r.order_parameter == 0.0
 
 
 def test_the_jam_dissolves_into_free_flow_without_randomness():
     """p = q = 0 (nothing drawn): a jam at rho <= 1/(vmax + 1) releases into free flow, rho vmax."""
-    r = S.simulate(600, 0.1, 5, 0.0, 0.0, 2000, 1000, 0, start="jam")
+    r = S.simulate(Params(600, 0.1, 5, 0.0, 0.0, 2000, 1000, start="jam"), 0)
     assert r.mean_velocity == 5 and r.draws == 0
 
 
@@ -54,11 +55,11 @@ def test_the_jam_dissolves_into_free_flow_without_randomness():
 @pytest.mark.parametrize("p,q", [(0.25, 0.0), (1 / 64, 0.5), (0.25, 1.0), (0.0, 0.0)])
 def test_the_structure_of_arrays_lanes_match_the_scalar_kernel(p, q, start):
     """Every reading of a batch (which share their draws) equals its scalar run bit for bit."""
-    out = S.simulate_readings(150, [0.1, 0.35], range(5), 5, p, q, 300, 100, rules=("headway", "gap", "ns-failure"),
-                              start=start)
+    out = S.simulate_readings(Params(150, 0.1, 5, p, q, 300, 100, start=start),
+                              range(5), rhos=[0.1, 0.35], rules=("headway", "gap", "ns-failure"))
     for rule, res in out.items():
         for r in res:
-            s = S.simulate(150, r.params.rho, 5, p, q, 300, 100, r.seed, rule=rule, start=start)
+            s = S.simulate(Params(150, r.params.rho, 5, p, q, 300, 100, rule=rule, start=start), r.seed)
             assert _key(s) == _key(r), (rule, r.params.rho, r.seed)
 
 
@@ -69,10 +70,10 @@ def test_the_extension_parameters_are_named_only_where_set():
     assert Q.columns()["start"] == "jam" and Q.extensions() == {"start": "jam"}
     assert Q.stream(3) == P.stream(3)  # only the random start draws; the stream key is the same
     assert kernel_point(5, 0.25, 0.0, start="jam").start == 2
-    c = Curve(100, 5, 0.25, 0.0, 100, 50, "g", (0.2,))
-    assert c.point().keys() >= {"L", "vmax", "p", "q", "rule", "model"} and not set(c.point()) & set(EXTENSIONS)
-    cj = Curve(100, 5, 0.25, 0.0, 100, 50, "g", (0.2,), extensions=(("start", "jam"),))
-    assert cj.point()["start"] == "jam" and cj.id == c.id + "_sjam"
+    c = Curve(Params(100, 0.2, 5, 0.25, 0.0, 100, 50), "g", (0.2,))
+    assert c.job_point().keys() >= {"L", "vmax", "p", "q", "rule", "model"} and not set(c.job_point()) & set(EXTENSIONS)
+    cj = Curve(Params(100, 0.2, 5, 0.25, 0.0, 100, 50, start="jam"), "g", (0.2,), declared=(("start", "jam"),))
+    assert cj.job_point()["start"] == "jam" and cj.id == c.id + "_sjam"
 
 
 @pytest.mark.parametrize("kw,msg", [({"start": "bogus"}, "start='bogus' is invalid"),
@@ -83,12 +84,10 @@ def test_a_bad_start_is_named(kw, msg):
 
 
 def test_the_open_road_takes_no_start():
-    from nsos.openroad import simulate_open
-
     with pytest.raises(ParameterError, match="does not apply to the open road"):
-        simulate_open(100, 5, 0.25, 0.0, 0.5, 0.5, 100, 50, 0, start="jam")
+        open_point(100, 5, 0.25, 0.0, 0.5, 0.5, 100, 50, start="jam")
     with pytest.raises(ParameterError, match="bogus is not a parameter of the open road"):
-        simulate_open(100, 5, 0.25, 0.0, 0.5, 0.5, 100, 50, 0, bogus=1)
+        open_point(100, 5, 0.25, 0.0, 0.5, 0.5, 100, 50, bogus=1)
 
 
 OPEN = ["--boundary", "open", "--alpha", "0.5", "--beta", "0.5"]
@@ -118,6 +117,6 @@ def test_the_cli_writes_the_start_column(tmp_path):
 
 def test_the_speed_series_starts_with_the_start_configuration():
     """v̄(0) is the start's mean speed: vmax for a free homogeneous start, 0 from rest."""
-    r = S.simulate(600, 0.1, 5, 0.25, 0.0, 100, 10, 0, series_every=10, start="homogeneous")
-    assert r.vbar[0] == 5 and S.simulate(600, 0.1, 5, 0.25, 0.0, 100, 10, 0, series_every=10).vbar[0] == 0
-    assert S.simulate(600, 0.1, 5, 0.25, 0.5, 100, 10, 0, series_every=10, model="twolane").vbar[0] == 0
+    r = S.simulate(Params(600, 0.1, 5, 0.25, 0.0, 100, 10, start="homogeneous"), 0, series_every=10)
+    assert r.vbar[0] == 5 and S.simulate(Params(600, 0.1, 5, 0.25, 0.0, 100, 10), 0, series_every=10).vbar[0] == 0
+    assert S.simulate(Params(600, 0.1, 5, 0.25, 0.5, 100, 10, model="twolane"), 0, series_every=10).vbar[0] == 0

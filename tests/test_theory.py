@@ -9,6 +9,7 @@ import re
 import numpy as np
 import pytest
 
+from nsos import Params
 import nsos
 from nsos import cli
 from nsos.params import ParameterError
@@ -43,7 +44,8 @@ def test_one_site_is_the_site_oriented_mean_field(vmax):
 def test_the_exact_vmax_1_flow_is_the_simulation_s():
     """The closed form against the ring (L = 5000, 8 seeds): within 4σ of the seeds' mean."""
     for rho, p in ((0.2, 0.25), (0.5, 0.5), (0.7, 0.1)):
-        fs = np.array([r.flow for r in nsos.simulate_batch(5000, [rho], range(8), 1, p, 0.0, 6000, 1000, threads=1)])
+        fs = np.array([r.flow for r in nsos.simulate_batch(Params(5000, rho, 1, p, 0.0, 6000, 1000),
+                                                           range(8), threads=1)])
         se = fs.std(ddof=1) / math.sqrt(len(fs))
         assert abs(fs.mean() - exact_flow_vmax1(rho, p)) < 4 * se + 1e-12, (rho, p, fs.mean(), se)
 
@@ -53,7 +55,8 @@ def test_at_vmax_2_the_deviation_from_the_simulation_shrinks_with_n():
     |f_n − f_sim| falls with n = 1, 2, 3 at rho = 0.2, 0.3, 0.5 (p = 0.25), and n = 3 and 4 are
     within 0.01 (not monotonic beyond: at rho = 0.3 n = 4 overshoots by 1e-3, docs/theory.md)."""
     for rho in (0.2, 0.3, 0.5):
-        fs = np.array([r.flow for r in nsos.simulate_batch(2000, [rho], range(8), 2, 0.25, 0.0, 6000, 2000, threads=1)])
+        fs = np.array([r.flow for r in nsos.simulate_batch(Params(2000, rho, 2, 0.25, 0.0, 6000, 2000),
+                                                           range(8), threads=1)])
         dev = [abs(cluster_flow(rho, 2, 0.25, n).flow - fs.mean()) for n in (1, 2, 3, 4)]
         assert dev[0] > dev[1] > dev[2] and max(dev[2:]) < 0.01, (rho, dev)
 
@@ -143,10 +146,12 @@ def test_the_nsos_map_raises_the_jammed_flow_as_the_simulation_does():
     the NS flow, and the n = 1 map's lies above the NS mean field's by at least 80 % of the
     simulated rise; at q = 0.25 the deviation from the simulation shrinks from n = 1 to n = 2
     (docs/theory.md)."""
-    ns_sim = np.array([r.flow for r in nsos.simulate_batch(1000, [0.5], range(8), 5, 0.25, 0.0, 4000, 1000, threads=1)])
+    ns_sim = np.array([r.flow for r in nsos.simulate_batch(Params(1000, 0.5, 5, 0.25, 0.0, 4000, 1000),
+                                                           range(8), threads=1)])
     ns_th = cluster_flow(0.5, 5, 0.25, 1).flow
     for q in (0.25, 0.5):
-        sim = np.array([r.flow for r in nsos.simulate_batch(1000, [0.5], range(8), 5, 0.25, q, 4000, 1000, threads=1)])
+        sim = np.array([r.flow for r in nsos.simulate_batch(Params(1000, 0.5, 5, 0.25, q, 4000, 1000),
+                                                            range(8), threads=1)])
         th = cluster_flow(0.5, 5, 0.25, 1, q=q).flow
         assert sim.mean() > ns_sim.mean() + 0.02 and th - ns_th > 0.8 * (sim.mean() - ns_sim.mean()), (q, th, sim.mean())
         if q == 0.25:

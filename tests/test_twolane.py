@@ -7,10 +7,11 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import reference_twolane
+from nsos import Params, record
 from nsos import cli
 from nsos.kernels import twolane
 from nsos.params import ParameterError, kernel_point, stream_state, threshold
-from nsos.simulate import record_twolane, simulate, simulate_batch
+from nsos.simulation import simulate, simulate_batch
 
 points = st.tuples(
     st.integers(2, 40),  # L
@@ -32,7 +33,7 @@ def test_kernel_matches_reference_step_by_step(pt):
     L, frac, vmax, p, q, seed = pt
     N = _N(L, frac)
     steps = 25
-    rec = record_twolane(L, N / L, vmax, p, q, steps, seed)
+    rec = record(Params(L, N / L, vmax, p, q, steps, 0, model="twolane"), seed)
     assert rec.params.N == N
     s0, s1 = stream_state(L, N, vmax, p, q, seed)
     ref = reference_twolane.run(L, N, vmax, int(threshold(p)), int(threshold(q)), steps, int(s0), int(s1))
@@ -51,7 +52,7 @@ def test_slow_to_start_matches_reference_step_by_step(pt, p0):
     L, frac, vmax, p, q, seed = pt
     N = _N(L, frac)
     steps = 25
-    rec = record_twolane(L, N / L, vmax, p, q, steps, seed, p0=p0)
+    rec = record(Params(L, N / L, vmax, p, q, steps, 0, p0=p0, model="twolane"), seed)
     s0, s1 = stream_state(L, N, vmax, p, q, seed)
     ref = reference_twolane.run(L, N, vmax, int(threshold(p)), int(threshold(q)), steps, int(s0), int(s1),
                                 int(threshold(p0)))
@@ -69,7 +70,7 @@ def test_invariants(pt):
     vehicles that stay in a lane keep their cyclic order there."""
     L, frac, vmax, p, q, seed = pt
     N = _N(L, frac)
-    rec = record_twolane(L, N / L, vmax, p, q, 30, seed)
+    rec = record(Params(L, N / L, vmax, p, q, 30, 0, model="twolane"), seed)
     for t in range(rec.x.shape[0]):
         cells = set(zip(rec.lane[t].tolist(), rec.x[t].tolist()))
         assert len(cells) == N
@@ -90,8 +91,8 @@ def test_invariants(pt):
 def test_q0_is_the_ns_model_bit_for_bit(rho, p):
     """With q = 0 nobody leaves the driving lane and every vehicle draws the NS model's numbers."""
     for seed in (0, 1, 2):
-        a = simulate(400, rho, 5, p, 0.0, 3000, 1000, seed, model="twolane")
-        b = simulate(400, rho, 5, p, 0.0, 3000, 1000, seed)
+        a = simulate(Params(400, rho, 5, p, 0.0, 3000, 1000, model="twolane"), seed)
+        b = simulate(Params(400, rho, 5, p, 0.0, 3000, 1000), seed)
         assert (a.flow, a.order_parameter, a.transient_velocity_sum) == (b.flow, b.order_parameter,
                                                                          b.transient_velocity_sum)
         assert a.lanes["passing_share"] == 0 and a.draws == 0
@@ -101,23 +102,25 @@ def test_free_flow_is_exact():
     """p = 0 at low density: after the transient every vehicle runs at vmax in the driving lane,
     so f = rho * vmax exactly, whatever q."""
     for q in (0.0, 0.5, 1.0):
-        r = simulate(1000, 0.05, 5, 0.0, q, 3000, 2000, 3, model="twolane")
+        r = simulate(Params(1000, 0.05, 5, 0.0, q, 3000, 2000, model="twolane"), 3)
         assert r.flow == pytest.approx(0.05 * 5, abs=1e-15)
         assert r.mean_velocity == 5
 
 
 def test_batching_does_not_change_results():
     rhos, seeds = [0.15, 0.6, 1.3], [4, 5, 6, 7, 8]
-    one = {(r, s): simulate(300, r, 5, 0.25, 0.5, 600, 200, s, model="twolane").row() for r in rhos for s in seeds}
+    one = {(r, s): simulate(Params(300, r, 5, 0.25, 0.5, 600, 200, model="twolane"),
+                            s).row() for r in rhos for s in seeds}
     for threads in (1, 2):
-        for res in simulate_batch(300, rhos, seeds, 5, 0.25, 0.5, 600, 200, threads=threads, model="twolane"):
+        for res in simulate_batch(Params(300, rhos[0], 5, 0.25, 0.5, 600, 200, model="twolane"),
+                                  seeds, rhos=rhos, threads=threads):
             assert res.row() == one[(res.params.rho, res.seed)]
 
 
 def test_passing_lane_is_used_and_bounded():
     """q > 0 at a hindered density: vehicles change lane, complete passes, and the observables obey
     their bounds (the share in [0, 1], the per-lane flows add up to the road's)."""
-    r = simulate(1000, 0.3, 5, 0.25, 0.5, 3000, 1000, 0, model="twolane")
+    r = simulate(Params(1000, 0.3, 5, 0.25, 0.5, 3000, 1000, model="twolane"), 0)
     x = r.lanes
     assert r.draws > 0 and 0 < r.successes <= r.draws + 1
     assert 0 < x["passing_share"] < 1
@@ -130,10 +133,9 @@ def test_passing_lane_is_used_and_bounded():
                                      ({"q": 1.5}, "q=1.5"), ({"q": -0.1}, "q=-0.1"), ({"rmax": 4}, "rmax=4"),
                                      ({"rule": "gap"}, "rule='gap'")])
 def test_bad_input_names_the_value(kw, name):
-    args = {"L": 100, "rho": 0.5, "vmax": 5, "p": 0.25, "q": 0.5, "steps": 10, "discard": 2, "seed": 0,
-            "model": "twolane", **kw}
+    args = {"L": 100, "rho": 0.5, "vmax": 5, "p": 0.25, "q": 0.5, "steps": 10, "discard": 2, "model": "twolane", **kw}
     with pytest.raises(ParameterError, match=name.replace("(", r"\(").replace(".", r"\.")):
-        simulate(**args)
+        simulate(Params(**args), 0)
 
 
 @pytest.mark.parametrize("argv,needle", [
@@ -240,7 +242,7 @@ def test_success_rate_is_stationary():
     29000-30000 (disjoint windows, disjoint seeds) agree within 4 sigma of their seed-to-seed errors.
     Judged on unwrapped positions without laps, the rate fell from 0.57 to 0.52 between them."""
     def rates(steps, discard, seeds):
-        return np.array([simulate(300, 0.3, 5, 0.25, 0.5, steps, discard, s, model="twolane").success_rate
+        return np.array([simulate(Params(300, 0.3, 5, 0.25, 0.5, steps, discard, model="twolane"), s).success_rate
                          for s in seeds])
 
     early, late = rates(1500, 500, range(0, 32)), rates(30000, 29000, range(32, 64))

@@ -26,7 +26,7 @@ def test_the_readings_have_their_plans_and_share_the_ns_curves(wf):
     assert list(wf.plans) == ["", "variants/gap/", "variants/ns-failure/", "variants/twolane/", "variants/vdr/"]
     assert wf.fused == ["gap", "ns-failure"]  # the readings; vdr sets p0, its points are its own
     vdr = wf.plans["variants/vdr/"]
-    assert vdr.curves and all(i.endswith("_p00.75_vdr") and c.point()["p0"] == 0.75 for i, c in vdr.curves.items())
+    assert vdr.curves and all(i.endswith("_p00.75_vdr") and c.job_point()["p0"] == 0.75 for i, c in vdr.curves.items())
     main, gap = wf.plans[""], wf.plans["variants/gap/"]
     assert {i for i in gap.curves if i in main.curves} == {i for i, c in main.curves.items() if c.q == 0}
     assert set(wf.curves.curves) == set().union(*(pl.curves for pl in wf.plans.values()))
@@ -119,7 +119,7 @@ def test_the_hashes_cover_the_sources_that_define_the_results(wf):
     from nsos.variants import MODELS
 
     assert {f"kernels/{n}" for n in MODELS["nsos"].sources} <= set(CORE_SOURCES)
-    assert {"readings.py", "variants.py", "params.py", "simulate.py", "observables.py"} <= set(CORE_SOURCES)
+    assert {"readings.py", "variants.py", "params.py", "simulation.py", "observables.py"} <= set(CORE_SOURCES)
     assert len({wf.core_hash, wf.table_hash, wf.report_hash, wf.plot_hash(figure(3))}) == 4
     assert wf.plot_hash(figure(3)) != wf.plot_hash(figure(4))
 

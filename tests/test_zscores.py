@@ -8,8 +8,9 @@ import numpy as np
 import pandas as pd
 import pytest
 
+from nsos import Params
 from nsos import tables, zscores
-from nsos.simulate import curve_frame
+from nsos.simulation import curve_frame
 
 
 def synthetic(n, shift=0.0, seed=1):
@@ -92,9 +93,9 @@ def test_two_seed_sets_of_one_sweep_differ_within_their_errors():
     # a new generator gives), aggregated as the workflow does; flow and velocity are one z per point
     # (f = rho v per seed), so flow, S and m are scored
     rhos = np.round(np.arange(0.04, 0.80, 0.02), 2)
-    kw = dict(L=200, rhos=rhos, vmax=5, p=0.25, q=0.25, steps=2000, discard=1000, threads=1)
-    a = tables.stationary(curve_frame(seeds=list(range(0, 16)), **kw))
-    b = tables.stationary(curve_frame(seeds=list(range(16, 32)), **kw))
+    P = Params(200, rhos[0], 5, 0.25, 0.25, 2000, 1000)
+    a = tables.stationary(curve_frame(P, list(range(0, 16)), rhos=rhos, threads=1))
+    b = tables.stationary(curve_frame(P, list(range(16, 32)), rhos=rhos, threads=1))
     cols = ["L", "vmax", "p", "q", "steps", "discard", "rho", "N"]
     keep = cols + ["flow_mean", "flow_se", "success_rate_mean", "success_rate_se", "order_parameter_mean",
                    "order_parameter_se"]

@@ -14,8 +14,9 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from nsos import Params
 from nsos import analysis
-from nsos.simulate import simulate_batch
+from nsos.simulation import simulate_batch
 
 HERE = Path(__file__).parent
 QS = (0.0, 0.1, 0.3, 0.5)
@@ -27,7 +28,7 @@ def main():
     win, seeds_rows = [], []
     for L in (1000, 4000):
         for q in QS:
-            res = simulate_batch(L, [0.1666], range(100), 5, 0.008, q, 20000, 10000, rmax=RMAX, g_every=10)
+            res = simulate_batch(Params(L, 0.1666, 5, 0.008, q, 20000, 10000, rmax=RMAX), range(100), g_every=10)
             G = np.array([r.g for r in res])
             m, se, _ = analysis.mean_se(G)
             r, amp = analysis.window_maxima(m, 6)

@@ -6,10 +6,12 @@ prefer_512_bit_vectors()  # before anything imports numba
 
 from ._version import __version__  # noqa: E402
 from .params import MODEL_VERSION, ParameterError, Params, n_vehicles  # noqa: E402
-from .simulate import CSV_COLUMNS, Record, Result, record, simulate, simulate_batch, simulate_readings  # noqa: E402
-from .openroad import simulate_open  # noqa: E402
-from .detect import detect  # noqa: E402
+from .simulation import (CSV_COLUMNS, Record, Result, TwoLaneRecord, curve_frame, record, run_points,  # noqa: E402
+                         simulate, simulate_batch, simulate_readings)
+from .openroad import OpenResult, open_point, simulate_open  # noqa: E402
+from .detectors import detect, detect_seeds  # noqa: E402
 
 
-__all__ = ["MODEL_VERSION", "ParameterError", "Params", "n_vehicles", "CSV_COLUMNS", "Record", "Result",
-           "record", "simulate", "simulate_batch", "simulate_readings", "simulate_open", "detect", "__version__"]
+__all__ = ["MODEL_VERSION", "ParameterError", "Params", "n_vehicles", "CSV_COLUMNS", "Record", "Result", "TwoLaneRecord",
+           "OpenResult", "curve_frame", "record", "run_points", "simulate", "simulate_batch", "simulate_readings",
+           "open_point", "simulate_open", "detect", "detect_seeds", "__version__"]

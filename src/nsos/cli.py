@@ -129,7 +129,7 @@ def _cmd_simulate_open(a) -> int:
     import pandas as pd
 
     from .detection import check_detectors
-    from .openroad import OPEN_COLUMNS, open_point, run_open
+    from .openroad import OPEN_COLUMNS, open_point, simulate_open
 
     if a.rho is not None:
         raise ParameterError(f"--rho {a.rho} does not apply to --boundary open: the road starts empty and its "
@@ -152,7 +152,7 @@ def _cmd_simulate_open(a) -> int:
     rows, series = [], []
     with progress(seeds, "nsos simulate: seeds") as it:
         for s in it:
-            r = run_open(P, s, **({"sites": sites, "interval": a.interval} if sites is not None else {}))
+            r = simulate_open(P, s, **({"sites": sites, "interval": a.interval} if sites is not None else {}))
             rows.append(r.row())
             if sites is not None:
                 series.append(r.detectors.frame())
@@ -163,7 +163,7 @@ def _cmd_simulate_open(a) -> int:
 
 
 def _cmd_simulate(a) -> int:
-    from .simulate import curve_frame, table_columns
+    from .simulation import curve_frame, table_columns
 
     if a.boundary == "open":
         return _cmd_simulate_open(a)
@@ -182,31 +182,29 @@ def _cmd_simulate(a) -> int:
     sites = _detector_args(a)
     ext = _extensions(a)
     # every density is checked before anything runs or is written
-    for r in rhos:
-        P = Params(a.L, r, a.vmax, a.p, a.q, a.steps, discard, 0, rule, a.model, **ext)
-    columns = table_columns(a.model, extra=a.extra) + list(P.extensions())
+    points = [Params(a.L, r, a.vmax, a.p, a.q, a.steps, discard, rule=rule, model=a.model, **ext) for r in rhos]
+    columns = table_columns(a.model, extra=a.extra) + list(points[0].extensions())
     if sites is not None:
-        return _simulate_detectors(a, rhos, seeds, discard, rule, sites, ext, columns)
+        return _simulate_detectors(a, points, seeds, sites, columns)
     with progress(None, "nsos simulate: densities", total=len(rhos)) as bar:
-        df = curve_frame(a.L, rhos, seeds, a.vmax, a.p, a.q, a.steps, discard, threads=a.threads,
-                         progress=lambda *_: bar.update(), rule=rule, model=a.model, **ext)
+        df = curve_frame(points[0], seeds, rhos=rhos, threads=a.threads, progress=lambda *_: bar.update())
     return _write_rows(df[columns], a.out)
 
 
-def _simulate_detectors(a, rhos, seeds, discard, rule, sites, ext, columns) -> int:
-    """The ring with detectors: one run per (rho, seed) (nsos.detect); the same rows as without."""
+def _simulate_detectors(a, points, seeds, sites, columns) -> int:
+    """The ring with detectors: one run per (rho, seed) (nsos.detectors); the same rows as without."""
     import pandas as pd
 
-    from .detect import detect
     from .detection import SERIES_COLUMNS, check_detectors
-    check_detectors(sites, a.interval, a.L, a.steps - discard)
+    from .detectors import detect
+    check_detectors(sites, a.interval, a.L, points[0].T)
     rows, series = [], []
-    with progress(None, "nsos simulate: runs", total=len(rhos) * len(seeds)) as bar:
-        for rho in rhos:
+    with progress(None, "nsos simulate: runs", total=len(points) * len(seeds)) as bar:
+        for P in points:
             for s in seeds:
-                res, ser = detect(a.L, rho, a.vmax, a.p, a.q, a.steps, discard, s, sites, a.interval, rule, **ext)
+                res, ser = detect(P, s, sites, a.interval)
                 rows.append(res.row())
-                series.append(ser.frame().assign(rho=rho)[["rho", *SERIES_COLUMNS]])
+                series.append(ser.frame().assign(rho=P.rho)[["rho", *SERIES_COLUMNS]])
                 bar.update()
     df = pd.DataFrame(rows)[columns]
     _write_series(series, a.series_out)
@@ -214,7 +212,7 @@ def _simulate_detectors(a, rhos, seeds, discard, rule, sites, ext, columns) -> i
 
 
 def _cmd_spacetime(a) -> int:
-    from .simulate import record
+    from .simulation import record
     from .spacetime import render
 
     rhos = parse_rhos(a.rho)
@@ -224,7 +222,8 @@ def _cmd_spacetime(a) -> int:
         raise ParameterError(f"discard={a.discard!r} is invalid: discard must be an integer >= 0")
     if a.seed < 0:
         raise ParameterError(f"seed={a.seed!r} is invalid: seeds must be integers >= 0")
-    rec = record(a.L, rhos[0], a.vmax, a.p, a.q, a.steps + a.discard, a.seed, rule=a.rule or DEFAULT, **_extensions(a))
+    P = Params(a.L, rhos[0], a.vmax, a.p, a.q, a.steps + a.discard, 0, rule=a.rule or DEFAULT, **_extensions(a))
+    rec = record(P, a.seed)
     print(render(rec, first=a.discard + 1 if a.discard else 0))
     return 0
 

@@ -12,7 +12,7 @@ from . import costmodel, paths
 from . import plan as nsplan
 from .bench import time_group
 from .params import ParameterError
-from .simulate import LANES_MAX
+from .simulation import LANES_MAX
 from .workflow import Workflow
 
 KINDS = ("det", "ns", "nsos")

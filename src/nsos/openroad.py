@@ -2,8 +2,8 @@
 the exact current of its vmax = 1 limit, the parallel-update TASEP, that calibrates it.
 
 An open-road point is a ``nsos.params.Params`` with ``boundary="open"`` (:func:`open_point` builds
-it from keywords); :func:`run_open` runs one replica of it from the empty road
-(``nsos.kernels.openroad``), :func:`simulate_open` is the keyword form.  Its random stream is keyed
+it from keywords); :func:`simulate_open` runs one replica of it from the empty road
+(``nsos.kernels.openroad``).  Its random stream is keyed
 by the physics parameters, the boundary rates and the seed (``Params.stream``), so a (point, seed)
 has one stream however runs are batched.
 """
@@ -70,26 +70,20 @@ def open_point(L, vmax, p, q, alpha, beta, steps, discard, rule=DEFAULT, **exten
                   **extensions)
 
 
-def check_open(L, vmax, p, q, alpha, beta, steps, discard, seed, rule=DEFAULT, **extensions) -> dict:
-    """ParameterError naming the first bad parameter (:func:`open_point`, then the seed); the
-    extension parameters that differ from the paper's model.  The open road starts empty: no ``start``."""
-    P = open_point(L, vmax, p, q, alpha, beta, steps, discard, rule, **extensions)
-    P.stream(seed)  # checks the seed
-    return P.extensions()
-
-
 def open_stream_state(L, vmax, p, q, alpha, beta, seed) -> tuple[np.uint64, np.uint64]:
     """The xoroshiro128+ state of an open-road replica: a hash of its parameters and the seed."""
     return state_of(open_stream_key(L, vmax, p, q, alpha, beta, seed))
 
 
-def run_open(P: Params, seed: int, sites: Sequence[int] = (), interval: int = MINUTE) -> OpenResult:
+def simulate_open(P: Params, seed: int, sites: Sequence[int] = (), interval: int = MINUTE) -> OpenResult:
     """One replica of the open-road point ``P`` from the empty road; the last ``steps - discard``
     steps sampled.  With detector ``sites`` (cells 1 .. L-1) the result carries their series,
     aggregated every ``interval`` sampled steps; the run itself is the same bit for bit.  The
     extension parameters do not change the stream, as on the ring."""
+    if not isinstance(P, Params):
+        raise ParameterError(f"P={P!r} is invalid: the point must be an nsos.Params")
     if not P.is_open:
-        raise ParameterError(f"boundary={P.boundary!r}: run_open runs open-road points (nsos.simulate runs the ring)")
+        raise ParameterError(f"boundary={P.boundary!r}: simulate_open runs open-road points (nsos.simulate runs the ring)")
     s0, s1 = P.stream(seed)
     L, T = P.L, P.T
     c = np.zeros(openroad.N_COUNTERS, np.int64)
@@ -110,13 +104,6 @@ def run_open(P: Params, seed: int, sites: Sequence[int] = (), interval: int = MI
                       mean_velocity=float(c[openroad.C_VSUM] / on) if on else float("nan"),
                       success_rate=float(c[openroad.C_SUCCESS] / draws) if draws else float("nan"), detectors=series,
                       extensions=P.extensions())
-
-
-def simulate_open(L: int, vmax: int, p: float, q: float, alpha: float, beta: float, steps: int, discard: int,
-                  seed: int, rule: str = DEFAULT, sites: Sequence[int] = (), interval: int = MINUTE,
-                  **extensions) -> OpenResult:
-    """:func:`run_open` of the point :func:`open_point` builds from these keywords."""
-    return run_open(open_point(L, vmax, p, q, alpha, beta, steps, discard, rule, **extensions), seed, sites, interval)
 
 
 def tasep_current(alpha: float, beta: float, hop: float) -> float:

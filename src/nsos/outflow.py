@@ -28,8 +28,8 @@ from typing import Sequence
 
 import numpy as np
 
-from .detect import detect_seeds
-from .params import ParameterError, check_probability, check_rule
+from .detectors import detect_seeds
+from .params import ParameterError, Params, check_probability, check_rule
 from .readings import DEFAULT
 
 #: cells between the jam's front vehicle and the detector (chosen: several vmax, so that the
@@ -94,8 +94,8 @@ def passage_times(N: int, vmax: int, p: float, q: float, seeds: Sequence[int], *
     if detector > L - N:
         raise ParameterError(f"detector={detector} is invalid: the road ahead of the jam has {L - N} cells")
     seeds = [int(s) for s in seeds]
-    runs = detect_seeds(L, N / L, vmax, p, q, steps, 0, seeds, [N - 1 + detector], 1, rule, threads=threads,
-                        p0=p0, start="jam")
+    P = Params(L, N / L, vmax, p, q, steps, 0, rule=rule, p0=p0, start="jam")
+    runs = detect_seeds(P, seeds, [N - 1 + detector], 1, threads=threads)
     times = np.zeros((len(seeds), N), np.int64)
     for i, (_, series) in enumerate(runs):
         cum = np.cumsum(series.count()[:, 0])

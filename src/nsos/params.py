@@ -20,7 +20,7 @@ from .variants import DEFAULT_MODEL, MODELS
 MODEL_VERSION = "nsos-1"
 
 #: The point's columns of every simulation table, in order (``Params.columns``; then the seed and
-#: the observables, nsos.simulate.CSV_COLUMNS)
+#: the observables, nsos.simulation.CSV_COLUMNS)
 POINT_COLUMNS = ("L", "N", "rho", "vmax", "p", "q", "steps", "discard")
 
 #: The boundaries of a point (``boundary``): the paper's ring, or the open road between an entrance

@@ -1,8 +1,9 @@
 """What the workflow simulates: the curves (parameter point sets) each figure needs, from a config
 and a figure registry (passed in: ``build(config, figures)``), and how they are cut into jobs.
 
-A *curve* is one rho sweep at fixed (L, vmax, p, q, steps, discard, rmax, g_every) under one
-variant (``nsos.variants``: a reading of rule 2(II) or another model).  Its id keys the simulation outputs by physics, not by figure, so a curve
+A *curve* is one rho sweep of a point (nsos.params.Params: L, vmax, p, q, steps, discard, rmax) and
+the g(r) stride ``g_every`` under one variant (``nsos.variants``: a reading of rule 2(II), another
+model or extension parameters).  Its id keys the simulation outputs by physics, not by figure, so a curve
 shared by several figures (e.g. p = q = 0.25, vmax = 5 in Figs. 3, 4 and 7) is simulated once.
 What a job costs is ``nsos.costmodel``'s; ``nsos.workflow`` and ``nsos estimate`` use both.
 """
@@ -16,50 +17,60 @@ from .costmodel import curve_cost_s, job_cost_s, kind
 from .grids import expand_grid, label
 from .params import EXTENSIONS, OPEN_FIELDS, Params, n_vehicles
 from .readings import DEFAULT
-from .variants import VARIANTS
+from .variants import DEFAULT_MODEL, VARIANTS
 
 
 @dataclass(frozen=True)
 class Curve:
-    L: int
-    vmax: int
-    p: float
-    q: float
-    steps: int
-    discard: int
+    """A density sweep of one point under one variant: ``point`` (nsos.params.Params at the sweep's
+    first density; its reading, model and extension parameters are the variant's), its densities
+    ``rhos`` on the named ``grid``, the g(r) stride ``g_every`` and the seeds per density."""
+
+    point: Params
     grid: str
     rhos: tuple
-    rmax: int = 0
     g_every: int = 1
     seeds: int = 0  # seeds simulated per density (0: the figure's ``seeds``); not part of the id
     #: the variant (nsos.variants.VARIANTS); the default at q = 0 where the variant is the NS model there
     variant: str = DEFAULT
-    #: the extension parameters (nsos.params.EXTENSIONS) it sets, as sorted (name, value) pairs (its
-    #: variant's, nsos.variants.Variant.extensions)
-    extensions: tuple = ()
+    #: the extension parameters the variant sets, as it declares them (sorted (name, value) pairs): they
+    #: name the curve in its id, also where a value is the default (p0 = p)
+    declared: tuple = ()
 
     def __post_init__(self):
         # q = 0 is the NS model under a variant that changes only overtaking: one curve for all of them
         if self.q == 0 and self.variant != DEFAULT and VARIANTS[self.variant].ns_at_q0:
             object.__setattr__(self, "variant", DEFAULT)
-            object.__setattr__(self, "extensions", ())
+            object.__setattr__(self, "declared", ())
+            object.__setattr__(self, "point", replace(self.point, rule=DEFAULT, model=DEFAULT_MODEL,
+                                                      **{name: None for name in EXTENSIONS}))
 
-    @property
-    def model(self) -> str:
-        return VARIANTS[self.variant].model
+    def under(self, variant: str, config: dict) -> "Curve":
+        """The curve under ``variant`` (its reading, model and the extension parameters it sets from
+        ``config``, nsos.variants.Variant.extensions)."""
+        V = VARIANTS[variant]
+        declared = V.extensions(config)
+        point = replace(self.point, rule=V.rule, model=V.model, **dict(declared))
+        return replace(self, point=point, variant=variant, declared=declared)
 
-    @property
-    def rule(self) -> str:
-        """The reading of rule 2(II) it runs."""
-        return VARIANTS[self.variant].rule
+    L = property(lambda self: self.point.L)
+    vmax = property(lambda self: self.point.vmax)
+    p = property(lambda self: self.point.p)
+    q = property(lambda self: self.point.q)
+    steps = property(lambda self: self.point.steps)
+    discard = property(lambda self: self.point.discard)
+    rmax = property(lambda self: self.point.rmax)
+    model = property(lambda self: self.point.model)
+    rule = property(lambda self: self.point.rule, doc="The reading of rule 2(II) it runs.")
 
-    def point(self) -> dict:
-        """Its simulation point: every field of nsos.params.Params but rho (a curve sweeps it), the
-        boundary's (a curve is on the ring, the default) and the extension parameters it leaves at
-        their defaults, and ``g_every``; what a simulation job receives (nsos.workflow.Workflow.point)."""
+    def job_point(self) -> dict:
+        """What a simulation job receives (nsos.workflow.Workflow.point) to rebuild the point: every
+        field of nsos.params.Params but rho (a curve sweeps it), the boundary's (a curve is on the
+        ring) and the extension parameters at their defaults, and ``g_every``."""
+        P = self.point
         skip = {"rho", "boundary", *OPEN_FIELDS, *EXTENSIONS}
-        own = {f.name: getattr(self, f.name) for f in fields(Params) if f.name not in skip}
-        return {**own, **dict(self.extensions), "g_every": self.g_every}
+        own = {f.name: getattr(P, f.name) for f in fields(Params) if f.name not in skip}
+        return {**own, **P.extensions(), "g_every": self.g_every}
 
     @property
     def id(self) -> str:
@@ -67,7 +78,7 @@ class Curve:
         if self.rmax:
             s += f"_r{self.rmax}g{self.g_every}"
         s += f"_{self.grid}"
-        s += "".join(f"_{EXTENSIONS[k].tag}{EXTENSIONS[k].label(v, label)}" for k, v in self.extensions)
+        s += "".join(f"_{EXTENSIONS[k].tag}{EXTENSIONS[k].label(v, label)}" for k, v in self.declared)
         return s + VARIANTS[self.variant].suffix
 
     def simulated_steps(self) -> int:
@@ -242,16 +253,19 @@ class CurveMaker:
     def stationary(self, grid, p, q, vmax=None, L=None, steps=None, discard=None, g=False) -> Curve:
         c = self.config
         corr = c["correlation"]
-        return Curve(int(c["L"] if L is None else L), int(c["vmax"] if vmax is None else vmax), float(p), float(q),
-                     int(c["steps"] if steps is None else steps), int(c["discard"] if discard is None else discard),
-                     grid, self.grids[grid], int(corr["rmax"]) if g else 0, int(corr["g_every"]) if g else 1)
+        rhos = self.grids[grid]
+        point = Params(int(c["L"] if L is None else L), rhos[0], int(c["vmax"] if vmax is None else vmax), float(p),
+                       float(q), int(c["steps"] if steps is None else steps),
+                       int(c["discard"] if discard is None else discard), int(corr["rmax"]) if g else 0)
+        return Curve(point, grid, rhos, int(corr["g_every"]) if g else 1)
 
     def relaxation(self, grid, p, q, L, relax_factor, T, rhos=None, seeds=0) -> Curve:
         """A run of relax_factor * L transient steps (sampled for eq. 2), then T stationary steps; on
         the named grid, or on ``rhos`` (then ``grid`` only names them in the curve id)."""
         t_relax = int(relax_factor) * int(L)
-        return Curve(int(L), int(self.config["vmax"]), float(p), float(q), t_relax + int(T), t_relax, grid,
-                     self.grids[grid] if rhos is None else tuple(rhos), seeds=int(seeds))
+        rhos = self.grids[grid] if rhos is None else tuple(rhos)
+        point = Params(int(L), rhos[0], int(self.config["vmax"]), float(p), float(q), t_relax + int(T), t_relax)
+        return Curve(point, grid, rhos, seeds=int(seeds))
 
 
 def build(config: dict, figures, rule: str | None = None, cap_s: float | None = None,
@@ -272,7 +286,7 @@ def build(config: dict, figures, rule: str | None = None, cap_s: float | None = 
             for curve in fig.curves(spec, make):
                 own = curve.q > 0 or not VARIANTS[rule].ns_at_q0  # not the NS model's shared curve
                 n = seeds_q if seeds_q is not None and own else (curve.seeds or seeds)
-                plan.add(fig.number, replace(curve, seeds=n, variant=rule, extensions=VARIANTS[rule].extensions(config)))
+                plan.add(fig.number, replace(curve.under(rule, config), seeds=n))
     return plan
 
 

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from .simulate import Record
+from .simulation import Record
 
 EMPTY, ORDINARY, SUCCESS, FAILED = " * ", " {} ", "[{}]", "({})"
 LEGEND = "'*' empty site, digit = velocity after moving; [v] overtaker that succeeded, (v) overtaker that failed"

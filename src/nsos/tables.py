@@ -201,9 +201,10 @@ def xi_tables(runs: pd.DataFrame, cfg: dict) -> dict:
 
 def spacetime(spec: dict) -> dict:
     """Fig. 2's table: the space-time record of one small ring, one row per (t, vehicle)."""
-    from .simulate import record
+    from .params import Params
+    from .simulation import record
 
-    rec = record(spec["L"], spec["rho"], spec["vmax"], spec["p"], spec["q"], spec["discard"] + spec["steps"],
+    rec = record(Params(spec["L"], spec["rho"], spec["vmax"], spec["p"], spec["q"], spec["discard"] + spec["steps"], 0),
                  spec["seed"])
     rows = []
     for t in range(spec["discard"] + 1 if spec["discard"] else 0, rec.x.shape[0]):

@@ -48,7 +48,7 @@ def source_hash(*names: str) -> str:
 
 #: what the simulations' results depend on: each model's kernels (nsos.variants.Model.sources) and the
 #: API they share, so that an edit of one model's kernel reruns only that model's simulations
-_API_SOURCES = ("readings.py", "extensions.py", "fields.py", "variants.py", "params.py", "simulate.py", "observables.py")
+_API_SOURCES = ("readings.py", "extensions.py", "fields.py", "variants.py", "params.py", "simulation.py", "observables.py")
 
 
 def model_sources(model: str) -> tuple[str, ...]:
@@ -60,13 +60,13 @@ CORE_SOURCES = model_sources(DEFAULT_MODEL)
 TABLE_SOURCES = ("tables.py", "analysis.py")
 REPORT_SOURCES = (*(f"report/{n.name}" for n in sorted((PACKAGE / "report").glob("*.py"))), "analysis.py", "paper.py")
 #: the follow-up study's simulations (ring and open road with detectors) and its report and figures
-FOLLOWUP_SOURCES = (*CORE_SOURCES, "kernels/detectors.py", "kernels/openroad.py", "detection.py", "detect.py", "openroad.py", "grids.py", "synchronized.py",
+FOLLOWUP_SOURCES = (*CORE_SOURCES, "kernels/detectors.py", "kernels/openroad.py", "detection.py", "detectors.py", "openroad.py", "grids.py", "synchronized.py",
                     "followup/study.py")
 FOLLOWUP_REPORT_SOURCES = ("followup/report.py", "followup/render.py", "synchronized.py", "detection.py",
                            "openroad.py", "report/verdicts.py", "provenance.py")
 FOLLOWUP_PLOT_SOURCES = ("followup/plots.py", "followup/render.py", "plotting.py", "openroad.py")
 #: the slow-to-start study's simulations (the ring's kernels and API) and its report and figures
-VDR_SOURCES = (*CORE_SOURCES, "grids.py", "detection.py", "detect.py", "outflow.py", "vdr/study.py")
+VDR_SOURCES = (*CORE_SOURCES, "grids.py", "detection.py", "detectors.py", "outflow.py", "vdr/study.py")
 VDR_REPORT_SOURCES = ("vdr/report.py", "vdr/study.py", "outflow.py", "provenance.py")
 VDR_PLOT_SOURCES = ("vdr/plots.py", "plotting.py", "outflow.py")
 THEORY_SOURCES = (*CORE_SOURCES, "theory/cluster.py", "theory/overtaking.py", "theory/study.py")
@@ -223,10 +223,10 @@ class Workflow:
     # --- simulation jobs ----------------------------------------------------------------------
 
     def point(self, curve_id: str, block: str) -> dict:
-        """A job's params.point: its curve's point (plan.Curve.point: the Params fields but rho) and the
+        """A job's params.point: its curve's point (plan.Curve.job_point: the Params fields but rho) and the
         densities of its block."""
         c = self.curves.curves[curve_id]
-        return {**c.point(), "rhos": list(parse_block(block).densities(c))}
+        return {**c.job_point(), "rhos": list(parse_block(block).densities(c))}
 
     def other_models(self) -> list[str]:
         """The models beside the ring's that the configured variants run (each has its warm-up job)."""

@@ -83,7 +83,7 @@ rule simulate:
 
 
 # A q > 0 curve's block under every other reading in one job: the readings share their random
-# numbers and advance in one group as many times as wide (nsos.simulate.curve_frames),
+# numbers and advance in one group as many times as wide (nsos.simulation.curve_frames),
 # bit-identical to one job per reading (tests/test_determinism.py) and faster than those jobs
 # (docs/performance.md).  Their kernels compile apart from the main run's, once, after those.
 if WF.fused:

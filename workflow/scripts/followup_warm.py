@@ -4,13 +4,13 @@ A script of its own: the main warm-up's script is part of the code its rule reru
 
 import time
 
-from nsos.detect import detect
-from nsos.openroad import simulate_open
+from nsos import Params, detect, open_point, simulate_open
 
 t = time.perf_counter()
 with open(snakemake.log[0], "w") as log:  # noqa: F821 (snakemake injects it)
     for q in (0.0, 0.25):
-        detect(60, 0.3, 5, 0.25, q, 40, 10, 0, [0, 30], 10)
-        simulate_open(60, 5, 0.25, q, 0.5, 0.5, 40, 10, 0, sites=[10, 30], interval=10)
-        simulate_open(60, 5, 0.25, q, 0.5, 0.5, 40, 10, 0)
+        detect(Params(60, 0.3, 5, 0.25, q, 40, 10), 0, [0, 30], 10)
+        P = open_point(60, 5, 0.25, q, 0.5, 0.5, 40, 10)
+        simulate_open(P, 0, sites=[10, 30], interval=10)
+        simulate_open(P, 0)
     print(f"numba kernels compiled/loaded in {time.perf_counter() - t:.1f} s", file=log)

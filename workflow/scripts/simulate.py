@@ -8,23 +8,23 @@ curve accumulates g(r)).  Progress goes to the job's log.
 
 import time
 
+from nsos import Params, simulation
 from nsos.io import write_csv
-from nsos.params import EXTENSIONS
-from nsos.simulate import curve_frames
 
 sm = snakemake  # noqa: F821 (snakemake injects it)
-pt, seeds = sm.params.point, list(sm.params.seeds)
+pt, seeds = dict(sm.params.point), list(sm.params.seeds)
+rhos, g_every, rules = pt.pop("rhos"), pt.pop("g_every"), pt.pop("rules", None)
+P = Params(rho=rhos[0], **pt)  # the curve's point (nsos.plan.Curve.job_point)
+fused, rules = rules is not None, rules or [P.rule]
 with open(sm.log[0], "w") as log:
     t0 = time.perf_counter()
 
     def progress(i, rho, seconds):
-        print(f"[{i + 1}/{len(pt['rhos'])}] rho={rho:g}: {len(seeds)} seeds in {seconds:.1f} s"
-              + (f" under {', '.join(pt['rules'])}" if "rules" in pt else ""), file=log, flush=True)
+        print(f"[{i + 1}/{len(rhos)}] rho={rho:g}: {len(seeds)} seeds in {seconds:.1f} s"
+              + (f" under {', '.join(rules)}" if fused else ""), file=log, flush=True)
 
-    rules = pt.get("rules", [pt["rule"]])
-    frames = curve_frames(pt["L"], pt["rhos"], seeds, pt["vmax"], pt["p"], pt["q"], pt["steps"], pt["discard"],
-                          rmax=pt["rmax"], g_every=pt["g_every"], threads=sm.threads, progress=progress, rules=rules,
-                          model=pt["model"], **{k: pt[k] for k in EXTENSIONS if k in pt})
+    frames = simulation.curve_frames(P, seeds, rules=rules, rhos=rhos, g_every=g_every, threads=sm.threads,
+                                     progress=progress)
     for rule, path in zip(rules, sm.output, strict=True):
         write_csv(frames[rule], path)
     print(f"done in {time.perf_counter() - t0:.1f} s", file=log)

@@ -16,16 +16,16 @@ assert lane_type(L_INT32, 5) is not lane_type(60, 5)
 t = time.perf_counter()
 with open(snakemake.log[0], "w") as log:  # noqa: F821 (snakemake injects it)
     if snakemake.params.get("model"):  # noqa: F821
-        nsos.simulate_batch(60, [0.2, 0.3], range(3), 5, 0.25, 0.25, 20, 10, threads=1,
-                            model=snakemake.params.model)  # noqa: F821
+        P = nsos.Params(60, 0.2, 5, 0.25, 0.25, 20, 10, model=snakemake.params.model)  # noqa: F821
+        nsos.simulate_batch(P, range(3), rhos=[0.2, 0.3], threads=1)
     elif snakemake.params.get("readings"):  # noqa: F821
         for L in (60, L_INT32):
-            nsos.simulate_readings(L, [0.2, 0.3], range(3), 5, 0.25, 0.25, 20, 10, rmax=5, threads=1,
-                                   rules=["gap", "ns-failure"])
+            P = nsos.Params(L, 0.2, 5, 0.25, 0.25, 20, 10, rmax=5)
+            nsos.simulate_readings(P, range(3), rules=["gap", "ns-failure"], rhos=[0.2, 0.3], threads=1)
     else:
         for p, q in ((0.0, 0.0), (0.25, 0.0), (0.25, 0.25)):
-            nsos.simulate(60, 0.3, 5, p, q, 20, 10, seed=0, rmax=5, series_every=2)
+            nsos.simulate(nsos.Params(60, 0.3, 5, p, q, 20, 10, rmax=5), 0, series_every=2)
             for L in (60, L_INT32):
-                nsos.simulate_batch(L, [0.2, 0.3], range(3), 5, p, q, 20, 10, rmax=5, threads=1)
-        nsos.record(30, 0.5, 5, 0.3, 0.25, 5, seed=1)
+                nsos.simulate_batch(nsos.Params(L, 0.2, 5, p, q, 20, 10, rmax=5), range(3), rhos=[0.2, 0.3], threads=1)
+        nsos.record(nsos.Params(30, 0.5, 5, 0.3, 0.25, 5, 0), 1)
     print(f"numba kernels compiled/loaded in {time.perf_counter() - t:.1f} s", file=log)

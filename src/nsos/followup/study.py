@@ -20,10 +20,10 @@ import time
 import numpy as np
 import pandas as pd
 
-from ..detect import detect_seeds
+from ..detectors import detect_seeds
 from ..detection import DENSITIES, SERIES_COLUMNS, DetectorSeries, check_detectors
 from ..grids import expand_grid
-from ..openroad import check_open, simulate_open, tasep_current
+from ..openroad import open_point, simulate_open, tasep_current
 from ..params import ParameterError, Params
 from ..synchronized import autocorrelation, cross_correlation
 
@@ -96,7 +96,7 @@ def ring_cases(fc: dict) -> list[str]:
 
 def run_ring_case(fc: dict, case_id: str, threads: int | None = None) -> dict[str, pd.DataFrame]:
     """The ring tables (RING_COLUMNS) of one case of ``ring_cases``: every seed of a density in one
-    structure-of-arrays call (nsos.detect.detect_seeds, on ``threads`` threads)."""
+    structure-of-arrays call (nsos.detectors.detect_seeds, on ``threads`` threads)."""
     curves = {cid: rest for cid, *rest in _ring_curves(fc)}
     if case_id not in curves:
         raise ParameterError(f"case={case_id!r} is invalid: one of {', '.join(curves)}")
@@ -107,8 +107,8 @@ def run_ring_case(fc: dict, case_id: str, threads: int | None = None) -> dict[st
     rows, acs, ser = [], [], []
     t0 = time.perf_counter()
     for rho in rhos:
-        runs = detect_seeds(r["L"], rho, fc["vmax"], p, q, r["steps"], r["discard"], range(fc["seeds"]), r["sites"],
-                            fc["interval"], fc["rule"], threads=threads)
+        P = Params(r["L"], rho, fc["vmax"], p, q, r["steps"], r["discard"], rule=fc["rule"])
+        runs = detect_seeds(P, range(fc["seeds"]), r["sites"], fc["interval"], threads=threads)
         for seed, (res, s) in enumerate(runs):
             key = {"case": case, "L": r["L"], "vmax": fc["vmax"], "p": p, "q": q, "rho": rho, "seed": seed}
             rows.append({**key, "flow": res.flow, **detector_summary(s)})
@@ -144,9 +144,9 @@ def run_open(fc: dict) -> dict[str, pd.DataFrame]:
     for p in o["p"]:
         for q in o["q"]:
             for alpha, beta in o["points"]:
+                P = open_point(o["L"], fc["vmax"], p, q, alpha, beta, o["steps"], o["discard"], fc["rule"])
                 for seed in range(o["seeds"]):
-                    res = simulate_open(o["L"], fc["vmax"], p, q, alpha, beta, o["steps"], o["discard"], seed,
-                                        fc["rule"], sites=o["sites"], interval=fc["interval"])
+                    res = simulate_open(P, seed, sites=o["sites"], interval=fc["interval"])
                     key = {"L": o["L"], "vmax": fc["vmax"], "p": float(p), "q": float(q), "alpha": float(alpha),
                            "beta": float(beta), "seed": seed}
                     rows.append({**key, "flow": res.flow, "density": res.density, **detector_summary(res.detectors)})
@@ -163,9 +163,9 @@ def run_phase(fc: dict) -> dict[str, pd.DataFrame]:
         t0 = time.perf_counter()
         for a in alphas:
             for b in betas:
+                P = open_point(ph["L"], fc["vmax"], ph["p"], q, a, b, ph["steps"], ph["discard"], fc["rule"])
                 for seed in range(ph["seeds"]):
-                    res = simulate_open(ph["L"], fc["vmax"], ph["p"], q, a, b, ph["steps"], ph["discard"], seed,
-                                        fc["rule"])
+                    res = simulate_open(P, seed)
                     rows.append({"L": ph["L"], "vmax": fc["vmax"], "p": float(ph["p"]), "q": float(q), "alpha": a,
                                  "beta": b, "seed": seed, "flow": res.flow, "density": res.density})
         _log(f"phase q={q:g}: {len(alphas)} x {len(betas)} points, {time.perf_counter() - t0:.0f} s")
@@ -181,8 +181,9 @@ def run_calibration(fc: dict) -> dict[str, pd.DataFrame]:
                 exact = tasep_current(alpha, beta, 1 - c["p"])
                 Ls = c["L_extrapolate"] if alpha > 1 - np.sqrt(c["p"]) and beta > 1 - np.sqrt(c["p"]) else [c["L"]]
                 for L in Ls:
+                    P = open_point(L, 1, c["p"], q, alpha, beta, c["steps"], c["discard"], rule)
                     for seed in range(c["seeds"]):
-                        res = simulate_open(L, 1, c["p"], q, alpha, beta, c["steps"], c["discard"], seed, rule)
+                        res = simulate_open(P, seed)
                         rows.append({"rule": rule, "L": L, "vmax": 1, "p": float(c["p"]), "q": float(q),
                                      "alpha": float(alpha), "beta": float(beta), "seed": seed, "flow": res.flow,
                                      "density": res.density, "exact": exact})
@@ -201,17 +202,17 @@ def check(fc: dict) -> None:
     check_detectors(o["sites"], fc["interval"], o["L"], o["steps"] - o["discard"], boundary="open")
     for _, _, p, q, rhos in _ring_curves(fc):
         for rho in rhos:
-            Params(r["L"], rho, fc["vmax"], p, q, r["steps"], r["discard"], 0, fc["rule"])
+            Params(r["L"], rho, fc["vmax"], p, q, r["steps"], r["discard"], rule=fc["rule"])
     for p in o["p"]:
         for q in o["q"]:
             for a, b in o["points"]:
-                check_open(o["L"], fc["vmax"], p, q, a, b, o["steps"], o["discard"], 0, fc["rule"])
+                open_point(o["L"], fc["vmax"], p, q, a, b, o["steps"], o["discard"], fc["rule"])
     for a in expand_grid(ph["alpha"]):
         for b in expand_grid(ph["beta"]):
-            check_open(ph["L"], fc["vmax"], ph["p"], 0.0, a, b, ph["steps"], ph["discard"], 0, fc["rule"])
+            open_point(ph["L"], fc["vmax"], ph["p"], 0.0, a, b, ph["steps"], ph["discard"], fc["rule"])
     for L in [c["L"], *c["L_extrapolate"]]:
         for a, b in c["points"]:
-            check_open(L, 1, c["p"], 0.0, a, b, c["steps"], c["discard"], 0)
+            open_point(L, 1, c["p"], 0.0, a, b, c["steps"], c["discard"])
     if fc["criterion"]["tau_max"] > (r["steps"] - r["discard"]) // fc["interval"] - 3:
         raise ParameterError(f"criterion.tau_max={fc['criterion']['tau_max']} is invalid: it must be at least 3 "
                              "intervals below the ring's sampled intervals")

@@ -107,7 +107,7 @@ def ring_flows(vmax: int, p: float, q: float, rule: str, rhos, L: int, seeds: in
     """(mean, σ) of the flow over ``seeds`` seeds at each density on a ring of L cells; ParameterError
     where a density is not N / L for an integer N (a ring of another density is another point)."""
     from ..params import Params, n_vehicles
-    from ..simulate import run_points
+    from ..simulation import run_points
 
     for rho in rhos:
         if not math.isclose(n_vehicles(L, rho) / L, rho, rel_tol=0, abs_tol=1e-12):

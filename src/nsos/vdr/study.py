@@ -25,7 +25,7 @@ from ..outflow import check as check_outflow
 from ..outflow import default_steps, jam_outflow
 from ..params import ParameterError, Params
 from ..readings import DEFAULT
-from ..simulate import run, run_points
+from ..simulation import run_points, simulate
 
 #: the two start configurations of the hysteresis loop (nsos.extensions.STARTS)
 BRANCH_STARTS = ("homogeneous", "jam")
@@ -159,7 +159,7 @@ def run_lifetimes(vc: dict) -> dict[str, pd.DataFrame]:
             for rho in rhos:
                 P = Params(vc["L"][0], rho, vc["vmax"], vc["p"], q, lt["steps"], 0, p0=float(p0), start="homogeneous")
                 for seed in range(lt["seeds"]):
-                    r = run(P, seed, series_every=lt["every"])
+                    r = simulate(P, seed, series_every=lt["every"])
                     rows.append({"L": vc["L"][0], "vmax": vc["vmax"], "p": float(vc["p"]), "p0": float(p0), "q": float(q),
                                  "rule": DEFAULT, "rho": P.rho, "seed": seed, "steps": lt["steps"],
                                  "breakdown": breakdown_time(r.vbar, lt["every"])})
@@ -218,5 +218,5 @@ def warm() -> None:
     for c in ({"p": 0.25, "p0": 0.5, "q": 0.0, "readings": [DEFAULT]},
               {"p": 0.25, "p0": 0.5, "q": 0.25, "readings": ["headway", "gap", "ns-failure"]}):
         run_points(_points(vc, c, "homogeneous", [0.2, 0.3], 60), range(3), rules=c["readings"])
-    run(Params(60, 0.2, 5, 0.25, 0.25, 20, 0, p0=0.5, start="homogeneous"), 0, series_every=2)
+    simulate(Params(60, 0.2, 5, 0.25, 0.25, 20, 0, p0=0.5, start="homogeneous"), 0, series_every=2)
     jam_outflow(10, 5, 0.25, 0.25, range(2), p0=0.5, rules=["headway", "gap"])  # the detectors' lanes

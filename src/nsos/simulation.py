@@ -83,11 +83,14 @@ def _check_every(name, val):
         raise ParameterError(f"{name}={val!r} is invalid: {name} must be an integer >= 0")
 
 
-def run(P: Params, seed: int, *, series_every: int = 0, g_every: int = 1) -> Result:
-    """One replica of the point ``P`` (its model, reading and all) from its start configuration.
+def simulate(P: Params, seed: int, *, series_every: int = 0, g_every: int = 1) -> Result:
+    """One replica of the point ``P`` (its model, reading of rule 2(II) and extension parameters;
+    q = 0: the NS model) from its start configuration.  The random stream of a (point, seed) is the
+    same for every reading (``Params.stream``).
 
     ``P.rmax > 0`` accumulates g(r) for r = 0..rmax (eq. 3) every ``g_every``-th sampled step;
     ``series_every > 0`` also records the decimated mean-velocity series v̄(t) (``Result.vbar``)."""
+    _check_point(P)
     _check_every("series_every", series_every)
     _check_every("g_every", g_every)
     s0, s1 = P.stream(seed)
@@ -95,6 +98,14 @@ def run(P: Params, seed: int, *, series_every: int = 0, g_every: int = 1) -> Res
     series = np.zeros(nser, np.int64)
     counters, gcount = _REPLICA[P.model](P, max(1, int(g_every)), s0, s1, series, series_every)
     return _result(P, seed, counters, gcount, series, series_every)
+
+
+def _check_point(P) -> None:
+    """ParameterError unless ``P`` is a ring point (the open road runs in nsos.openroad)."""
+    if not isinstance(P, Params):
+        raise ParameterError(f"P={P!r} is invalid: the point must be an nsos.Params")
+    if P.is_open:
+        raise ParameterError("boundary='open': the open road runs in nsos.simulate_open (nsos.openroad)")
 
 
 def _ring_replica(P, g_every, s0, s1, series, series_every):
@@ -112,50 +123,36 @@ def _twolane_replica(P, g_every, s0, s1, series, series_every):
     return counters, np.zeros(1, np.int64)
 
 
-def simulate(L: int, rho: float, vmax: int, p: float, q: float, steps: int, discard: int, seed: int,
-             rmax: int = 0, series_every: int = 0, g_every: int = 1, rule: str = DEFAULT,
-             model: str = DEFAULT_MODEL, **extensions) -> Result:
-    """Run one replica of the NSOS model (q = 0: the NS model) from its start configuration: :func:`run`
-    of ``Params(L, rho, vmax, p, q, steps, discard, rmax, rule, model, **extensions)`` (the extension
-    parameters by name: ``start``, ``p0``, ``cruise``; nsos.extensions.EXTENSIONS).
-
-    ``rule`` is the reading of rule 2(II) (``nsos.readings.READINGS``: "headway", the default, "gap" or
-    "ns-failure"; docs/model.md).  The random stream of a (point, seed) is the same for every rule.
-    ``model="twolane"`` runs the two-lane road instead (``nsos.kernels.twolane``; q is its lane-change
-    probability, rho = N/L < 2, no rule and no g(r)); at q = 0 it is the NS model bit for bit.
-    """
-    return run(Params(L, rho, vmax, p, q, steps, discard, rmax, rule, model, **extensions), seed,
-               series_every=series_every, g_every=g_every)
+def sweep(P: Params, rhos: Iterable[float] | None = None) -> list[Params]:
+    """The points of a density sweep: ``P`` at each of ``rhos`` (None: ``P`` alone), each validated."""
+    _check_point(P)
+    if rhos is None:
+        return [P]
+    rhos = list(rhos)
+    if not rhos:
+        raise ParameterError("rhos=[] is invalid: need at least one density")
+    return [replace(P, rho=r) for r in rhos]
 
 
-def simulate_batch(L: int, rhos: Iterable[float], seeds: Iterable[int], vmax: int, p: float, q: float,
-                   steps: int, discard: int, rmax: int = 0, g_every: int = 1, threads: int | None = None,
-                   lanes: int = LANES_MAX, rule: str = DEFAULT, model: str = DEFAULT_MODEL,
-                   **extensions) -> list[Result]:
-    """Every (rho, seed) pair (rho-major order) in one numba call (:func:`run_points`).
+def simulate_batch(P: Params, seeds: Iterable[int], *, rhos: Iterable[float] | None = None, g_every: int = 1,
+                   threads: int | None = None, lanes: int = LANES_MAX) -> list[Result]:
+    """:func:`simulate` of every (rho, seed) pair of the sweep ``P`` at ``rhos`` (None: P's density),
+    rho-major, in one numba call (:func:`run_points`).
 
     The seeds of one density advance together in structure-of-arrays groups of at most ``lanes``
     replicas (``kernels.run_group``), the groups spread over ``threads`` threads.  Each
     replica owns its random stream, so the results are bit-identical to calling :func:`simulate`
-    for each pair, for any ``threads`` and ``lanes``.  ``model="twolane"``: the two-lane road, one
+    for each pair, for any ``threads`` and ``lanes``.  ``P.model == "twolane"``: the two-lane road, one
     replica per numba task (``kernels.twolane.run_batch``), equally bit-identical to :func:`simulate`.
     """
-    return simulate_readings(L, rhos, seeds, vmax, p, q, steps, discard, rmax, g_every, threads, lanes, (rule,),
-                             model, **extensions)[rule]
+    return run_points(sweep(P, rhos), list(seeds), g_every=g_every, threads=threads, lanes=lanes)[P.rule]
 
 
-def simulate_readings(L: int, rhos: Iterable[float], seeds: Iterable[int], vmax: int, p: float, q: float,
-                      steps: int, discard: int, rmax: int = 0, g_every: int = 1, threads: int | None = None,
-                      lanes: int = LANES_MAX, rules: Sequence[str] = (DEFAULT,),
-                      model: str = DEFAULT_MODEL, **extensions) -> dict[str, list[Result]]:
-    """:func:`simulate_batch` under each reading of ``rules`` (``nsos.readings.READINGS``) at once:
-    {rule: results} (:func:`run_points`)."""
-    rules = _check_rules(rules)
-    rhos, seeds = list(rhos), list(seeds)
-    if not rhos or not seeds:
-        raise ParameterError("rho/seeds are invalid: need at least one density and one seed")
-    points = [Params(L, r, vmax, p, q, steps, discard, rmax, rules[0], model, **extensions) for r in rhos]
-    return run_points(points, seeds, g_every=g_every, threads=threads, lanes=lanes, rules=rules)
+def simulate_readings(P: Params, seeds: Iterable[int], *, rules: Sequence[str], rhos: Iterable[float] | None = None,
+                      g_every: int = 1, threads: int | None = None, lanes: int = LANES_MAX) -> dict[str, list[Result]]:
+    """:func:`simulate_batch` under each reading of ``rules`` (``nsos.readings.READINGS``) at once, in
+    place of ``P.rule``: {rule: results} (:func:`run_points`)."""
+    return run_points(sweep(P, rhos), list(seeds), g_every=g_every, threads=threads, lanes=lanes, rules=rules)
 
 
 def _check_rules(rules) -> list[str]:
@@ -196,6 +193,8 @@ def run_points(points: Sequence[Params], seeds: Sequence[int], *, g_every: int =
     points, seeds = list(points), list(seeds)
     if not points or not seeds:
         raise ParameterError("rho/seeds are invalid: need at least one density and one seed")
+    for P in points:
+        _check_point(P)
     P0 = points[0]
     if any(replace(P, rho=P0.rho) != P0 for P in points):
         raise ParameterError("points are invalid: a batch is one density sweep (the points differ only in rho)")
@@ -239,41 +238,39 @@ _BATCH = {"nsos": _ring_batch, "twolane": _twolane_batch}
 assert set(_REPLICA) == set(_BATCH) == set(MODELS), "every model of nsos.variants needs its runners here"
 
 
-def curve_frame(L: int, rhos: Sequence[float], seeds: Sequence[int], vmax: int, p: float, q: float, steps: int,
-                discard: int, rmax: int = 0, g_every: int = 1, threads: int | None = None, progress=None,
-                rule: str = DEFAULT, model: str = DEFAULT_MODEL, **extensions):
-    """One tidy table of a density sweep: a row per (rho, seed) with :func:`table_columns` of the
-    model (CSV_COLUMNS + EXTRA_COLUMNS and the model's own), plus g0..g<rmax> when ``rmax > 0`` (the
-    workflow's simulation output).  The densities run one after the other; ``progress(i, rho,
-    seconds)`` is called after each."""
-    return curve_frames(L, rhos, seeds, vmax, p, q, steps, discard, rmax, g_every, threads, progress, (rule,),
-                        model, **extensions)[rule]
+def curve_frame(P: Params, seeds: Sequence[int], *, rhos: Sequence[float] | None = None, g_every: int = 1,
+                threads: int | None = None, progress=None):
+    """One tidy table of the density sweep ``P`` at ``rhos`` (None: P's density): a row per (rho,
+    seed) with :func:`table_columns` of the model (CSV_COLUMNS + EXTRA_COLUMNS and the model's own),
+    then the extension parameters that differ from the paper's model, plus g0..g<rmax> when
+    ``P.rmax > 0`` (the workflow's simulation output).  The densities run one after the other;
+    ``progress(i, rho, seconds)`` is called after each."""
+    return curve_frames(P, seeds, rules=(P.rule,), rhos=rhos, g_every=g_every, threads=threads,
+                        progress=progress)[P.rule]
 
 
-def curve_frames(L: int, rhos: Sequence[float], seeds: Sequence[int], vmax: int, p: float, q: float, steps: int,
-                 discard: int, rmax: int = 0, g_every: int = 1, threads: int | None = None, progress=None,
-                 rules: Sequence[str] = (DEFAULT,), model: str = DEFAULT_MODEL, **extensions):
+def curve_frames(P: Params, seeds: Sequence[int], *, rules: Sequence[str], rhos: Sequence[float] | None = None,
+                 g_every: int = 1, threads: int | None = None, progress=None):
     """:func:`curve_frame` under each reading of ``rules``, simulated together
     (:func:`simulate_readings`): {rule: table}."""
     import time
 
     import pandas as pd
 
+    points = sweep(P, rhos)
     frames = {r: [] for r in rules}
-    for i, rho in enumerate(rhos):
+    for i, Pi in enumerate(points):
         t = time.perf_counter()
-        out = simulate_readings(L, [rho], seeds, vmax, p, q, steps, discard, rmax=rmax, g_every=g_every,
-                                threads=threads, rules=rules, model=model, **extensions)
+        out = run_points([Pi], seeds, g_every=g_every, threads=threads, rules=rules)
         for rule, res in out.items():
-            # the extension parameters that differ from the paper's model follow the point's columns
-            columns = table_columns(model) + list(res[0].params.extensions())
+            columns = table_columns(P.model) + list(Pi.extensions())
             df = pd.DataFrame([r.row() for r in res])[columns]
-            if rmax:
-                g = pd.DataFrame([r.g for r in res], columns=[f"g{k}" for k in range(rmax + 1)])
+            if P.rmax:
+                g = pd.DataFrame([r.g for r in res], columns=[f"g{k}" for k in range(P.rmax + 1)])
                 df = pd.concat([df, g], axis=1)
             frames[rule].append(df)
         if progress is not None:
-            progress(i, rho, time.perf_counter() - t)
+            progress(i, Pi.rho, time.perf_counter() - t)
     return {rule: pd.concat(fs, ignore_index=True) for rule, fs in frames.items()}
 
 
@@ -291,17 +288,35 @@ class Record:
     success: np.ndarray
 
 
-def record(L: int, rho: float, vmax: int, p: float, q: float, steps: int, seed: int, rule: str = DEFAULT,
-           **extensions) -> Record:
-    """Space-time record of one replica (Fig. 2).  Same dynamics and stream as :func:`simulate`."""
-    P = Params(L, rho, vmax, p, q, steps, 0, 0, rule, **extensions)
-    N = P.N
+@dataclass
+class TwoLaneRecord:
+    """Every step of a small two-lane run, by vehicle id: ``x[t, i]``, ``v[t, i]``, ``lane[t, i]``
+    (0 driving, 1 passing) at time t (row 0 the initial state) and the passes completed in step t."""
+
+    params: Params
+    seed: int
+    x: np.ndarray
+    v: np.ndarray
+    lane: np.ndarray
+    passes: np.ndarray
+
+
+def record(P: Params, seed: int) -> "Record | TwoLaneRecord":
+    """Space-time record of one replica of ``P`` over its ``steps`` steps (Fig. 2; ``discard`` and
+    ``rmax`` play no part): a :class:`Record`, or for ``P.model == "twolane"`` a
+    :class:`TwoLaneRecord`.  Same dynamics and stream as :func:`simulate`."""
+    _check_point(P)
+    return _RECORD[P.model](P, seed)
+
+
+def _ring_record(P: Params, seed: int) -> Record:
+    N, steps = P.N, P.steps
     s0, s1 = P.stream(seed)
     xs = np.zeros((steps + 1, N), np.int64)
     vs = np.zeros((steps + 1, N), np.int64)
     ovs = np.zeros((steps + 1, N), np.uint8)
     sus = np.zeros((steps + 1, N), np.uint8)
-    kernels.run_record(L, N, P.kernel_point(), P.rule_code, steps, s0, s1, xs, vs, ovs, sus)
+    kernels.run_record(P.L, N, P.kernel_point(), P.rule_code, steps, s0, s1, xs, vs, ovs, sus)
     # the kernel reports flags by the slot a vehicle had *before* its step; a successful
     # overtaker and the vehicle it passed swap slots, so move their flags along
     ov_after = ovs.astype(bool)
@@ -316,29 +331,16 @@ def record(L: int, rho: float, vmax: int, p: float, q: float, steps: int, seed: 
     return Record(P, int(seed), xs, vs, ov_after, su_after)
 
 
-@dataclass
-class TwoLaneRecord:
-    """Every step of a small two-lane run, by vehicle id: ``x[t, i]``, ``v[t, i]``, ``lane[t, i]``
-    (0 driving, 1 passing) at time t (row 0 the initial state) and the passes completed in step t."""
-
-    params: Params
-    seed: int
-    x: np.ndarray
-    v: np.ndarray
-    lane: np.ndarray
-    passes: np.ndarray
-
-
-def record_twolane(L: int, rho: float, vmax: int, p: float, q: float, steps: int, seed: int,
-                   **extensions) -> TwoLaneRecord:
-    """Space-time record of one replica of the two-lane road; same dynamics and stream as
-    :func:`simulate` with ``model="twolane"``."""
-    P = Params(L, rho, vmax, p, q, steps, 0, 0, model="twolane", **extensions)
-    N = P.N
+def _twolane_record(P: Params, seed: int) -> TwoLaneRecord:
+    N, steps = P.N, P.steps
     s0, s1 = P.stream(seed)
     xs = np.zeros((steps + 1, N), np.int64)
     vs = np.zeros((steps + 1, N), np.int64)
     lanes = np.zeros((steps + 1, N), np.int64)
     passes = np.zeros(steps + 1, np.int64)
-    twolane.run_record(L, N, P.kernel_point(), steps, s0, s1, xs, vs, lanes, passes)
+    twolane.run_record(P.L, N, P.kernel_point(), steps, s0, s1, xs, vs, lanes, passes)
     return TwoLaneRecord(P, int(seed), xs, vs, lanes, passes)
+
+
+_RECORD = {"nsos": _ring_record, "twolane": _twolane_record}
+assert set(_RECORD) == set(MODELS), "every model of nsos.variants needs its record here"
