@@ -108,18 +108,21 @@ def _kernel_closure(*entry: str) -> set[str]:
 
 def test_each_models_sources_are_the_kernels_it_executes():
     """A model's source hash covers exactly the kernel files its entry modules import, so an edit of
-    any other kernel file reruns none of its simulations (nsos.variants.Model.sources)."""
-    from nsos.variants import MODELS
+    any other kernel file reruns none of its simulations (nsos.variants.Model.kernels, followed by
+    nsos.sources; checked here by a walk of the kernels' relative imports of its own)."""
+    from nsos.workflow import model_sources
 
-    assert set(MODELS["nsos"].sources) == _kernel_closure("lanes/__init__.py", "rules.py")
-    assert set(MODELS["twolane"].sources) == _kernel_closure("twolane.py")
+    def kernel_files(model):
+        return {f.removeprefix("kernels/") for f in model_sources(model) if f.startswith("kernels/")}
+
+    assert kernel_files("nsos") == _kernel_closure("__init__.py", "lanes/__init__.py", "rules.py")
+    assert kernel_files("twolane") == _kernel_closure("twolane.py")
 
 
 def test_the_hashes_cover_the_sources_that_define_the_results(wf):
-    from nsos.variants import MODELS
-
-    assert {f"kernels/{n}" for n in MODELS["nsos"].sources} <= set(CORE_SOURCES)
+    assert {"kernels/rules.py", "kernels/lanes/run.py", "kernels/decisions.py", "vector_width.py"} <= set(CORE_SOURCES)
     assert {"readings.py", "variants.py", "params.py", "simulation.py", "observables.py"} <= set(CORE_SOURCES)
+    assert "kernels/twolane.py" not in CORE_SOURCES
     assert len({wf.core_hash, wf.table_hash, wf.report_hash, wf.plot_hash(figure(3))}) == 4
     assert wf.plot_hash(figure(3)) != wf.plot_hash(figure(4))
 
@@ -239,8 +242,8 @@ def test_each_model_reruns_on_its_own_kernel(wf, monkeypatch):
     real = wmod.source_hash
 
     def edited(name):
-        def h(*names):
-            return real(*names) + ("*" if f"kernels/{name}" in names else "")
+        def h(names):
+            return real(names) + ("*" if f"kernels/{name}" in names else "")
         return h
 
     for name, moved, kept in (("lanes/nsos.py", "nsos", "twolane"), ("rules.py", "nsos", "twolane"),
@@ -287,3 +290,55 @@ def test_the_workflow_reads_the_figure_registries_without_importing_pyplot():
             "print(sorted(m for m in ('matplotlib.pyplot', 'seaborn') if m in sys.modules))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
     assert out.strip() == "[]"
+
+
+def _hashes(w) -> dict:
+    return {"nsos": w.model_hashes["nsos"], "twolane": w.model_hashes["twolane"], "tables": w.table_hash,
+            "report": w.report_hash, "followup": w.followup_hash, "followup_report": w.followup_report_hash,
+            "followup_plot": w.followup_plot_hash, "vdr": w.vdr_hash, "vdr_report": w.vdr_report_hash,
+            "vdr_plot": w.vdr_plot_hash, "theory": w.theory_hash, "theory_plot": w.theory_plot_hash}
+
+
+def _moved(wf, monkeypatch, name) -> set:
+    """The hashes that change when the package file ``name`` is edited."""
+    from nsos import workflow as wmod
+
+    real = wmod.source_hash
+    monkeypatch.setattr(wmod, "source_hash", lambda names: real(names) + ("*" if name in names else ""))
+    before, after = _hashes(wf), _hashes(Workflow(wf.config))
+    monkeypatch.setattr(wmod, "source_hash", real)
+    return {k for k in before if before[k] != after[k]}
+
+
+@pytest.mark.parametrize("name,moves,stays", [
+    ("outflow.py", {"vdr", "vdr_report", "vdr_plot"}, {"followup", "theory", "nsos", "report"}),
+    ("synchronized.py", {"followup", "followup_report"}, {"vdr", "theory", "nsos", "followup_plot"}),
+    ("theory/cluster.py", {"theory"}, {"followup", "vdr", "nsos", "theory_plot"}),
+    ("kernels/openroad.py", {"followup"}, {"vdr", "theory", "nsos", "twolane"}),
+    ("vector_width.py", {"nsos", "twolane", "followup", "vdr", "theory"}, set()),
+    ("kernels/twolane.py", {"twolane"}, {"nsos"}),
+    ("vdr/plots.py", {"vdr_plot"}, {"vdr", "vdr_report", "followup_plot"}),
+])
+def test_an_edit_reruns_the_studies_that_import_it(wf, monkeypatch, name, moves, stays):
+    """Each study's simulations, report and figures hash what their entry module imports,
+    transitively (nsos.sources): an edit of a module moves the hashes of exactly the studies that
+    import it (the cases counted by hand: outflow.py is the slow-to-start study's, synchronized.py
+    the follow-up's, the cluster theory the theory's, the open road's kernel only the follow-up's
+    simulations, vector_width.py, which the kernels import, everything that simulates)."""
+    moved = _moved(wf, monkeypatch, name)
+    assert moves <= moved and not stays & moved, moved
+
+
+def test_every_hash_moves_exactly_with_the_files_its_modules_import(wf, monkeypatch):
+    """No hand list: for every file of the package, the hashes an edit moves are those whose entry
+    modules import it (nsos.sources.files), and the package's own __init__ moves none."""
+    from nsos import sources
+    from nsos.workflow import STUDY_MODULES, model_sources
+
+    files = {"nsos": set(model_sources("nsos")), "twolane": set(model_sources("twolane")),
+             "tables": set(sources.files(["nsos.tables"])), "report": set(sources.files(["nsos.report"]))}
+    for study, kinds in STUDY_MODULES.items():
+        for kind, module in kinds.items():
+            files[study if kind == "sim" else f"{study}_{kind}"] = set(sources.files([module]))
+    for name in sorted({f for fs in files.values() for f in fs} | {"__init__.py"}):
+        assert _moved(wf, monkeypatch, name) == {k for k, fs in files.items() if name in fs}, name

@@ -29,7 +29,7 @@ def _plot(module: str, *args) -> Callable:
         return importlib.import_module(f"nsos.plots.{module}").plot(*args, data, spec)
 
     draw.__qualname__ = f"nsos.plots.{module}.plot" + (f"{args}" if args else "")
-    draw.source = f"plots/{module}.py"  # the workflow hashes it: editing a plot reruns that figure
+    draw.module = f"nsos.plots.{module}"  # the workflow hashes what it imports: editing a plot reruns that figure
     return draw
 
 

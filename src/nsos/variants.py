@@ -2,7 +2,7 @@
 
 A *model* is a set of kernels with its own rules of the road: the one-lane ring of NS/NSOS
 ("nsos", every reading of rule 2(II)) and the explicit two-lane road ("twolane").  Everything the
-package needs to know about a model lives in its :class:`Model` entry: the kernel sources its
+package needs to know about a model lives in its :class:`Model` entry: the kernel modules its
 simulations execute (their rerun trigger), the cost model's kernel kind, its densities, whether it
 has readings of rule 2(II) and g(r), and its further CSV columns.
 
@@ -23,8 +23,9 @@ from .readings import DEFAULT, READINGS
 @dataclass(frozen=True)
 class Model:
     name: str
-    #: the kernel files (under src/nsos/kernels) whose content defines this model's results
-    sources: tuple[str, ...]
+    #: the kernel modules its runners call (nsos.simulation): what they import, transitively, defines
+    #: this model's results and is hashed as its source (nsos.sources, nsos.workflow.model_sources)
+    kernels: tuple[str, ...]
     #: nsos.costmodel's kernel kind of its q > 0 points (q = 0 is the NS model on every model)
     cost_kind: str
     #: the densities it takes: 0 < rho <= rho_max, or < rho_max where ``rho_open``
@@ -45,10 +46,9 @@ class Model:
 
 #: the models, by name (the API's and the CLI's ``model``)
 MODELS: dict[str, Model] = {
-    "nsos": Model("nsos", ("stream.py", "decisions.py", "counters.py", "rules.py", *(f"lanes/{n}.py" for n in (
-        "__init__", "run", "layout", "draws", "ns", "nsos", "counting", "detectors"))), "nsos", 1.0, False, True, True,
+    "nsos": Model("nsos", ("nsos.kernels",), "nsos", 1.0, False, True, True,
                   doc="NS (q = 0) and NSOS on one lane, every reading of rule 2(II) (docs/model.md)"),
-    "twolane": Model("twolane", ("stream.py", "decisions.py", "counters.py", "twolane.py"), "twolane", 2.0, True, False, False,
+    "twolane": Model("twolane", ("nsos.kernels.twolane",), "twolane", 2.0, True, False, False,
                      ("flow_driving", "flow_passing", "passing_share", "change_rate", "return_rate",
                       "order_driving", "order_passing"), "twolane",
                      doc="a driving and a passing lane, rho = N/L < 2 (docs/model.md, \"The two-lane road\")",

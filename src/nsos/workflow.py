@@ -15,9 +15,8 @@ curves (``seeds``) and name the figure it is compared on with the main run (``co
 from __future__ import annotations
 
 import hashlib
-from pathlib import Path
 
-from . import costmodel, paths
+from . import costmodel, paths, sources
 from .figures import FIGURES, Figure, plot_config, table_config
 from .followup import plots as followup_plots
 from .followup import study as followup_study
@@ -34,43 +33,33 @@ from .plots import twolane as twolane_plot
 from .report import claims_within, report_config
 from .variants import DEFAULT_MODEL, MODELS, VARIANTS
 
-PACKAGE = Path(__file__).parent
+source_hash = sources.source_hash
 
 
-def source_hash(*names: str) -> str:
-    """Hash of nsos source files (relative to the package): a param, so that editing them reruns
-    the jobs that depend on them."""
-    h = hashlib.sha256()
-    for n in names:
-        h.update((PACKAGE / n).read_bytes())
-    return h.hexdigest()[:16]
-
-
-#: what the simulations' results depend on: each model's kernels (nsos.variants.Model.sources) and the
-#: API they share, so that an edit of one model's kernel reruns only that model's simulations
-_API_SOURCES = ("readings.py", "extensions.py", "fields.py", "variants.py", "params.py", "simulation.py", "observables.py")
+#: the API every model's runners share (its modules, followed up to the kernels)
+API_MODULES = ("nsos.simulation",)
 
 
 def model_sources(model: str) -> tuple[str, ...]:
-    """The package files whose content defines the results of ``model``'s simulations."""
-    return (*(f"kernels/{n}" for n in MODELS[model].sources), *_API_SOURCES)
+    """The package files whose content defines the results of ``model``'s simulations: what its
+    kernel modules (nsos.variants.Model.kernels) and the API import, transitively (nsos.sources),
+    the other models' kernels excluded, so that an edit of one model's kernel reruns only its own."""
+    return tuple(sorted({*sources.files(MODELS[model].kernels), *sources.files(API_MODULES, stop=("nsos.kernels",))}))
 
 
 CORE_SOURCES = model_sources(DEFAULT_MODEL)
-TABLE_SOURCES = ("tables.py", "analysis.py")
-REPORT_SOURCES = (*(f"report/{n.name}" for n in sorted((PACKAGE / "report").glob("*.py"))), "analysis.py", "paper.py")
-#: the follow-up study's simulations (ring and open road with detectors) and its report and figures
-FOLLOWUP_SOURCES = (*CORE_SOURCES, "kernels/detectors.py", "kernels/openroad.py", "detection.py", "detectors.py", "openroad.py", "grids.py", "synchronized.py",
-                    "followup/study.py")
-FOLLOWUP_REPORT_SOURCES = ("followup/report.py", "followup/render.py", "synchronized.py", "detection.py",
-                           "openroad.py", "report/verdicts.py", "provenance.py")
-FOLLOWUP_PLOT_SOURCES = ("followup/plots.py", "followup/render.py", "plotting.py", "openroad.py")
-#: the slow-to-start study's simulations (the ring's kernels and API) and its report and figures
-VDR_SOURCES = (*CORE_SOURCES, "grids.py", "detection.py", "detectors.py", "outflow.py", "vdr/study.py")
-VDR_REPORT_SOURCES = ("vdr/report.py", "vdr/study.py", "outflow.py", "provenance.py")
-VDR_PLOT_SOURCES = ("vdr/plots.py", "plotting.py", "outflow.py")
-THEORY_SOURCES = (*CORE_SOURCES, "theory/cluster.py", "theory/overtaking.py", "theory/study.py")
-THEORY_PLOT_SOURCES = ("theory/plots.py", "plotting.py")
+#: the entry module of each study's simulations, report and figures: each hashes what it imports,
+#: transitively (nsos.sources), never a hand list
+STUDY_MODULES = {
+    "followup": {"sim": "nsos.followup.study", "report": "nsos.followup.render", "plot": "nsos.followup.plots"},
+    "vdr": {"sim": "nsos.vdr.study", "report": "nsos.vdr.report", "plot": "nsos.vdr.plots"},
+    "theory": {"sim": "nsos.theory.study", "plot": "nsos.theory.plots"},
+}
+
+
+def study_hashes(name: str) -> dict[str, str]:
+    """{kind: source hash} of study ``name``'s simulations, report and figures (STUDY_MODULES)."""
+    return {kind: source_hash(sources.files([module])) for kind, module in STUDY_MODULES[name].items()}
 
 
 def check_config(config: dict, figures) -> None:
@@ -135,18 +124,15 @@ class Workflow:
         self.fused = [r for r in self.other_readings if VARIANTS[r].suffix and VARIANTS[r].reading_only]
         self.check_layouts()
         #: each model's source hash (``model_sources``); the ring's is the core hash
-        self.model_hashes = {m: source_hash(*model_sources(m)) for m in MODELS}
+        self.model_hashes = {m: source_hash(model_sources(m)) for m in MODELS}
         self.core_hash = self.model_hashes[DEFAULT_MODEL]
-        self.table_hash = source_hash(*TABLE_SOURCES)
-        self.report_hash = source_hash(*REPORT_SOURCES)
-        self.followup_hash = source_hash(*FOLLOWUP_SOURCES)
-        self.followup_report_hash = source_hash(*FOLLOWUP_REPORT_SOURCES)
-        self.followup_plot_hash = source_hash(*FOLLOWUP_PLOT_SOURCES)
-        self.vdr_hash = source_hash(*VDR_SOURCES)
-        self.vdr_report_hash = source_hash(*VDR_REPORT_SOURCES)
-        self.vdr_plot_hash = source_hash(*VDR_PLOT_SOURCES)
-        self.theory_hash = source_hash(*THEORY_SOURCES)
-        self.theory_plot_hash = source_hash(*THEORY_PLOT_SOURCES)
+        self.table_hash = source_hash(sources.files(["nsos.tables"]))
+        self.report_hash = source_hash(sources.files(["nsos.report"]))
+        h = {name: study_hashes(name) for name in STUDY_MODULES}
+        self.followup_hash, self.followup_report_hash, self.followup_plot_hash = (h["followup"][k] for k in
+                                                                                   ("sim", "report", "plot"))
+        self.vdr_hash, self.vdr_report_hash, self.vdr_plot_hash = (h["vdr"][k] for k in ("sim", "report", "plot"))
+        self.theory_hash, self.theory_plot_hash = h["theory"]["sim"], h["theory"]["plot"]
         try:
             followup_study.check(self.config["followup"])
         except ParameterError as e:
@@ -201,12 +187,12 @@ class Workflow:
 
     def plot_hash(self, fig: Figure) -> str:
         """The shared plot style and the figure's own plot module (a toy entry may have none)."""
-        own = getattr(fig.plot, "source", None)
-        return source_hash("plotting.py", "render.py", *([own] if own else []))
+        own = getattr(fig.plot, "module", None)
+        return source_hash(sources.files(["nsos.plotting", "nsos.render", *([own] if own else [])]))
 
     @property
     def twolane_plot_hash(self) -> str:
-        return source_hash("plotting.py", twolane_plot.source)
+        return source_hash(sources.files(["nsos.plotting", twolane_plot.__name__]))
 
     def simulations_signature(self) -> str:
         """What the simulations depend on: the kernel sources, every curve of the main plan with its

@@ -21,7 +21,8 @@
 The entry points the API and the tools of benchmarks/ call are the ones exported here (and each
 model's ``run_replica``/``run_batch``); the lanes' are Python functions that choose the integer
 type and run the one numba function ``lanes.run._run_lanes``, the groups of a batch on threads.  The
-files each model's results depend on are listed in its ``nsos.variants.Model.sources``.
+files each model's results depend on are what the modules of its ``nsos.variants.Model.kernels``
+import (nsos.sources).
 """
 from .counters import C_DRAWS, C_PAIRS, C_SUCCESS, C_VSUM, C_VSUM_TRANSIENT, N_COUNTERS
 from .lanes import run_batch, run_group, run_readings

@@ -6,8 +6,6 @@ return to the original lane" (docs/model.md, "The two-lane road")."""
 
 from ..plotting import SYMBOL, band, fmt, palette, plt, subtitle
 
-source = "plots/twolane.py"
-
 
 def plot(one, two, qs=None):
     """``one``, ``two``: a stationary table (nsos.tables.stationary) of the same figure for NSOS and
