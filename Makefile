@@ -6,7 +6,7 @@ SNAKEMAKE := $(VENV)/bin/snakemake
 export NUMBA_CACHE_DIR ?= $(CURDIR)/.numba_cache
 JOBS ?= 2
 
-.PHONY: venv test test-unit layers figures variants docs-variants followup docs-followup vdr docs-vdr theory docs-theory figures-ci figures-from-tables docs-figures report lint format bench estimate calibrate clean
+.PHONY: venv test test-unit layers figures variants docs-variants figures-ci figures-from-tables docs-figures report lint format bench estimate calibrate clean
 
 venv: $(VENV)/.installed
 
@@ -43,35 +43,15 @@ docs-variants: variants
 	for d in paper_figures/variants/*/; do r=$$(basename $$d); \
 	  for f in $$d*.png; do cp $$f docs/variants/$$(basename $$f .png)_$$r.png; done; done
 
-## make followup: the follow-up study — synchronized flow, the open road (results/followup/, paper_figures/followup/)
-followup: venv
-	$(SNAKEMAKE) -j$(JOBS) followup
+## make study-<name>: a study beyond the paper (nsos.studies: followup, vdr, theory; snakemake -j2 <name>)
+study-%: venv
+	$(SNAKEMAKE) -j$(JOBS) $*
 
-## make docs-followup: the follow-up run, its report, JSON and figures copied under docs/followup (committed)
-docs-followup: followup
-	mkdir -p docs/followup
-	cp results/followup/followup.md results/followup/followup.json docs/followup/
-	cp paper_figures/followup/*.png docs/followup/
-
-## make vdr: the slow-to-start study — hysteresis, metastability under overtaking (results/vdr/, paper_figures/vdr/)
-vdr: venv
-	$(SNAKEMAKE) -j$(JOBS) vdr
-
-## make docs-vdr: the slow-to-start run, its report, JSON and figures copied under docs/vdr (committed)
-docs-vdr: vdr
-	mkdir -p docs/vdr
-	cp results/vdr/vdr.md results/vdr/vdr.json docs/vdr/
-	cp paper_figures/vdr/*.png docs/vdr/
-
-## make theory: the n-cluster approximation against all's fundamental diagrams (results/theory/, paper_figures/theory/)
-theory: venv
-	$(SNAKEMAKE) -j$(JOBS) theory
-
-## make docs-theory: the theory's comparison and figures copied under docs/theory (committed)
-docs-theory: theory
-	mkdir -p docs/theory
-	cp results/theory/theory.md results/theory/theory.csv docs/theory/
-	cp paper_figures/theory/*.png docs/theory/
+## make docs-<name>: a study's run, then its report's files and figures copied under docs/<name> (committed;
+## nsos publish <name>)
+docs-%: venv
+	$(SNAKEMAKE) -j$(JOBS) $*
+	$(PY) -m nsos publish $*
 
 figures-ci: venv
 	$(SNAKEMAKE) -j$(JOBS) --configfile=config/ci.yaml all

@@ -2,9 +2,7 @@
 #   snakemake -j2 all                                # paper fidelity (config.yaml)
 #   snakemake -j2 --configfile config/ci.yaml all    # reduced
 #   snakemake -j2 variants                           # the claims under the other readings of rule II
-#   snakemake -j2 followup                           # the follow-up study (docs/followup.md)
-#   snakemake -j2 vdr                                # the slow-to-start study (docs/vdr.md)
-#   snakemake -j2 theory                             # the n-cluster approximation against all's tables (docs/theory.md)
+#   snakemake -j2 <study>                            # a study beyond the paper (nsos.studies: followup, vdr, theory)
 # The config is validated against src/nsos/config.schema.yaml by nsos.config (workflow/rules/common.smk).
 from snakemake.utils import min_version
 
@@ -20,9 +18,7 @@ include: "workflow/rules/aggregate.smk"
 include: "workflow/rules/analysis.smk"
 include: "workflow/rules/figures.smk"
 include: "workflow/rules/variants.smk"
-include: "workflow/rules/followup.smk"
-include: "workflow/rules/vdr.smk"
-include: "workflow/rules/theory.smk"
+include: "workflow/rules/studies.smk"
 
 
 rule all:

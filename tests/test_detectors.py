@@ -197,7 +197,7 @@ def test_cli_followup_part_writes_its_tables(tmp_path):
 
 def test_followup_ring_case_is_named_when_unknown():
     from nsos import config as nsconfig
-    from nsos.followup import study
+    from nsos.studies.followup import study
 
     fc = nsconfig.load("config/ci.yaml")["followup"]
     assert study.ring_cases(fc) == ["free", "jam", "p0.25_q0", "p0.25_q0.5"]
@@ -209,7 +209,7 @@ def test_followup_part_config_holds_only_what_the_part_reads():
     """A part's job takes only the keys its simulations read as its param: the ring's seeds are
     not the calibration's, the report's thresholds are no part's but tau_max."""
     from nsos import config as nsconfig
-    from nsos.followup import study
+    from nsos.studies.followup import study
 
     fc = nsconfig.load("config/ci.yaml")["followup"]
     more = {**fc, "seeds": fc["seeds"] + 1, "criterion": {**fc["criterion"], "cc_max": 0.2}}

@@ -90,7 +90,7 @@ def test_report_carries_the_stamp_in_its_first_lines(tmp_path):
 def test_every_provenance_line_of_a_report_is_stripped(tmp_path):
     """The study reports (vdr, theory) state their provenance on REPORT_PREFIX lines too, anywhere
     in the file: two runs of other commits compare equal, a changed number does not."""
-    from nsos.theory import study
+    from nsos.studies.theory import study
 
     body = "# title\n\n{}\n\n| a |\n| --- |\n| {} |\n\n{}\n"
     stamp = lambda c: provenance.REPORT_PREFIX + provenance.stamp({**RECORD, "commit": c})  # noqa: E731
@@ -187,8 +187,12 @@ def test_progress_bar_only_on_a_terminal_and_same_results():
 def test_published_study_files_map_to_the_run():
     from nsos import paths
 
-    assert paths.run_path("docs/followup/cc.png") == "paper_figures/followup/cc.png"
-    assert paths.run_path("docs/followup/followup.md") == "results/followup/followup.md"
-    assert paths.run_path("docs/followup/followup.json") == "results/followup/followup.json"
-    assert paths.run_path("docs/theory/fig03_theory.png") == "paper_figures/theory/fig03_theory.png"
-    assert paths.run_path("docs/theory/theory.csv") == "results/theory/theory.csv"
+    from nsos.studies import STUDIES
+
+    studies = tuple(STUDIES)
+    assert paths.run_path("docs/followup/cc.png") is None  # without the registry's names
+    assert paths.run_path("docs/followup/cc.png", studies) == "paper_figures/followup/cc.png"
+    assert paths.run_path("docs/followup/followup.md", studies) == "results/followup/followup.md"
+    assert paths.run_path("docs/followup/followup.json", studies) == "results/followup/followup.json"
+    assert paths.run_path("docs/theory/fig03_theory.png", studies) == "paper_figures/theory/fig03_theory.png"
+    assert paths.run_path("docs/theory/theory.csv", studies) == "results/theory/theory.csv"

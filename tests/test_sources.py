@@ -16,8 +16,8 @@ def test_the_imports_of_small_modules_counted_by_hand():
 
 
 def test_relative_imports_of_every_level_and_imports_inside_functions():
-    # nsos.followup.study: from ..detectors import detect_seeds (level 2, out of the subpackage)
-    assert "nsos.detectors" in sources.imports("nsos.followup.study")
+    # nsos.studies.followup.study: from ..detectors import detect_seeds (level 2, out of the subpackage)
+    assert "nsos.detectors" in sources.imports("nsos.studies.followup.study")
     # nsos.tables imports nsos.simulation inside spacetime(): it runs when that table is made
     assert "nsos.simulation" in sources.imports("nsos.tables")
     # "from . import kernels": the package itself, with its __init__

@@ -1,11 +1,11 @@
 """The synchronized-flow estimators (nsos.synchronized) calibrated on synthetic series with known
-answers, and the follow-up report's verdict logic on synthetic tables (nsos.followup.report)."""
+answers, and the follow-up report's verdict logic on synthetic tables (nsos.studies.followup.report)."""
 
 import numpy as np
 import pandas as pd
 import pytest
 
-from nsos.followup import report
+from nsos.studies.followup import report
 from nsos.synchronized import (FREE, JAM, SYNC, autocorrelation, classify, cross_correlation, decide_sync,
                                decoupled_width, density_jump, saturation)
 

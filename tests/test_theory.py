@@ -1,4 +1,4 @@
-"""The n-cluster approximation of the NS model (nsos.theory, docs/theory.md) on its known answers:
+"""The n-cluster approximation of the NS model (nsos.studies.theory, docs/theory.md) on its known answers:
 exact at vmax = 1 from n = 2 on, the site-oriented mean field's closed form at n = 1, vehicles
 conserved, p = 1 at rest, the vmax = 1 flow against the simulation, and at vmax = 2 a deviation from
 the simulation that shrinks with n, as Schreckenberg et al. (1995) report."""
@@ -13,7 +13,7 @@ from nsos import Params
 import nsos
 from nsos import cli
 from nsos.params import ParameterError
-from nsos.theory import cluster_flow, exact_flow_vmax1
+from nsos.studies.theory import cluster_flow, exact_flow_vmax1
 
 RHOS = (0.05, 0.2, 0.35, 0.5, 0.65, 0.9)
 
@@ -102,7 +102,7 @@ def test_the_study_compares_each_curve_and_names_a_bad_config():
     import pandas as pd
 
     from nsos import config as nsconfig
-    from nsos.theory import study
+    from nsos.studies.theory import study
 
     cfg = nsconfig.load("config/ci.yaml", base="")
     got = study.curves(cfg)
@@ -129,7 +129,7 @@ def test_the_nsos_map_at_q_0_is_the_ns_map_and_conserves_the_vehicles():
     """nsos_cluster_flow at q = 0 gives the NS map's flows (to 1e-12: the same sums in another
     order), and at q > 0 the closed boundary keeps the occupied share at rho (n = 1: to 1e-8 at
     q <= 0.5; at q = 1, where platoons of failed overtakers reach past the window, to 1e-4)."""
-    from nsos.theory import ns_cluster_flow, nsos_cluster_flow
+    from nsos.studies.theory import ns_cluster_flow, nsos_cluster_flow
 
     for vmax, n in ((2, 2), (5, 1), (5, 2)):
         for rho in (0.1, 0.5):
@@ -177,7 +177,7 @@ def test_the_theory_claims_verdicts_on_made_up_curves():
     """T2: peaks that move with p only give "reproduced"; moving with q in the theory only, "partly".
     T1: a rise of 20σ in both gives "reproduced", a theory falling where the simulation rises "not
     reproduced"; the ablation row at rho = 0.5 is the map's own (passing alone a part of the rise)."""
-    from nsos.theory import study
+    from nsos.studies.theory import study
 
     fixed = {(0.0, 0.0): 0.15, (0.0, 0.5): 0.15, (0.25, 0.0): 0.25, (0.25, 0.5): 0.25}
     moving = {(0.0, 0.0): 0.15, (0.0, 0.5): 0.45, (0.25, 0.0): 0.25, (0.25, 0.5): 0.55}
@@ -193,7 +193,7 @@ def test_the_theory_claims_verdicts_on_made_up_curves():
 def test_the_extrapolation_in_1_over_L_is_exact_for_a_1_over_L_bias():
     """f(L) = f_inf + a / L on two rings gives f_inf back, and σ combines the rings' σ with the
     weights L1 / (L1 - L2) and L2 / (L1 - L2) (1000 and 200: 5/4 and 1/4)."""
-    from nsos.theory.study import extrapolate
+    from nsos.studies.theory.study import extrapolate
 
     f, s = extrapolate(0.3 + 0.14 / 1000, 0.004, 1000, 0.3 + 0.14 / 200, 0.008, 200)
     assert f == pytest.approx(0.3, abs=1e-15) and s == pytest.approx(math.hypot(1.25 * 0.004, 0.25 * 0.008))
@@ -203,7 +203,7 @@ def test_a_small_ring_in_another_state_is_not_extrapolated():
     """Where the two rings' flows differ by more than SAME_STATE (5 %) of the main ring's, the main ring
     stands alone (its σ); within it the 1/L extrapolation.  p = 0, q = 1, rho = 0.98 of the main run:
     4.9 on 1000 cells (the rigid platoon), 1.96 on 200."""
-    from nsos.theory.study import SAME_STATE, infinite_ring
+    from nsos.studies.theory.study import SAME_STATE, infinite_ring
 
     f, s, same = infinite_ring([4.9, 0.3 + 0.14 / 1000, 1.0], [0.0, 0.004, 0.01], 1000,
                                [1.96, 0.3 + 0.14 / 200, 1.0 + 1.001 * SAME_STATE], [0.0, 0.008, 0.01], 200)
@@ -217,7 +217,7 @@ def test_an_exact_value_s_rounding_gives_no_z():
     points where the main ring stands alone are counted."""
     import pandas as pd
 
-    from nsos.theory import study
+    from nsos.studies.theory import study
 
     cur = pd.DataFrame({"vmax": 5, "p": 0.0, "q": 1.0, "n": 1, "rho": [0.5, 0.98], "flow_sim": [0.5, 4.9],
                         "flow_se": [1e-17, 0.0], "flow_theory": [0.5 + 1e-10, 4.0], "converged": True,
@@ -233,8 +233,8 @@ def test_the_exact_vmax1_flow_against_the_extrapolated_ring():
     from 1000 and 200 cells (32 seeds, 4000 sampled steps) agrees with it within 4σ at every density."""
     import pandas as pd
 
-    from nsos.theory import study
-    from nsos.theory.cluster import exact_flow_vmax1
+    from nsos.studies.theory import study
+    from nsos.studies.theory.cluster import exact_flow_vmax1
 
     rhos = np.array([0.2, 0.36, 0.5, 0.7])
     f1, s1 = study.ring_flows(1, 0.25, 0.0, "headway", rhos, 1000, 32, 5000, 1000)

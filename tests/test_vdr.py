@@ -6,7 +6,7 @@ import pandas as pd
 import pytest
 
 from nsos.params import ParameterError
-from nsos.vdr import report, study
+from nsos.studies.vdr import report, study
 
 
 def _branches(rhos, hom, jam, seeds=8, noise=0.0, case="NS", p0=0.75, q=0.0, rule="headway", L=1000):

@@ -23,7 +23,7 @@ import yaml
 
 from nsos import cli, figures, report
 from nsos import config as nsconfig
-from nsos.followup import study
+from nsos.studies.followup import study
 from nsos.workflow import Workflow
 
 pytestmark = pytest.mark.workflow

@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 
 from nsos import config as nsconfig
-from nsos import costmodel, kernels, paths, plan
+from nsos import costmodel, kernels, paths, plan, sources
 from nsos.figures import FIGURES, figure
 from nsos.workflow import CORE_SOURCES, Workflow
 
@@ -233,13 +233,12 @@ def test_each_model_reruns_on_its_own_kernel(wf, monkeypatch):
     """An edit of the ring's kernels (rules.py, the lanes) changes the ring's source hash and not the
     two-lane road's, an edit of twolane.py the reverse: each reruns only that model's simulations
     (and the warm-up that compiles it)."""
-    from nsos import workflow as wmod
 
     two = next(i for i, c in wf.plans["variants/twolane/"].curves.items() if c.q > 0)
     ring = next(iter(wf.plans[""].curves))
     assert wf.code_hash(two) == wf.model_hashes["twolane"] != wf.code_hash(ring) == wf.core_hash
     assert wf.warm_flag(two) != wf.warm_flag(ring) and "twolane" in wf.warm_flag(two)
-    real = wmod.source_hash
+    real = sources.source_hash
 
     def edited(name):
         def h(names):
@@ -248,7 +247,7 @@ def test_each_model_reruns_on_its_own_kernel(wf, monkeypatch):
 
     for name, moved, kept in (("lanes/nsos.py", "nsos", "twolane"), ("rules.py", "nsos", "twolane"),
                               ("twolane.py", "twolane", "nsos")):
-        monkeypatch.setattr(wmod, "source_hash", edited(name))
+        monkeypatch.setattr(sources, "source_hash", edited(name))
         after = Workflow(wf.config)
         assert after.model_hashes[moved] != wf.model_hashes[moved], name
         assert after.model_hashes[kept] == wf.model_hashes[kept], name
@@ -286,38 +285,36 @@ def test_the_workflow_reads_the_figure_registries_without_importing_pyplot():
     import subprocess
     import sys
 
-    code = ("import sys, nsos.workflow; from nsos.followup import plots; plots.figure('phase'); "
+    code = ("import sys, nsos.workflow; from nsos.studies.followup import plots; plots.figure('phase'); "
             "print(sorted(m for m in ('matplotlib.pyplot', 'seaborn') if m in sys.modules))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
     assert out.strip() == "[]"
 
 
 def _hashes(w) -> dict:
+    studies = {(name if kind == "sim" else f"{name}_{kind}"): h for name, kinds in w.studies.hashes.items()
+               for kind, h in kinds.items()}
     return {"nsos": w.model_hashes["nsos"], "twolane": w.model_hashes["twolane"], "tables": w.table_hash,
-            "report": w.report_hash, "followup": w.followup_hash, "followup_report": w.followup_report_hash,
-            "followup_plot": w.followup_plot_hash, "vdr": w.vdr_hash, "vdr_report": w.vdr_report_hash,
-            "vdr_plot": w.vdr_plot_hash, "theory": w.theory_hash, "theory_plot": w.theory_plot_hash}
+            "report": w.report_hash, **studies}
 
 
 def _moved(wf, monkeypatch, name) -> set:
     """The hashes that change when the package file ``name`` is edited."""
-    from nsos import workflow as wmod
-
-    real = wmod.source_hash
-    monkeypatch.setattr(wmod, "source_hash", lambda names: real(names) + ("*" if name in names else ""))
+    real = sources.source_hash
+    monkeypatch.setattr(sources, "source_hash", lambda names: real(names) + ("*" if name in names else ""))
     before, after = _hashes(wf), _hashes(Workflow(wf.config))
-    monkeypatch.setattr(wmod, "source_hash", real)
+    monkeypatch.setattr(sources, "source_hash", real)
     return {k for k in before if before[k] != after[k]}
 
 
 @pytest.mark.parametrize("name,moves,stays", [
     ("outflow.py", {"vdr", "vdr_report", "vdr_plot"}, {"followup", "theory", "nsos", "report"}),
     ("synchronized.py", {"followup", "followup_report"}, {"vdr", "theory", "nsos", "followup_plot"}),
-    ("theory/cluster.py", {"theory"}, {"followup", "vdr", "nsos", "theory_plot"}),
+    ("studies/theory/cluster.py", {"theory"}, {"followup", "vdr", "nsos", "theory_plot"}),
     ("kernels/openroad.py", {"followup"}, {"vdr", "theory", "nsos", "twolane"}),
     ("vector_width.py", {"nsos", "twolane", "followup", "vdr", "theory"}, set()),
     ("kernels/twolane.py", {"twolane"}, {"nsos"}),
-    ("vdr/plots.py", {"vdr_plot"}, {"vdr", "vdr_report", "followup_plot"}),
+    ("studies/vdr/plots.py", {"vdr_plot"}, {"vdr", "vdr_report", "followup_plot"}),
 ])
 def test_an_edit_reruns_the_studies_that_import_it(wf, monkeypatch, name, moves, stays):
     """Each study's simulations, report and figures hash what their entry module imports,
@@ -333,12 +330,14 @@ def test_every_hash_moves_exactly_with_the_files_its_modules_import(wf, monkeypa
     """No hand list: for every file of the package, the hashes an edit moves are those whose entry
     modules import it (nsos.sources.files), and the package's own __init__ moves none."""
     from nsos import sources
-    from nsos.workflow import STUDY_MODULES, model_sources
+    from nsos.studies import STUDIES
+    from nsos.workflow import model_sources
 
     files = {"nsos": set(model_sources("nsos")), "twolane": set(model_sources("twolane")),
              "tables": set(sources.files(["nsos.tables"])), "report": set(sources.files(["nsos.report"]))}
-    for study, kinds in STUDY_MODULES.items():
-        for kind, module in kinds.items():
-            files[study if kind == "sim" else f"{study}_{kind}"] = set(sources.files([module]))
+    for S in STUDIES.values():
+        for kind, module in S.modules.items():
+            own = f"studies/{S.name}/declaration.py"  # the declaration calls the entry module
+            files[S.name if kind == "sim" else f"{S.name}_{kind}"] = {*sources.files([module]), own}
     for name in sorted({f for fs in files.values() for f in fs} | {"__init__.py"}):
         assert _moved(wf, monkeypatch, name) == {k for k, fs in files.items() if name in fs}, name

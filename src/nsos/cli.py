@@ -258,7 +258,12 @@ def _cmd_compare(a) -> int:
     for d in (a.a, a.b):
         if not os.path.isdir(d):
             raise ParameterError(f"folder={d!r} is invalid: not a directory")
-    r = compare_published(a.b, a.a) if a.published else compare_trees(a.a, a.b)
+    if a.published:
+        from .studies import STUDIES
+
+        r = compare_published(a.b, a.a, tuple(STUDIES))
+    else:
+        r = compare_trees(a.a, a.b)
     for f, d in r["close"]:
         print(f"close: {f} (numbers within {d:.1e} relative)")
     for kind in ("differ", "only_a", "only_b"):
@@ -270,12 +275,37 @@ def _cmd_compare(a) -> int:
     return 0 if not (r["differ"] or r["only_a"] or r["only_b"]) else 1
 
 
+def _cmd_publish(a) -> int:
+    """A study's published copy: its report's files and its figures' PNGs under docs/<study>/, every
+    source checked before anything is copied."""
+    import shutil
+    from pathlib import Path
+
+    from .studies import STUDIES
+
+    if a.study not in STUDIES:
+        raise ParameterError(f"study={a.study!r} is invalid: one of {', '.join(STUDIES)}")
+    S = STUDIES[a.study]
+    files = [Path(paths.study_file(S.name, f)) for f in S.report_files]
+    files += [Path(paths.study_figure(S.name, n, "png")) for n in S.figures]
+    missing = [str(f) for f in files if not f.is_file()]
+    if missing:
+        raise ParameterError(f"study={a.study!r}: its run is incomplete, missing {', '.join(missing)} "
+                             f"(run snakemake -j2 {a.study})")
+    out = Path(paths.study_docs(S.name))
+    out.mkdir(parents=True, exist_ok=True)
+    for f in files:
+        shutil.copyfile(f, out / f.name)
+    print(f"nsos publish: copied {len(files)} files to {out}", file=sys.stderr)
+    return 0
+
+
 def _cmd_followup(a) -> int:
     """The follow-up study without Snakemake: its parts' tables, then its report and figures."""
     from pathlib import Path
 
     from . import config as nsconfig
-    from .followup import plots, render, study
+    from .studies.followup import plots, render, study
     from .io import write_csv
 
     cfg = nsconfig.load(a.configfile, a.base)
@@ -316,9 +346,9 @@ def _cmd_render(a) -> int:
 def _cmd_cluster(a) -> int:
     import pandas as pd
 
-    from .theory import cluster_flow
-    from .theory.cluster import check_cluster
-    from .theory.overtaking import check_nsos
+    from .studies.theory import cluster_flow
+    from .studies.theory.cluster import check_cluster
+    from .studies.theory.overtaking import check_nsos
 
     rhos = parse_rhos(a.rho)
     try:
@@ -420,12 +450,16 @@ def build_parser() -> argparse.ArgumentParser:
                    help="compare a's published docs/ (figures, tables, report, claims, variants) with b's run")
     k.set_defaults(func=_cmd_compare)
 
+    u = sub.add_parser("publish", help="copy a study's report files and figures (PNG) from its run to docs/<study>/")
+    u.add_argument("study", help="a study of nsos.studies (followup, vdr, theory, ...)")
+    u.set_defaults(func=_cmd_publish)
+
     f = sub.add_parser("followup", help="the follow-up study (synchronized flow, the open road) without Snakemake")
     f.add_argument("--configfile", default="config.yaml", help="the config whose followup section is run")
     f.add_argument("--base", default=None, help=argparse.SUPPRESS)
     f.add_argument("--part", default=None, choices=("calibration", "ring", "open", "phase"),
                    help="only this part's tables (default: every part, then the report and figures)")
-    f.add_argument("--out", default=paths.FOLLOWUP, help="folder for the tables, followup.md and followup.json")
+    f.add_argument("--out", default=paths.study_dir("followup"), help="folder for the tables, followup.md and followup.json")
     f.add_argument("--figures", default=f"{paths.FIGURES}/followup", help="folder for the figures")
     f.set_defaults(func=_cmd_followup)
 

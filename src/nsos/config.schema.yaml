@@ -141,7 +141,7 @@ properties:
     default: {}
     additionalProperties: false
     properties:
-      n: {type: array, items: {type: integer, minimum: 1}, minItems: 1, uniqueItems: true, default: [1, 2, 3], description: "cluster sizes of the NS map (q = 0 curves; n = 1: the site-oriented mean field); a size the approximation does not take at a curve's vmax (nsos.theory.cluster.MAX_STATES) is skipped there"}
+      n: {type: array, items: {type: integer, minimum: 1}, minItems: 1, uniqueItems: true, default: [1, 2, 3], description: "cluster sizes of the NS map (q = 0 curves; n = 1: the site-oriented mean field); a size the approximation does not take at a curve's vmax (nsos.studies.theory.cluster.MAX_STATES) is skipped there"}
       n_overtaking: {type: array, items: {type: integer, minimum: 1}, minItems: 1, uniqueItems: true, default: [1], description: "cluster sizes of the NSOS map (q > 0 curves, under the main run's reading; n = 2 costs 4 s per density at vmax = 5 where it converges, docs/theory.md)"}
       tol: {type: number, exclusiveMinimum: 0, default: 1.0e-10, description: "convergence: the estimated distance of the cluster probabilities from the fixed point (docs/theory.md)"}
       max_iter: {type: integer, minimum: 1, default: 3000, description: "maps at most per density; a density left unconverged (p = 0 near rho_c) is drawn hollow and left out of the comparison"}

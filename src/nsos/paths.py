@@ -20,21 +20,6 @@ LOGS = "logs"
 PROVENANCE = f"{RESULTS}/tables/provenance.json"
 VARIANTS_TABLE = f"{RESULTS}/variants.md"
 NUMBA_CACHE = f"{RESULTS}/numba_cache"
-#: the follow-up study (snakemake -j2 followup): its tables, report and figures
-FOLLOWUP = f"{RESULTS}/followup"
-FOLLOWUP_REPORT = f"{FOLLOWUP}/followup.md"
-FOLLOWUP_JSON = f"{FOLLOWUP}/followup.json"
-FOLLOWUP_PROVENANCE = f"{FOLLOWUP}/provenance.json"
-#: the slow-to-start study (snakemake -j2 vdr): its tables, report and figures
-VDR = f"{RESULTS}/vdr"
-VDR_REPORT = f"{VDR}/vdr.md"
-VDR_JSON = f"{VDR}/vdr.json"
-VDR_PROVENANCE = f"{VDR}/provenance.json"
-#: the theory beside the simulations (snakemake -j2 theory): its curves, comparison and figures
-THEORY = f"{RESULTS}/theory"
-THEORY_REPORT = f"{THEORY}/theory.md"
-THEORY_TABLE = f"{THEORY}/theory.csv"
-
 #: the published copy of a run (make docs-figures, make docs-variants; nsos render reads it)
 DOCS = "docs"
 DOCS_RESULTS = f"{DOCS}/results"
@@ -42,39 +27,35 @@ DOCS_FIGURES = f"{DOCS}/figures"
 DOCS_VARIANTS = f"{DOCS}/variants"
 DOCS_REPORT = f"{DOCS}/reproduction.md"
 DOCS_CLAIMS = f"{DOCS}/claims.json"
-DOCS_FOLLOWUP = f"{DOCS}/followup"
-DOCS_VDR = f"{DOCS}/vdr"
-DOCS_THEORY = f"{DOCS}/theory"
 
 
-def followup_table(name: str) -> str:
-    return f"{FOLLOWUP}/{name}.csv"
+def study_dir(study: str) -> str:
+    """Where a study beyond the paper (nsos.studies) writes its tables and its report's files."""
+    return f"{RESULTS}/{study}"
 
 
-def followup_ring_case(case: str, name: str) -> str:
-    """Table ``name`` of one case of the follow-up study's ring part (one job each)."""
-    return f"{FOLLOWUP}/ring/{case}/{name}.csv"
+def study_table(study: str, stem: str) -> str:
+    """A study's table ``stem`` (a job's output; stems may hold folders, e.g. ring/<case>/ring)."""
+    return f"{RESULTS}/{study}/{stem}.csv"
 
 
-def followup_figure(name: str, ext: str) -> str:
-    return f"{FIGURES}/followup/{name}.{ext}"
+def study_file(study: str, name: str) -> str:
+    """A file of a study's report (e.g. results/vdr/vdr.md)."""
+    return f"{RESULTS}/{study}/{name}"
 
 
-def vdr_table(name: str) -> str:
-    return f"{VDR}/{name}.csv"
+def study_provenance(study: str) -> str:
+    """A study's own provenance record (nsos.studies.base.Study.own_provenance)."""
+    return f"{RESULTS}/{study}/provenance.json"
 
 
-def vdr_figure(name: str, ext: str) -> str:
-    return f"{FIGURES}/vdr/{name}.{ext}"
+def study_figure(study: str, name: str, ext: str) -> str:
+    return f"{FIGURES}/{study}/{name}.{ext}"
 
 
-def theory_curve(vmax: int, p: float, q: float) -> str:
-    """The n-cluster flows at the densities of the simulated curve (vmax, p, q)."""
-    return f"{THEORY}/curves/v{vmax}_p{float(p):g}_q{float(q):g}.csv"
-
-
-def theory_figure(name: str, ext: str) -> str:
-    return f"{FIGURES}/theory/{name}.{ext}"
+def study_docs(study: str) -> str:
+    """A study's published copy (its report's files and figures' PNGs; nsos publish)."""
+    return f"{DOCS}/{study}"
 
 
 def variant(reading: str) -> str:
@@ -155,10 +136,10 @@ def published(path: str, root: str = DOCS_RESULTS) -> str:
     return str(PurePosixPath(root) / PurePosixPath(path).relative_to(RESULTS))
 
 
-def run_path(published_path: str) -> str | None:
+def run_path(published_path: str, studies=()) -> str | None:
     """The file of a run that a file of the published tree docs/ is a copy of (``make
-    docs-figures``, ``make docs-variants``, ``make docs-followup``, ``make docs-vdr``, ``make
-    docs-theory``), or None for a published file that no run writes."""
+    docs-figures``, ``make docs-variants``, ``make docs-<study>`` for each of ``studies``, the
+    names of nsos.studies.STUDIES), or None for a published file that no run writes."""
     p = PurePosixPath(published_path)
     if p.parent.as_posix() == DOCS_FIGURES:
         return figure(p.stem, p.suffix[1:])
@@ -174,19 +155,7 @@ def run_path(published_path: str) -> str | None:
         for r in VARIANTS:
             if p.stem.endswith("_" + r):
                 return figure(p.stem[: -len(r) - 1], p.suffix[1:], variant(r))
-    if p.parent.as_posix() == DOCS_FOLLOWUP:
-        if p.suffix == ".png":
-            return followup_figure(p.stem, "png")
-        if p.name in (PurePosixPath(FOLLOWUP_REPORT).name, PurePosixPath(FOLLOWUP_JSON).name):
-            return f"{FOLLOWUP}/{p.name}"
-    if p.parent.as_posix() == DOCS_VDR:
-        if p.suffix == ".png":
-            return vdr_figure(p.stem, "png")
-        if p.name in (PurePosixPath(VDR_REPORT).name, PurePosixPath(VDR_JSON).name):
-            return f"{VDR}/{p.name}"
-    if p.parent.as_posix() == DOCS_THEORY:
-        if p.suffix == ".png":
-            return theory_figure(p.stem, "png")
-        if p.name in (PurePosixPath(THEORY_REPORT).name, PurePosixPath(THEORY_TABLE).name):
-            return f"{THEORY}/{p.name}"
+    if p.parent.parent.as_posix() == DOCS and p.parent.name in studies:
+        name = p.parent.name
+        return study_figure(name, p.stem, "png") if p.suffix == ".png" else study_file(name, p.name)
     return None

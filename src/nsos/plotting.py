@@ -76,7 +76,7 @@ def subtitle(ax, letter, text):
 
 @dataclass(frozen=True)
 class StudyFigure:
-    """One figure of a study beyond the paper (nsos.followup, nsos.vdr): its file stem, what it shows,
+    """One figure of a study beyond the paper (nsos.studies.followup, nsos.studies.vdr): its file stem, what it shows,
     the study tables it reads besides the report's JSON, and ``draw(tables, doc, study_config)``."""
 
     name: str

@@ -211,13 +211,14 @@ def png_text(data: bytes) -> dict:
 
 
 
-def compare_published(run, root=".") -> dict:
+def compare_published(run, root=".", studies=()) -> dict:
     """Compare the published tree ``root``/docs with the outputs of the run in ``run`` (as
-    :func:`compare_trees`; "only_a": published files the run did not write)."""
+    :func:`compare_trees`; "only_a": published files the run did not write); ``studies``: the names
+    of the studies whose published folders docs/<study>/ are compared (nsos.studies.STUDIES)."""
     pairs, missing = [], []
     for f in sorted(Path(root, paths.DOCS).rglob("*")):
         rel = f.relative_to(root).as_posix()
-        target = paths.run_path(rel) if f.is_file() and f.name != "provenance.json" else None
+        target = paths.run_path(rel, studies) if f.is_file() and f.name != "provenance.json" else None
         if target is None:
             continue
         if not (Path(run) / target).is_file():

@@ -18,22 +18,14 @@ import hashlib
 
 from . import costmodel, paths, sources
 from .figures import FIGURES, Figure, plot_config, table_config
-from .followup import plots as followup_plots
-from .followup import study as followup_study
-from .theory import plots as theory_plots
-from .theory import study as theory_study
-from .vdr import plots as vdr_plots
-from .vdr import study as vdr_study
-from . import config as nsconfig
 from .config import ConfigError
 from .grids import expand_grid
-from .params import ParameterError
 from .plan import Plan, build, parse_block
 from .plots import twolane as twolane_plot
 from .report import claims_within, report_config
+from .study_workflow import StudyWorkflow
 from .variants import DEFAULT_MODEL, MODELS, VARIANTS
 
-source_hash = sources.source_hash
 
 
 #: the API every model's runners share (its modules, followed up to the kernels)
@@ -48,18 +40,6 @@ def model_sources(model: str) -> tuple[str, ...]:
 
 
 CORE_SOURCES = model_sources(DEFAULT_MODEL)
-#: the entry module of each study's simulations, report and figures: each hashes what it imports,
-#: transitively (nsos.sources), never a hand list
-STUDY_MODULES = {
-    "followup": {"sim": "nsos.followup.study", "report": "nsos.followup.render", "plot": "nsos.followup.plots"},
-    "vdr": {"sim": "nsos.vdr.study", "report": "nsos.vdr.report", "plot": "nsos.vdr.plots"},
-    "theory": {"sim": "nsos.theory.study", "plot": "nsos.theory.plots"},
-}
-
-
-def study_hashes(name: str) -> dict[str, str]:
-    """{kind: source hash} of study ``name``'s simulations, report and figures (STUDY_MODULES)."""
-    return {kind: source_hash(sources.files([module])) for kind, module in STUDY_MODULES[name].items()}
 
 
 def check_config(config: dict, figures) -> None:
@@ -124,27 +104,12 @@ class Workflow:
         self.fused = [r for r in self.other_readings if VARIANTS[r].suffix and VARIANTS[r].reading_only]
         self.check_layouts()
         #: each model's source hash (``model_sources``); the ring's is the core hash
-        self.model_hashes = {m: source_hash(model_sources(m)) for m in MODELS}
+        self.model_hashes = {m: sources.source_hash(model_sources(m)) for m in MODELS}
         self.core_hash = self.model_hashes[DEFAULT_MODEL]
-        self.table_hash = source_hash(sources.files(["nsos.tables"]))
-        self.report_hash = source_hash(sources.files(["nsos.report"]))
-        h = {name: study_hashes(name) for name in STUDY_MODULES}
-        self.followup_hash, self.followup_report_hash, self.followup_plot_hash = (h["followup"][k] for k in
-                                                                                   ("sim", "report", "plot"))
-        self.vdr_hash, self.vdr_report_hash, self.vdr_plot_hash = (h["vdr"][k] for k in ("sim", "report", "plot"))
-        self.theory_hash, self.theory_plot_hash = h["theory"]["sim"], h["theory"]["plot"]
-        try:
-            followup_study.check(self.config["followup"])
-        except ParameterError as e:
-            raise ConfigError(f"followup: {e}") from None
-        try:
-            vdr_study.check(self.config["vdr"])
-        except ParameterError as e:
-            raise ConfigError(f"vdr: {e}") from None
-        try:
-            theory_study.check(self.config["theory"])
-        except ParameterError as e:
-            raise ConfigError(str(e)) from None
+        self.table_hash = sources.source_hash(sources.files(["nsos.tables"]))
+        self.report_hash = sources.source_hash(sources.files(["nsos.report"]))
+        #: the studies beyond the paper: their jobs, files and hashes (workflow/rules/studies.smk)
+        self.studies = StudyWorkflow(config)
 
     # --- readings and their output prefixes ---------------------------------------------------
 
@@ -188,11 +153,11 @@ class Workflow:
     def plot_hash(self, fig: Figure) -> str:
         """The shared plot style and the figure's own plot module (a toy entry may have none)."""
         own = getattr(fig.plot, "module", None)
-        return source_hash(sources.files(["nsos.plotting", "nsos.render", *([own] if own else [])]))
+        return sources.source_hash(sources.files(["nsos.plotting", "nsos.render", *([own] if own else [])]))
 
     @property
     def twolane_plot_hash(self) -> str:
-        return source_hash(sources.files(["nsos.plotting", twolane_plot.__name__]))
+        return sources.source_hash(sources.files(["nsos.plotting", twolane_plot.__name__]))
 
     def simulations_signature(self) -> str:
         """What the simulations depend on: the kernel sources, every curve of the main plan with its
@@ -319,91 +284,6 @@ class Workflow:
     def variants_claims(self) -> dict:
         """{reading: its claims.json} for the variants table, the config's reading first."""
         return {self.reading(v): paths.claims(v) for v in ["", *self.variants]}
-
-    # --- the follow-up study (followup.smk) -----------------------------------------------------
-
-    def followup_parts(self) -> dict[str, list[str]]:
-        """{part: its tables} (nsos.followup.study.PARTS)."""
-        return {part: [paths.followup_table(t) for t in tables] for part, tables in followup_study.PARTS.items()}
-
-    def followup_job_parts(self) -> dict[str, list[str]]:
-        """The parts one job each simulates: every part but the ring, which runs one job per case."""
-        return {part: tables for part, tables in self.followup_parts().items() if part != "ring"}
-
-    def study_config(self, name: str) -> dict:
-        """A study's config section as its jobs' param (key order removed: nsos.config.canonical)."""
-        return nsconfig.canonical(self.config[name])
-
-    def followup_part_config(self, part: str) -> dict:
-        """The config keys a part's simulation jobs read (nsos.followup.study.part_config): their param."""
-        return nsconfig.canonical(followup_study.part_config(self.config["followup"], part))
-
-    def followup_ring_cases(self) -> list[str]:
-        """The ring part's cases (nsos.followup.study.ring_cases), one job each."""
-        return followup_study.ring_cases(self.config["followup"])
-
-    def followup_ring_case_tables(self, case: str | None = None) -> list[str]:
-        """The tables of one ring case (default: of every case, case after case)."""
-        cases = self.followup_ring_cases() if case is None else [case]
-        return [paths.followup_ring_case(c, t) for c in cases for t in followup_study.PARTS["ring"]]
-
-    def followup_figures(self) -> list[str]:
-        return [paths.followup_figure(n, ext) for n in followup_plots.NAMES for ext in ("pdf", "png")]
-
-    def followup_figure_names(self) -> tuple:
-        return followup_plots.NAMES
-
-    def followup_figure_tables(self, name: str) -> list[str]:
-        """The study tables one figure of nsos.followup.plots.FIGURES reads (beside followup.json)."""
-        return [paths.followup_table(t) for t in followup_plots.figure(name).tables]
-
-    def followup_targets(self) -> list[str]:
-        """`followup`: its report, the report's JSON and its figures."""
-        return [paths.FOLLOWUP_REPORT, paths.FOLLOWUP_JSON, *self.followup_figures()]
-
-    # --- the slow-to-start study (vdr.smk) -------------------------------------------------------
-
-    def vdr_parts(self) -> dict[str, list[str]]:
-        """{part: its tables} (nsos.vdr.study.parts)."""
-        return {part: [paths.vdr_table(t) for t in tables]
-                for part, tables in vdr_study.parts(self.config["vdr"]).items()}
-
-    def vdr_priority(self, part: str) -> int:
-        """Longest parts first (nsos.vdr.study.part_priority)."""
-        return vdr_study.part_priority(self.config["vdr"], part)
-
-    def vdr_figure_names(self) -> tuple:
-        return vdr_plots.NAMES
-
-    def vdr_figure_tables(self, name: str) -> list[str]:
-        """The study tables one figure of nsos.vdr.plots.FIGURES reads (beside vdr.json); ``branches``
-        stands for every ring's branches table."""
-        rings = list(vdr_study.branch_parts(self.config["vdr"]))
-        return [paths.vdr_table(t) for table in vdr_plots.figure(name).tables
-                for t in (rings if table == vdr_study.BRANCHES else [table])]
-
-    def vdr_targets(self) -> list[str]:
-        """`vdr`: its report, the report's JSON and its figures."""
-        return [paths.VDR_REPORT, paths.VDR_JSON,
-                *(paths.vdr_figure(n, ext) for n in vdr_plots.NAMES for ext in ("pdf", "png"))]
-
-    # --- the theory beside the simulations (theory.smk) --------------------------------------------
-
-    def theory_curves(self) -> list[tuple[int, float, float, str]]:
-        """(vmax, p, q, its curve file) of every curve of Figs. 3 and 4 (nsos.theory.study.curves)."""
-        return [(v, p, q, paths.theory_curve(v, p, q)) for v, p, q in theory_study.curves(self.config)]
-
-    def theory_tables(self) -> list[str]:
-        """The main run's tables it reads (Figs. 3 and 4)."""
-        return [paths.table(name) for name in theory_study.FIGURES.values()]
-
-    def theory_figure_names(self) -> tuple:
-        return tuple(theory_plots.NAMES)
-
-    def theory_targets(self) -> list[str]:
-        """`theory`: its comparison (theory.md, theory.csv) and its figures."""
-        return [paths.THEORY_REPORT, paths.THEORY_TABLE,
-                *(paths.theory_figure(n, ext) for n in theory_plots.NAMES for ext in ("pdf", "png"))]
 
     def variants_targets(self) -> list[str]:
         cmp = self.twolane_compared()

@@ -20,12 +20,12 @@ import time
 import numpy as np
 import pandas as pd
 
-from ..grids import expand_grid
-from ..outflow import check as check_outflow
-from ..outflow import default_steps, jam_outflow
-from ..params import ParameterError, Params
-from ..readings import DEFAULT
-from ..simulation import run_points, simulate
+from ...grids import expand_grid
+from ...outflow import check as check_outflow
+from ...outflow import default_steps, jam_outflow
+from ...params import ParameterError, Params
+from ...readings import DEFAULT
+from ...simulation import run_points, simulate
 
 #: the two start configurations of the hysteresis loop (nsos.extensions.STARTS)
 BRANCH_STARTS = ("homogeneous", "jam")

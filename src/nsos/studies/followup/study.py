@@ -20,12 +20,12 @@ import time
 import numpy as np
 import pandas as pd
 
-from ..detectors import detect_seeds
-from ..detection import DENSITIES, SERIES_COLUMNS, DetectorSeries, check_detectors
-from ..grids import expand_grid
-from ..openroad import open_point, simulate_open, tasep_current
-from ..params import ParameterError, Params
-from ..synchronized import autocorrelation, cross_correlation
+from ...detectors import detect, detect_seeds
+from ...detection import DENSITIES, SERIES_COLUMNS, DetectorSeries, check_detectors
+from ...grids import expand_grid
+from ...openroad import open_point, simulate_open, tasep_current
+from ...params import ParameterError, Params
+from ...synchronized import autocorrelation, cross_correlation
 
 #: the tables each part writes (results/followup/<name>.csv)
 PARTS = {"calibration": ("calibration",), "ring": ("ring", "ring_ac", "ring_series"), "open": ("open", "open_ac"),
@@ -241,3 +241,13 @@ def run(fc: dict, part: str) -> dict[str, pd.DataFrame]:
     if part not in RUNNERS:
         raise ValueError(f"part={part!r} is invalid: one of {', '.join(RUNNERS)}")
     return RUNNERS[part](fc)
+
+
+def warm() -> None:
+    """Compile what the parts run (the ring's detectors on the lanes, the open road with and without
+    detectors) once, so that the parts side by side load numba's cache instead of racing to write it."""
+    for q in (0.0, 0.25):
+        detect(Params(60, 0.3, 5, 0.25, q, 40, 10), 0, [0, 30], 10)
+        P = open_point(60, 5, 0.25, q, 0.5, 0.5, 40, 10)
+        simulate_open(P, 0, sites=[10, 30], interval=10)
+        simulate_open(P, 0)

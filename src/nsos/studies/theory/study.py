@@ -17,10 +17,10 @@ import math
 import numpy as np
 import pandas as pd
 
-from ..figures import figure
-from ..params import ParameterError
-from ..provenance import REPORT_PREFIX
-from ..readings import DEFAULT
+from ...figures import figure
+from ...params import ParameterError
+from ...provenance import REPORT_PREFIX
+from ...readings import DEFAULT
 from .cluster import check_cluster
 from .overtaking import check_nsos, cluster_flow
 
@@ -106,8 +106,8 @@ def infinite_ring(f1, s1, L1: int, f2, s2, L2: int):
 def ring_flows(vmax: int, p: float, q: float, rule: str, rhos, L: int, seeds: int, steps: int, discard: int):
     """(mean, σ) of the flow over ``seeds`` seeds at each density on a ring of L cells; ParameterError
     where a density is not N / L for an integer N (a ring of another density is another point)."""
-    from ..params import Params, n_vehicles
-    from ..simulation import run_points
+    from ...params import Params, n_vehicles
+    from ...simulation import run_points
 
     for rho in rhos:
         if not math.isclose(n_vehicles(L, rho) / L, rho, rel_tol=0, abs_tol=1e-12):
@@ -236,7 +236,7 @@ def rise_verdict(cur: pd.DataFrame, vmax: int, rule: str, sigmas: float = 3.0) -
     where every (p, q) has the sign at ≥ 90 % of them, partly where some have it at ≥ 50 %.  The term:
     the map's rise at rho = ABLATION_RHO under the ns-failure reading (its failure branch is NS's,
     so only passing differs) as a share of the rise under ``rule``."""
-    from ..report.verdicts import NOT, OK, PARTLY
+    from ...report.verdicts import NOT, OK, PARTLY
     from .overtaking import cluster_flow as flow
 
     one = cur[(cur["vmax"] == vmax) & (cur["n"] == 1)]
@@ -278,7 +278,7 @@ def transition_verdict(cur: pd.DataFrame, vmax: int) -> dict:
     maximal flow rho*(p, q) (grid maximum) moves more with p (at fixed q) than with q (at fixed p),
     in the simulation and in the map (n = 1, the size every q has).  Reproduced where both say so,
     partly where only one does, not reproduced where neither."""
-    from ..report.verdicts import NOT, OK, PARTLY
+    from ...report.verdicts import NOT, OK, PARTLY
 
     one = cur[(cur["vmax"] == vmax) & (cur["n"] == 1)]
     peaks = {}
@@ -321,3 +321,10 @@ def claims_markdown(claims: list[dict]) -> str:
                 "from NS):", "", "| p | q | rise | by passing alone |", "| --- | --- | --- | --- |"]
         out += [f"| {t['p']:g} | {t['q']:g} | {t['rise']:+.4f} | {t['passing']:+.4f} |" for t in rise["terms"]]
     return "\n".join(out + [""])
+
+
+def warm() -> None:
+    """Compile the cluster map and the ring runs of a curve once, before the curves run side by side."""
+    cluster_flow(0.3, 2, 0.25, 2)
+    for q in (0.0, 0.25):
+        ring_flows(2, 0.25, q, "headway", [0.2, 0.3], 20, 2, 20, 10)

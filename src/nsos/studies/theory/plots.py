@@ -1,5 +1,5 @@
 """The theory figures (paper_figures/theory/, docs/theory.md): the simulated fundamental diagrams of
-Figs. 3 and 4 with their σ, extrapolated to the infinite ring (nsos.theory.study.extrapolate), and at
+Figs. 3 and 4 with their σ, extrapolated to the infinite ring (nsos.studies.theory.study.extrapolate), and at
 the same densities the n-cluster flow of the largest cluster
 size computed for each curve (the NS map at q = 0, the NSOS map above; hollow where the map did
 not converge)."""
@@ -9,7 +9,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from ..plotting import SYMBOL, band, palette, plt, subtitle
+from ...plotting import SYMBOL, band, palette, plt, subtitle
 
 #: the figures: name -> (the paper's figure whose curves it draws, its caption)
 NAMES = {"fig03_theory": (3, "Fig. 3's curves (vmax = 5, per p) and the n-cluster approximation"),
@@ -49,7 +49,7 @@ def draw(name: str, cur: pd.DataFrame):
 
 
 def write_figure(name: str, cur: pd.DataFrame, record: dict | None, pdf, png) -> None:
-    from ..plotting import save, setup
+    from ...plotting import save, setup
 
     setup()
     save(draw(name, cur), pdf, png, record)

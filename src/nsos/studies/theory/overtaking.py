@@ -1,6 +1,6 @@
 """The n-cluster approximation of NSOS (docs/theory.md, "NSOS: the cluster map with rule 2").
 
-The measure is the NS approximation's (nsos.theory.cluster: the order-(n−1) Markov chain of the
+The measure is the NS approximation's (nsos.studies.theory.cluster: the order-(n−1) Markov chain of the
 site symbols); the map is one NSOS step (docs/model.md, "One time step"), summed over a window from
 its right end leftwards, i.e. over the vehicles from the front backwards — the order in which
 rule 2(II) updates a chain of overtakers.  Besides what the NS map carries, a partial sum carries
@@ -30,8 +30,8 @@ import math
 import numpy as np
 from numba import njit
 
-from ..params import ParameterError, check_probability
-from ..readings import DEFAULT, READINGS
+from ...params import ParameterError, check_probability
+from ...readings import DEFAULT, READINGS
 from .cluster import (ClusterState, chain_steps, chain_weights, check_cluster, cluster_marginals, ns_cluster_flow,
                       random_start)
 
@@ -162,7 +162,7 @@ def check_nsos(q, rule, reach, n, vmax) -> None:
 def nsos_cluster_flow(rho: float, vmax: int, p: float, q: float, n: int, *, rule: str = DEFAULT,
                       reach: int | None = None, tol: float = 1e-10, max_iter: int = 100_000) -> ClusterState:
     """The flow of NSOS at (rho, vmax, p, q) under the reading ``rule`` in the n-cluster
-    approximation, iterated as nsos.theory.cluster_flow is (the same start and criterion; the
+    approximation, iterated as nsos.studies.theory.cluster_flow is (the same start and criterion; the
     boundary state starts as a vehicle at vmax that did not pass, with a free cell ahead);
     ``reach``: the cells the window extends beyond the NS map's (default 2 vmax)."""
     check_cluster(rho, vmax, p, n)
@@ -190,7 +190,7 @@ def nsos_cluster_flow(rho: float, vmax: int, p: float, q: float, n: int, *, rule
 def cluster_flow(rho: float, vmax: int, p: float, n: int, *, q: float = 0.0, rule: str = DEFAULT,
                  reach: int | None = None, tol: float = 1e-10, max_iter: int = 100_000) -> ClusterState:
     """The n-cluster approximation's stationary state at (rho, vmax, p, q): the NS map
-    (nsos.theory.cluster) at q = 0, the NSOS map (:func:`nsos_cluster_flow`) above; docs/theory.md."""
+    (nsos.studies.theory.cluster) at q = 0, the NSOS map (:func:`nsos_cluster_flow`) above; docs/theory.md."""
     check_overtaking(q, rule)
     if q == 0:
         return ns_cluster_flow(rho, vmax, p, n, tol=tol, max_iter=max_iter)

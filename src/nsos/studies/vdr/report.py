@@ -21,15 +21,15 @@ import json
 import numpy as np
 import pandas as pd
 
-from ..grids import expand_grid
-from ..outflow import exact_outflow, exact_outflow_density
-from ..provenance import REPORT_PREFIX
+from ...grids import expand_grid
+from ...outflow import exact_outflow, exact_outflow_density
+from ...provenance import REPORT_PREFIX
 from .study import gather, grid_step
 
 #: the verdict kinds (nsos.report's)
 REPRODUCED, PARTLY, NOT_REPRODUCED, UNRESOLVED = "reproduced", "partly", "not reproduced", "unresolved"
 KEY = ["case", "L", "p", "p0", "q", "rule"]
-#: the outflow table's key of a curve (nsos.vdr.study.run_outflow)
+#: the outflow table's key of a curve (nsos.studies.vdr.study.run_outflow)
 OUTFLOW_KEY = ["case", "p", "p0", "q", "rule"]
 
 
@@ -302,8 +302,8 @@ def markdown(sections: dict, vc: dict, stamp: str) -> str:
 
 
 def write_report(tables: dict, vc: dict, record: dict, md_path, json_path) -> dict:
-    from ..io import atomic_path
-    from ..provenance import stamp
+    from ...io import atomic_path
+    from ...provenance import stamp
 
     tables = gather(tables)
     win = windows(tables["branches"], float(vc["sigmas"]), float(vc["min_gap"]), int(vc["bootstrap"]), grid_step(vc))

@@ -1,0 +1,43 @@
+"""The slow-to-start study as one declaration (nsos.studies.base): one job per part (the rings'
+branches, the outflow, the lifetimes), its report (vdr.md, vdr.json) and its figures."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+from ...config import canonical
+from ..base import Job, Study
+from . import plots, report as vdr_report, study
+
+REPORT, JSON = "vdr.md", "vdr.json"
+
+
+def jobs(config: dict) -> list[Job]:
+    vc = config["vdr"]
+    return [Job(part, tuple(tables), canonical(vc), priority=study.part_priority(vc, part))
+            for part, tables in study.parts(vc).items()]
+
+
+def figure_tables(config: dict, name: str) -> tuple[str, ...]:
+    """The tables a figure reads; ``branches`` stands for every ring's branches table."""
+    rings = list(study.branch_parts(config["vdr"]))
+    return tuple(t for table in plots.figure(name).tables for t in (rings if table == study.BRANCHES else [table]))
+
+
+def report(tables: dict, vc: dict, provenance: dict | None, outputs: dict) -> str:
+    doc = vdr_report.write_report(tables, dict(vc), provenance, outputs[REPORT], outputs[JSON])
+    return f"{sum(len(v) for v in doc['sections'].values())} verdicts"
+
+
+def figure(name: str, tables: dict, vc: dict, provenance: dict | None, outputs: dict, pdf, png) -> None:
+    doc = json.loads(Path(outputs[JSON]).read_text())
+    plots.write_figure(name, study.gather(tables), doc, dict(vc), provenance, pdf, png)
+
+
+STUDY = Study(
+    name="vdr", doc="slow-to-start: hysteresis, metastability and the jam's outflow under overtaking (docs/vdr.md)",
+    modules={"sim": "nsos.studies.vdr.study", "report": "nsos.studies.vdr.report", "plot": "nsos.studies.vdr.plots"},
+    check=study.check, jobs=jobs, run=lambda job, tables, threads: study.run_part(job.config, job.name),
+    warm=study.warm, report_files=(REPORT, JSON), report=report, report_config=lambda config: canonical(config["vdr"]),
+    figures=plots.NAMES, figure_tables=figure_tables, figure=figure)
