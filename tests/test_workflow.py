@@ -23,6 +23,8 @@ import yaml
 
 from nsos import cli, figures, report
 from nsos import config as nsconfig
+from nsos import paths
+from nsos.studies import STUDIES
 from nsos.studies.followup import study
 from nsos.workflow import Workflow
 
@@ -306,6 +308,26 @@ def test_a_plot_key_reruns_only_its_figure(full_run):
     assert "rho" in figures.figure(11).plot_keys
     cfg["figures"]["fig11"]["rho"] = 0.16  # the density of panels (b), (c): read by the plot alone
     assert planned_jobs(full_run, cfg) == ["fig11"]
+
+
+@pytest.mark.parametrize("name", sorted(STUDIES))
+def test_every_study_runs_on_the_reduced_config(full_run, name):
+    """Every study of the registry (nsos.studies), a new one included, runs from its target on
+    config/ci.yaml: its report's files and every figure, verdicts of the four kinds in its report, and
+    a second run has nothing to do (each study's own test checks its verdicts in full)."""
+    smk(full_run, "-j2", *CI, name)
+    S = STUDIES[name]
+    for f in S.report_files:
+        assert (full_run / paths.study_file(name, f)).stat().st_size > 0, f
+    for fig in S.figures:
+        assert (full_run / paths.study_figure(name, fig, "png")).stat().st_size > 1000, fig
+    for f in (f for f in S.report_files if f.endswith(".md")):
+        text = (full_run / paths.study_file(name, f)).read_text()
+        marked = re.findall(r"\*\*([a-z][a-z0-9 ]*)\*\*", text)
+        kinds = [m for m in marked if re.fullmatch(r"reproduced|partly|not reproduced|unresolved( at \d+ seeds)?", m)]
+        assert kinds, f"{f} has no verdict"
+    out = smk(full_run, "-n", *CI, name)
+    assert "Nothing to be done" in out.stdout + out.stderr
 
 
 def planned_jobs(wd: Path, cfg: dict, target: str = "all") -> list[str]:
