@@ -306,14 +306,15 @@ def record(P: Params, seed: int) -> "Record | TwoLaneRecord":
     ``rmax`` play no part): a :class:`Record`, or for ``P.model == "twolane"`` a
     :class:`TwoLaneRecord`.  Same dynamics and stream as :func:`simulate`."""
     _check_point(P)
-    return _RECORD[P.model](P, seed)
-
-
-def _ring_record(P: Params, seed: int) -> Record:
-    N, steps = P.N, P.steps
     s0, s1 = P.stream(seed)
-    xs = np.zeros((steps + 1, N), np.int64)
-    vs = np.zeros((steps + 1, N), np.int64)
+    xs = np.zeros((P.steps + 1, P.N), np.int64)  # every model records positions and velocities
+    vs = np.zeros_like(xs)
+    return _RECORD[P.model](P, int(seed), (s0, s1), xs, vs)
+
+
+def _ring_record(P: Params, seed: int, state, xs, vs) -> Record:
+    N, steps = P.N, P.steps
+    s0, s1 = state
     ovs = np.zeros((steps + 1, N), np.uint8)
     sus = np.zeros((steps + 1, N), np.uint8)
     kernels.run_record(P.L, N, P.kernel_point(), P.rule_code, steps, s0, s1, xs, vs, ovs, sus)
@@ -328,18 +329,14 @@ def _ring_record(P: Params, seed: int) -> Record:
                 a = arr[t, js].copy()
                 arr[t, js] = arr[t, js + 1]
                 arr[t, js + 1] = a
-    return Record(P, int(seed), xs, vs, ov_after, su_after)
+    return Record(P, seed, xs, vs, ov_after, su_after)
 
 
-def _twolane_record(P: Params, seed: int) -> TwoLaneRecord:
-    N, steps = P.N, P.steps
-    s0, s1 = P.stream(seed)
-    xs = np.zeros((steps + 1, N), np.int64)
-    vs = np.zeros((steps + 1, N), np.int64)
-    lanes = np.zeros((steps + 1, N), np.int64)
-    passes = np.zeros(steps + 1, np.int64)
-    twolane.run_record(P.L, N, P.kernel_point(), steps, s0, s1, xs, vs, lanes, passes)
-    return TwoLaneRecord(P, int(seed), xs, vs, lanes, passes)
+def _twolane_record(P: Params, seed: int, state, xs, vs) -> TwoLaneRecord:
+    lanes = np.zeros_like(xs)
+    passes = np.zeros(P.steps + 1, np.int64)
+    twolane.run_record(P.L, P.N, P.kernel_point(), P.steps, *state, xs, vs, lanes, passes)
+    return TwoLaneRecord(P, seed, xs, vs, lanes, passes)
 
 
 _RECORD = {"nsos": _ring_record, "twolane": _twolane_record}
