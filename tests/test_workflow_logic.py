@@ -139,7 +139,7 @@ def test_targets(wf):
     targets = wf.all_targets()
     assert paths.report() in targets and paths.claims() in targets
     assert len([t for t in targets if t.startswith("paper_figures/")]) == 2 * len(FIGURES)
-    v = wf.variants_targets()
+    v = wf.variants.targets()
     assert v[0] == paths.VARIANTS_TABLE
     numbers = wf.config["variants"]["figures"]
     two = [n for n in numbers if n in wf.config["variants"]["twolane"]["figures"]]
@@ -150,11 +150,11 @@ def test_targets(wf):
     assert f"paper_figures/variants/twolane/{figure(3).name}.png" in v
     assert f"paper_figures/variants/twolane/{figure(12).name}.png" not in v  # g(r) does not apply
     assert "paper_figures/variants/twolane/twolane_compare.png" in v
-    assert wf.variants_claims() == {"headway": "results/claims.json", "gap": "results/variants/gap/claims.json",
+    assert wf.variants.claims() == {"headway": "results/claims.json", "gap": "results/variants/gap/claims.json",
                                     "ns-failure": "results/variants/ns-failure/claims.json",
                                     "twolane": "results/variants/twolane/claims.json",
                                     "vdr": "results/variants/vdr/claims.json"}
-    rx = re.compile(wf.variant_regex())
+    rx = re.compile(wf.variants.regex())
     assert rx.fullmatch("") and rx.fullmatch("variants/gap/") and not rx.fullmatch("variants/headway/")
 
 
@@ -214,8 +214,8 @@ def test_the_two_lane_road_simulates_its_figures_alone_at_its_seeds(wf):
             assert pt["model"] == "twolane" and pt["rule"] == "headway"
         else:
             assert i in main.curves and main.curves[i].seeds == c.seeds
-    assert wf.report_claims("variants/twolane/") == [1, 3, 4, 5, 6, 7, 8]
-    assert wf.report_claims("variants/gap/") is None
+    assert wf.variants.report_claims("variants/twolane/") == [1, 3, 4, 5, 6, 7, 8]
+    assert wf.variants.report_claims("variants/gap/") is None
     tables = wf.report_inputs("variants/twolane/")["tables"]
     assert tables and all(t.startswith("results/variants/twolane/tables/") for t in tables)
     assert not any(figure(n).name in t for n in (9, 10, 11, 12, 13, 14) for t in tables)
@@ -226,7 +226,7 @@ def test_twolane_compare_must_be_one_of_its_figures():
     cfg["variants"]["twolane"]["compare"] = 5
     cfg["variants"]["twolane"]["figures"] = [3, 7]
     with pytest.raises(nsconfig.ConfigError, match=r"variants.twolane.compare"):
-        Workflow(cfg).variants_targets()
+        Workflow(cfg).variants.targets()
 
 
 def test_each_model_reruns_on_its_own_kernel(wf, monkeypatch):

@@ -1,7 +1,9 @@
 """The workflow's logic, testable without Snakemake: for a validated config and a figure registry,
 every simulation job with its params, files, runtime and priority, the plans of every reading of
 rule 2(II) merged into one set of curves, the source hashes that trigger reruns, the simulations'
-signature, and the targets.  ``workflow/rules/common.smk`` only delegates to a :class:`Workflow`.
+signature, and the targets.  ``workflow/rules/common.smk`` only delegates to a :class:`Workflow`; the
+variants' targets are its ``variants`` (nsos.variant_workflow), the studies' its ``studies``
+(nsos.study_workflow).
 
 The variants (``nsos.variants``): the config's ``rule`` writes under the output prefix "" (``nsos.paths``)
 and each of ``variants.names`` under ``variants/<name>/``.  A q = 0 curve is the NS model under every
@@ -21,12 +23,10 @@ from .figures import FIGURES, Figure, plot_config, table_config
 from .config import ConfigError
 from .grids import expand_grid
 from .plan import Plan, build, parse_block
-from .plots import twolane as twolane_plot
-from .report import claims_within, report_config
+from .report import report_config
 from .study_workflow import StudyWorkflow
+from .variant_workflow import VariantWorkflow
 from .variants import DEFAULT_MODEL, MODELS, VARIANTS
-
-
 
 #: the API every model's runners share (its modules, followed up to the kernels)
 API_MODULES = ("nsos.simulation",)
@@ -108,6 +108,8 @@ class Workflow:
         self.core_hash = self.model_hashes[DEFAULT_MODEL]
         self.table_hash = sources.source_hash(sources.files(["nsos.tables"]))
         self.report_hash = sources.source_hash(sources.files(["nsos.report"]))
+        #: the variants' outputs and targets (workflow/rules/variants.smk)
+        self.variants = VariantWorkflow(self)
         #: the studies beyond the paper: their jobs, files and hashes (workflow/rules/studies.smk)
         self.studies = StudyWorkflow(config)
 
@@ -123,20 +125,6 @@ class Workflow:
         if keep is None:
             return self.figures
         return tuple(f for f in self.figures if f.number in set(keep))
-
-    def report_claims(self, variant: str) -> list[int] | None:
-        """The claims a variant's report evaluates: those whose figures it simulates (None: all)."""
-        keep = VARIANTS[self.reading(variant)].settings(self.config).get("figures")
-        return None if keep is None else claims_within(set(keep))
-
-    @property
-    def variants(self) -> list[str]:
-        """The output prefixes of the other readings."""
-        return [paths.variant(r) for r in self.other_readings]
-
-    def variant_regex(self) -> str:
-        """The wildcard constraint of ``{variant}``: exactly the configured readings' prefixes."""
-        return "(" + "|".join(["", *self.variants]) + ")"
 
     def check_layouts(self) -> None:
         """A job of several readings writes every reading's file of one block: their layouts must
@@ -154,10 +142,6 @@ class Workflow:
         """The shared plot style and the figure's own plot module (a toy entry may have none)."""
         own = getattr(fig.plot, "module", None)
         return sources.source_hash(sources.files(["nsos.plotting", "nsos.render", *([own] if own else [])]))
-
-    @property
-    def twolane_plot_hash(self) -> str:
-        return sources.source_hash(sources.files(["nsos.plotting", twolane_plot.__name__]))
 
     def simulations_signature(self) -> str:
         """What the simulations depend on: the kernel sources, every curve of the main plan with its
@@ -252,39 +236,3 @@ class Workflow:
     def all_targets(self) -> list[str]:
         """`all`: every figure of the paper, the report and its claims."""
         return [p for f in self.figures for p in f.outputs().values()] + [paths.report(), paths.claims()]
-
-    def variants_figures(self) -> list[str]:
-        """Each variant's figures of ``variants.figures`` that it simulates."""
-        numbers = self.config["variants"]["figures"]
-        return [f.outputs(v)[ext] for v in self.variants for f in self.simulated_figures(self.reading(v))
-                if f.number in numbers for ext in ("pdf", "png")]
-
-    def twolane_compared(self) -> dict:
-        """The comparison of the main run with the variant whose section names a figure to compare on
-        (``variants.<name>.compare``; variants.smk, the two-lane road's comparison figure): the tables of
-        that figure for both, and the figure's outputs; {} when no configured variant has one."""
-        named = [r for r in self.other_readings if "compare" in VARIANTS[r].settings(self.config)]
-        if not named:
-            return {}
-        r = named[0]
-        spec = VARIANTS[r].settings(self.config)
-        n = spec["compare"]
-        if n not in spec.get("figures", [n]):
-            raise ConfigError(f"config key 'variants.{r}.compare' ({n}) is not one of variants.{r}.figures")
-        fig = next(f for f in self.figures if f.number == n)
-        v = paths.variant(r)
-        return {"one": fig.table_file(""), "two": fig.table_file(v), "figure": f"Fig. {n}",
-                "pdf": paths.figure(f"{r}_compare", "pdf", v), "png": paths.figure(f"{r}_compare", "png", v)}
-
-    def twolane_tables(self) -> list[str]:
-        """The NSOS and two-lane tables the comparison reads ([] without the two-lane road)."""
-        cmp = self.twolane_compared()
-        return [cmp["one"], cmp["two"]] if cmp else []
-
-    def variants_claims(self) -> dict:
-        """{reading: its claims.json} for the variants table, the config's reading first."""
-        return {self.reading(v): paths.claims(v) for v in ["", *self.variants]}
-
-    def variants_targets(self) -> list[str]:
-        cmp = self.twolane_compared()
-        return [paths.VARIANTS_TABLE, *self.variants_figures(), *([cmp["pdf"], cmp["png"]] if cmp else [])]

@@ -28,7 +28,7 @@ SIM_TABLES = [f for f in FIGURES if f.source == "sim"]
 wildcard_constraints:
     curve="L[0-9]+_[A-Za-z0-9_.]+",
     block="[0-9]{4}-[0-9]{4}(_r[0-9]{3}-[0-9]{3})?",
-    variant=WF.variant_regex(),
+    variant=WF.variants.regex(),
 
 
 def names(figs):
@@ -89,4 +89,4 @@ def report_inputs(w):
 
 
 def report_claims(w):
-    return WF.report_claims(w.variant)
+    return WF.variants.report_claims(w.variant)

@@ -7,8 +7,8 @@
 
 rule variants_table:
     input:
-        claims=list(WF.variants_claims().values()),
-        compared=WF.twolane_tables(),
+        claims=list(WF.variants.claims().values()),
+        compared=WF.variants.compared_tables(),
     output:
         paths.VARIANTS_TABLE,
     log:
@@ -17,35 +17,35 @@ rule variants_table:
     conda:
         "../envs/nsos.yaml"
     params:
-        readings=list(WF.variants_claims()),
-        figure=WF.twolane_compared().get("figure", ""),
+        readings=list(WF.variants.claims()),
+        figure=WF.variants.compared().get("figure", ""),
         code=WF.report_hash,
     script:
         "../scripts/variants.py"
 
 
-if WF.twolane_compared():
+if WF.variants.compared():
 
     rule twolane_compare:
         input:
-            one=WF.twolane_compared()["one"],
-            two=WF.twolane_compared()["two"],
+            one=WF.variants.compared()["one"],
+            two=WF.variants.compared()["two"],
             provenance=paths.PROVENANCE,
         output:
-            pdf=WF.twolane_compared()["pdf"],
-            png=WF.twolane_compared()["png"],
+            pdf=WF.variants.compared()["pdf"],
+            png=WF.variants.compared()["png"],
         log:
             paths.log("variants", "twolane_compare"),
         localrule: True
         conda:
             "../envs/nsos.yaml"
         params:
-            code=WF.twolane_plot_hash,
+            code=WF.variants.plot_hash,
         script:
-            "../scripts/twolane_compare.py"
+            "../scripts/variants.py"
 
 
 rule variants:
     input:
-        WF.variants_targets(),
+        WF.variants.targets(),
     localrule: True

@@ -1,19 +1,32 @@
-"""results/variants.md: the paper's claims under each variant (readings of rule 2(II), the two-lane
-road), from their claims.json, and the regimes of NSOS against the two-lane road."""
+"""The variants target's own outputs: results/variants.md, the paper's claims under each variant
+(readings of rule 2(II), the two-lane road) from their claims.json with the regimes of NSOS against
+the two-lane road (rule variants_table), and the figure of NSOS against the two-lane road at
+matched (vmax, p, q), nsos.plots.twolane on one figure's tables (rule twolane_compare)."""
 
 import pandas as pd
 
-from nsos import report
+from nsos import provenance, report
 from nsos.io import atomic_path
-from nsos.report import twolane
 
 sm = snakemake  # noqa: F821 (snakemake injects it)
-claims = {r: report.load_claims(path) for r, path in zip(sm.params.readings, sm.input.claims, strict=True)}
-text = report.variants_markdown(claims)
-if sm.input.compared:
-    one, two = (pd.read_csv(p) for p in sm.input.compared)
-    text += "\n" + twolane.markdown(one, two, sm.params.figure)
-with atomic_path(sm.output[0]) as tmp:
-    tmp.write_text(text)
+if sm.rule == "twolane_compare":
+    from nsos.plots import twolane
+    from nsos.plotting import save, setup
+
+    setup()
+    fig = twolane.plot(pd.read_csv(sm.input.one), pd.read_csv(sm.input.two))
+    save(fig, sm.output.pdf, sm.output.png, provenance.load(sm.input.provenance))
+    line = f"drew {sm.output.png}"
+else:
+    from nsos.report import twolane
+
+    claims = {r: report.load_claims(path) for r, path in zip(sm.params.readings, sm.input.claims, strict=True)}
+    text = report.variants_markdown(claims)
+    if sm.input.compared:
+        one, two = (pd.read_csv(p) for p in sm.input.compared)
+        text += "\n" + twolane.markdown(one, two, sm.params.figure)
+    with atomic_path(sm.output[0]) as tmp:
+        tmp.write_text(text)
+    line = f"{len(claims)} variants: {', '.join(claims)}"
 with open(sm.log[0], "w") as log:
-    print(f"{len(claims)} variants: {', '.join(claims)}", file=log)
+    print(line, file=log)
