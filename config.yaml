@@ -56,6 +56,20 @@ vdr:
   lifetime: {grid: ["0.06:0.20:0.01"], steps: 20000, seeds: 32, every: 10}
   outflow: {N: 400, seeds: 512, detector: 100, skip: 10}   # a jam's outflow by a detector (nsos outflow)
 
+# --- emergent jams at the cruise-control limit (Nagel & Paczuski 1995; `snakemake -j2 jams`, docs/jams/) ---
+jams:
+  vmax: 5
+  p: 0.5
+  q: [0.25]                            # NSOS cases, each under every reading below (q = 0 always runs)
+  readings: [headway, gap, ns-failure]
+  outflow: {N: 1000, seeds: 16, detector: 100, skip: 10}
+  ring: {L: [1000, 4000, 16000], grid: ["0.04:0.16:0.01", "0.062:0.078:0.004"], steps: 40000, discard: 20000, seeds: 8}
+  lifetimes: {perturbations: 16000, vehicle: 30, distance: 400, tmax: 2000, tmin: 200, tmins: [10, 20, 50, 100, 200, 400],
+              controls: {L: 12000, rho: [0.05, 0.1], perturbations: 1000}}
+  noise: {L: 4000, rho: 0.08, steps: 282144, discard: 20000, interval: 16, sites: [0, 1000, 2000, 3000], seeds: 8,
+          band: [0.0001, 0.01]}                # band: cycles per step
+  spacetime: {seed: 0, steps: 400, cells: 400}
+
 # --- the theory beside the simulations (chosen; `snakemake -j2 theory` after `all`, docs/theory/) ---
 theory: {n: [1, 2, 3], n_overtaking: [1], tol: 1.0e-10, max_iter: 3000, L_extrapolate: 200}  # L_extrapolate: the second ring (1/L to the infinite one)
 

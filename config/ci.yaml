@@ -64,3 +64,11 @@ vdr:   # snakemake -j2 --configfile config/ci.yaml vdr: every part, small
   bootstrap: 20
   lifetime: {grid: ["0.1:0.14:0.04"], steps: 1000, seeds: 3, every: 10}
   outflow: {N: 40, seeds: 4, detector: 20, skip: 5}
+jams:   # snakemake -j2 --configfile config/ci.yaml jams: every part, small
+  q: [0.25]
+  readings: [headway, ns-failure]
+  outflow: {N: 200, seeds: 4}
+  ring: {L: [400, 800], grid: ["0.04:0.14:0.02"], steps: 4000, discard: 2000, seeds: 4}
+  lifetimes: {perturbations: 300, distance: 100, tmax: 500, tmin: 20, tmins: [10, 20, 50], controls: {L: 3000, perturbations: 50}}
+  noise: {L: 1000, rho: 0.08, steps: 34768, discard: 2000, sites: [0, 500], seeds: 3, band: [0.001, 0.02]}
+  spacetime: {steps: 100, cells: 150}

@@ -20,7 +20,7 @@ def test_every_study_folder_is_one_declared_study():
     import nsos.studies
 
     folders = {p.name for p in Path(nsos.studies.__file__).parent.iterdir() if (p / "declaration.py").is_file()}
-    assert set(STUDIES) == folders == {"followup", "vdr", "theory"}
+    assert set(STUDIES) == folders == {"followup", "jams", "vdr", "theory"}
     assert all(isinstance(S, Study) and S.name == name for name, S in STUDIES.items())
 
 
@@ -73,7 +73,7 @@ def test_publish_names_an_unknown_study_and_an_incomplete_run(tmp_path, monkeypa
     from nsos import cli
 
     assert cli.main(["publish", "bogus"]) == 2
-    assert "study='bogus' is invalid: one of followup, theory, vdr" in capsys.readouterr().err
+    assert f"study='bogus' is invalid: one of {', '.join(sorted(STUDIES))}" in capsys.readouterr().err
     monkeypatch.chdir(tmp_path)
     assert cli.main(["publish", "theory"]) == 2
     assert "missing results/theory/theory.md" in capsys.readouterr().err and not (tmp_path / "docs").exists()

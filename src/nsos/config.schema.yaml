@@ -186,6 +186,81 @@ properties:
           seeds: {type: integer, minimum: 2, default: 512, description: "seeds per case (a case costs about a second per 64 seeds)"}
           detector: {type: integer, minimum: 1, default: 100, description: "cells between the jam's front vehicle and the detector"}
           skip: {type: integer, minimum: 0, default: 10, description: "vehicles left out at each end of the jam (the front's start into the empty road, the jam's end)"}
+  jams:
+    type: object
+    description: "the `jams` target (not part of `all`): emergent jams at the cruise-control limit (Nagel & Paczuski 1995) — a jam's outflow against the closed ring's maximal flow, the lifetimes of the jams a perturbation of the outflow creates, the lamellar and the jammed regime, 1/f noise — and whether overtaking keeps them (docs/jams.md)"
+    default: {}
+    additionalProperties: false
+    properties:
+      vmax: {type: integer, minimum: 1, default: 5, description: "maximum velocity"}
+      p: {$ref: "#/definitions/prob", default: 0.5, description: "braking probability of a vehicle below vmax (one at vmax cruises: cruise control)"}
+      q: {$ref: "#/definitions/probs", default: [0.25], description: "the overtaking probabilities of the NSOS cases (q = 0, NS under cruise control, always runs)"}
+      readings: {type: array, items: {type: string}, minItems: 1, uniqueItems: true, default: [headway, gap, ns-failure], description: "the readings of rule 2(II) of the NSOS cases (nsos.readings.READINGS)"}
+      outflow:
+        type: object
+        description: "a compact jam released into an empty road, its outflow counted by a detector downstream (the method of nsos.outflow), per case and for NS without cruise control"
+        default: {}
+        additionalProperties: false
+        properties:
+          N: {type: integer, minimum: 4, default: 1000, description: "vehicles in the jam"}
+          seeds: {type: integer, minimum: 2, default: 16, description: "seeds per case"}
+          detector: {type: integer, minimum: 1, default: 100, description: "cells between the jam's front vehicle and the detector"}
+          skip: {type: integer, minimum: 0, default: 10, description: "vehicles left out at each end of the jam"}
+      ring:
+        type: object
+        description: "the closed ring's flow from the random start over a density grid, per ring length and case (J1's maximal flow, J3's regimes)"
+        default: {}
+        additionalProperties: false
+        properties:
+          L: {type: array, items: {type: integer, minimum: 10}, minItems: 1, default: [1000, 4000, 16000], description: "ring lengths, increasing; J1 and J3 are decided on the largest, the others show how the boundary moves with L"}
+          grid: {$ref: "#/definitions/grid", default: ["0.04:0.16:0.01", "0.062:0.078:0.004"], description: "densities (the second segment resolves the transition)"}
+          steps: {type: integer, minimum: 2, default: 40000, description: "steps per run"}
+          discard: {type: integer, minimum: 0, default: 20000, description: "unsampled first steps (< steps)"}
+          seeds: {type: integer, minimum: 2, default: 8, description: "seeds per density"}
+      lifetimes:
+        type: object
+        description: "the perturbation experiment (docs/jams.md): a vehicle of a jam's outflow stopped far downstream, the lifetime of the emergent jam it creates"
+        default: {}
+        additionalProperties: false
+        properties:
+          perturbations: {type: integer, minimum: 10, default: 16000, description: "perturbations (one run each, its own seed) per case"}
+          vehicle: {type: integer, minimum: 1, default: 30, description: "the perturbed vehicle's place behind the jam's front vehicle"}
+          distance: {type: integer, minimum: 1, default: 400, description: "cells beyond the jam's front at which it is stopped (once it cruises)"}
+          tmax: {type: integer, minimum: 10, default: 2000, description: "steps an emergent jam is followed (longer lives are censored) and the upper end of the fit"}
+          tmin: {type: integer, minimum: 1, default: 200, description: "the lower end of the fit of the exponent (docs/jams.md: 20 t_0, t_0 = vmax / (1 - p) the time a stopped vehicle alone needs to cruise again)"}
+          tmins: {type: array, items: {type: integer, minimum: 1}, minItems: 1, default: [10, 20, 50, 100, 200, 400], description: "the lower ends the report scans (how the exponent moves with the choice)"}
+          controls:
+            type: object
+            description: "homogeneous cruising rings perturbed the same way, below and above the critical density"
+            default: {}
+            additionalProperties: false
+            properties:
+              L: {type: integer, minimum: 10, default: 12000, description: "ring length"}
+              rho: {type: array, items: {type: number, exclusiveMinimum: 0, maximum: 1}, minItems: 1, default: [0.05, 0.1], description: "densities"}
+              perturbations: {type: integer, minimum: 10, default: 1000, description: "perturbations per density"}
+      noise:
+        type: object
+        description: "the power spectrum of the density at a detector on the closed ring (J4), per case"
+        default: {}
+        additionalProperties: false
+        properties:
+          L: {type: integer, minimum: 10, default: 4000, description: "ring length"}
+          rho: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.08, description: "density (the closed ring's jammed side, next to the transition)"}
+          steps: {type: integer, minimum: 2, default: 282144, description: "steps per run"}
+          discard: {type: integer, minimum: 0, default: 20000, description: "unsampled first steps (< steps)"}
+          interval: {type: integer, minimum: 1, default: 16, description: "steps per detector interval (the series' time unit)"}
+          sites: {type: array, items: {type: integer, minimum: 0}, minItems: 1, default: [0, 1000, 2000, 3000], description: "detector cells"}
+          seeds: {type: integer, minimum: 2, default: 8, description: "seeds"}
+          band: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 2, maxItems: 2, default: [0.0001, 0.01], description: "the fitted band of frequencies, cycles per step"}
+      spacetime:
+        type: object
+        description: "the figure of one emergent jam (NS under cruise control)"
+        default: {}
+        additionalProperties: false
+        properties:
+          seed: {type: integer, minimum: 0, default: 0, description: "the first seed tried (the first whose jam lives half the steps shown is drawn)"}
+          steps: {type: integer, minimum: 20, default: 400, description: "steps shown (10 before the perturbation)"}
+          cells: {type: integer, minimum: 10, default: 400, description: "cells shown behind the perturbed vehicle"}
   plan_cores: {type: integer, minimum: 1, default: 2, description: "cores the job layout is planned for: a curve whose one job would run longer than the predicted total work / plan_cores is split into runs of densities (then seeds), so that the critical path shrinks with the cores (nsos estimate --cores K); the results do not depend on it"}
   min_job_s: {type: number, minimum: 0, default: 30, description: "no layout splits a curve into jobs shorter than this on average (seconds predicted by nsos.costmodel): a shorter job spends about as long starting (interpreter, imports, numba cache; seconds more on a cluster) as it saves; the results do not depend on it"}
   threads: {type: integer, minimum: 1, default: 1, description: "threads of a simulation job: numba's thread count (snakemake threads:)"}

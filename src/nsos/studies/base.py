@@ -8,7 +8,7 @@ Where a study writes: its tables ``results/<name>/<stem>.csv``, its report's fil
 ``results/<name>/<file>``, its figures ``paper_figures/<name>/<figure>.{pdf,png}``, its published
 copy ``docs/<name>/`` (nsos.paths.study_*).  Its config section is ``<name>`` (validated by the
 config schema, then by its ``check``); its source hashes follow the imports of its ``modules``
-(nsos.sources, nsos.workflow.Workflow.study_hash).
+(nsos.sources, nsos.study_workflow.StudyWorkflow.hashes).
 """
 
 from __future__ import annotations
