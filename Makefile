@@ -87,7 +87,7 @@ bench: venv
 estimate: venv
 	$(VENV)/bin/nsos estimate --configfile config.yaml
 
-## make calibrate: the cost model's constants (src/nsos/costmodel.json) from the benchmark records of the last run
+## make calibrate: the cost model's constants (src/nsos/planning/costmodel.json) from the benchmark records of the last run
 calibrate: venv
 	$(VENV)/bin/nsos calibrate --configfile config.yaml --benchmarks results/benchmarks
 

@@ -8,7 +8,7 @@ the end, as is its numba cache unless NUMBA_CACHE_DIR is set); run_group of each
 times per point (L = 1000, vmax = 5, 100 lanes, rho = 0.1, 0.17, 0.5), and the median of the
 paired time ratios B/A is printed with both minima and whether the counters agree bit for bit.
 RMAX=150 (G_EVERY=10 by default) times the runs with g(r), as the workflow samples it.
-READINGS=1,2 times run_readings instead, the readings (indices into nsos.readings.READINGS) of a variants
+READINGS=1,2 times run_readings instead, the readings (indices into nsos.point.readings.READINGS) of a variants
 job in one group.  SITES=0,250,500,750 times run_detected instead (loop detectors at those cells,
 one-minute intervals, as the follow-up study's ring); RHOS=0.03,0.1 sets the densities.
 MODEL=twolane times the two-lane road's run_batch instead (the lanes' replicas as its replicas, one
@@ -33,8 +33,8 @@ for _pkg in ("ka", "kb"):
     for _m in ("lanes", "twolane", "openroad"):
         importlib.import_module(f"{_pkg}.{_m}")
 import numba; numba.set_num_threads(1)
-from nsos.params import kernel_point, stream_state, threshold
-from nsos.params import n_vehicles
+from nsos.point.params import kernel_point, stream_state, threshold
+from nsos.point.params import n_vehicles
 steps = int(os.environ.get("STEPS", "1000")); L = 1000; lanes = 100
 readings = np.array([int(k) for k in os.environ["READINGS"].split(",")], np.int64) if os.environ.get("READINGS") else None
 K = 1 if readings is None else len(readings)

@@ -20,7 +20,7 @@ import numba
 
 from nsos import Params
 from nsos import simulate_batch
-from nsos.bench import group_call, median_time, pin_to_cpu
+from nsos.planning.bench import group_call, median_time, pin_to_cpu
 
 STEPS = 4000
 

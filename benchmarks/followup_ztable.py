@@ -1,12 +1,12 @@
 """The follow-up study's report of two runs compared: every point of its JSON (ring points,
 exact-current calibration, phase boundaries) in units of σ, and the verdicts that moved
-(nsos.zscores).
+(nsos.analysis.zscores).
 
     python benchmarks/followup_ztable.py OLD NEW [--nested N_OLD,N_NEW]
 
 OLD and NEW are followup.json files (docs/followup/followup.json, results/followup/followup.json).
 With --nested the old ring run's seeds are the first N_OLD of the new one's N_NEW (more seeds on
-the same streams): its ring points are z-scored with the nested variance (nsos.zscores); the
+the same streams): its ring points are z-scored with the nested variance (nsos.analysis.zscores); the
 calibration and phase parts, whose seeds did not change, must then agree exactly or within the
 independent-runs z.  Prints a markdown table per part (points, exact and equal, exact and
 differing, mean, sd and largest |z|, share beyond 3σ), then every verdict that changed with the
@@ -19,7 +19,7 @@ import sys
 
 import pandas as pd
 
-from nsos import zscores
+from nsos.analysis import zscores
 
 
 def ring(doc):

@@ -5,7 +5,7 @@
 # Writes benchmarks/full_run.log (the target's: benchmarks/<target>_run.log; snakemake +
 # /usr/bin/time -v) and prints the summary tables.
 # The log is written to logs/ during the run and moved into place at the end, so that the
-# checkout stays clean while the provenance record of the run is taken (nsos.provenance).
+# checkout stays clean while the provenance record of the run is taken (nsos.point.provenance).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export PATH="$PWD/.venv/bin:$PATH"

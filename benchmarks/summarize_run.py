@@ -3,7 +3,7 @@
 Per figure: simulation jobs, vehicle-updates, summed job wall time (Snakemake `benchmark:` files),
 the kernel time inside the jobs (the 'done in' line of each job log) and so the start-up overhead
 (interpreter, imports, numba cache load) and its share; the peak resident memory of a job; and
-the kernels' speed inside the jobs per kind, beside what nsos.costmodel holds (``nsos calibrate``
+the kernels' speed inside the jobs per kind, beside what nsos.planning.costmodel holds (``nsos calibrate``
 fits those constants to the same benchmark files).
     python benchmarks/summarize_run.py [config.yaml] [total wall seconds]
 """
@@ -15,10 +15,11 @@ from pathlib import Path
 
 import pandas as pd
 
-from nsos import config as nsconfig
-from nsos import costmodel, paths
-from nsos.figures import FIGURES
-from nsos.plan import build
+from nsos.point import config as nsconfig
+from nsos.planning import costmodel
+from nsos.point import paths
+from nsos.drawing.figures import FIGURES
+from nsos.planning.plan import build
 
 cfgfile = sys.argv[1] if len(sys.argv) > 1 else "config.yaml"
 total_wall = float(sys.argv[2]) if len(sys.argv) > 2 else float("nan")
@@ -72,6 +73,6 @@ if total_wall == total_wall:
           f"simulation jobs {100 * all_s / (2 * total_wall):.0f}% of it")
 print()
 print("ns per vehicle-update inside the jobs (median over jobs; g(r) curves divided by "
-      f"G_COST_FACTOR = {costmodel.G_COST_FACTOR}), against nsos.costmodel:")
+      f"G_COST_FACTOR = {costmodel.G_COST_FACTOR}), against nsos.planning.costmodel:")
 for kd, xs in sorted(loaded.items()):
     print(f"  {kd}: {statistics.median(xs):.3f} ns over {len(xs)} jobs (cost model: {costmodel.LOADED_NS_PER_UPDATE[kd]})")

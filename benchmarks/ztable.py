@@ -1,5 +1,5 @@
 """Every table of two main runs compared point by point in units of their combined σ, and the
-report's verdicts of both (the performance issue's check of new random streams; nsos.zscores).
+report's verdicts of both (the performance issue's check of new random streams; nsos.analysis.zscores).
 
     python benchmarks/ztable.py OLD NEW        e.g.  python benchmarks/ztable.py docs results
 
@@ -18,7 +18,7 @@ import sys
 
 import pandas as pd
 
-from nsos import zscores
+from nsos.analysis import zscores
 
 
 def tables_dir(root):

@@ -1,9 +1,9 @@
-"""The fits and estimates of nsos.analysis on synthetic data with known answers."""
+"""The fits and estimates of nsos.analysis.fits on synthetic data with known answers."""
 
 import numpy as np
 import pytest
 
-from nsos import analysis
+from nsos.analysis import fits as analysis
 
 
 def test_mean_se():

@@ -10,7 +10,7 @@ import pytest
 
 import nsos
 from nsos import Params, ParameterError
-from nsos.plan import Curve
+from nsos.planning.plan import Curve
 
 #: every entry point that runs a point, and the name of its point argument
 ENTRY_POINTS = {"simulate": "P", "simulate_batch": "P", "simulate_readings": "P", "curve_frame": "P",
@@ -26,11 +26,11 @@ def test_each_entry_point_takes_the_point_and_at_most_six_more(name):
 
 
 def test_the_modules_are_not_shadowed_by_their_functions():
-    import nsos.detectors
-    import nsos.simulation
+    import nsos.runs.detectors
+    import nsos.runs.simulation
 
-    assert isinstance(nsos.simulation, types.ModuleType) and isinstance(nsos.detectors, types.ModuleType)
-    assert nsos.simulate is nsos.simulation.simulate and nsos.detect is nsos.detectors.detect
+    assert isinstance(nsos.runs.simulation, types.ModuleType) and isinstance(nsos.runs.detectors, types.ModuleType)
+    assert nsos.simulate is nsos.runs.simulation.simulate and nsos.detect is nsos.runs.detectors.detect
     assert callable(nsos.simulate) and not isinstance(nsos.simulate, types.ModuleType)
 
 
@@ -81,8 +81,8 @@ def test_record_follows_the_model():
 def test_every_curve_of_the_workflow_holds_the_point_its_job_rebuilds():
     """workflow/scripts/simulate.py rebuilds each job's point from its params (Curve.job_point and
     the block's densities); the point is the curve's own, under every variant of config.yaml."""
-    from nsos import config as nsconfig
-    from nsos.workflow import Workflow
+    from nsos.point import config as nsconfig
+    from nsos.pipeline.workflow import Workflow
 
     wf = Workflow(nsconfig.load("config.yaml"))
     curves = [c for plan in wf.plans.values() for c in plan.curves.values()]

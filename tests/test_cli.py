@@ -7,8 +7,9 @@ import sys
 import pytest
 
 from nsos import Params
-from nsos import cli, figures
-from nsos.simulation import CSV_COLUMNS
+from nsos import cli
+from nsos.drawing import figures
+from nsos.runs.simulation import CSV_COLUMNS
 
 
 def nsos(*args, **kw):
@@ -150,18 +151,18 @@ def test_outputs_are_as_readable_as_any_new_file(tmp_path):
 
     import pandas as pd
 
-    from nsos.io import UMASK, write_csv
+    from nsos.point.io import UMASK, write_csv
 
     write_csv(pd.DataFrame({"a": [1]}), tmp_path / "t.csv")
     assert stat.S_IMODE(os.stat(tmp_path / "t.csv").st_mode) == 0o666 & ~UMASK
 
 
 def test_every_point_field_has_its_flag_and_its_meaning():
-    """nsos.params.FIELD_HELP says what each field of Params means, and nsos simulate takes each field
+    """nsos.point.params.FIELD_HELP says what each field of Params means, and nsos simulate takes each field
     as a flag of that name with that help (but the ones the workflow sets, NOT_FLAGS)."""
     from dataclasses import fields
 
-    from nsos.params import FIELD_FLAGS, FIELD_HELP, NOT_FLAGS, Params
+    from nsos.point.params import FIELD_FLAGS, FIELD_HELP, NOT_FLAGS, Params
 
     names = [f.name for f in fields(Params)]
     assert set(FIELD_HELP) == set(names)

@@ -1,4 +1,4 @@
-"""The cost model's calibration (nsos.costmodel.fit_speeds, nsos calibrate) on synthetic benchmark
+"""The cost model's calibration (nsos.planning.costmodel.fit_speeds, nsos calibrate) on synthetic benchmark
 records whose constants are known, and `nsos compare` on two small trees."""
 
 import subprocess
@@ -7,9 +7,12 @@ from pathlib import Path
 
 import pytest
 
-from nsos import config as nsconfig
-from nsos import Params, costmodel, estimate, paths, plan
-from nsos.workflow import Workflow
+from nsos.point import config as nsconfig
+from nsos import Params
+from nsos.planning import costmodel, plan
+from nsos.pipeline import estimate
+from nsos.point import paths
+from nsos.pipeline.workflow import Workflow
 
 REPO = Path(__file__).resolve().parents[1]
 TRUE = {"det": 0.4, "ns": 0.9, "nsos": 2.1}
@@ -98,7 +101,7 @@ def test_compare_tells_identical_and_different_runs(tmp_path):
 
 
 def test_close_tables_needs_the_same_rows_columns_and_text(tmp_path):
-    from nsos.provenance import close_tables
+    from nsos.point.provenance import close_tables
 
     def t(name, text):
         (tmp_path / f"{name}.csv").write_text(text)

@@ -10,9 +10,9 @@ from hypothesis import strategies as st
 import reference_twolane
 from nsos import ParameterError, Params, record
 from nsos.kernels import decisions
-from nsos.params import kernel_point, stream_state, threshold
-from nsos.readings import READINGS
-from nsos.simulation import simulate, simulate_batch
+from nsos.point.params import kernel_point, stream_state, threshold
+from nsos.point.readings import READINGS
+from nsos.runs.simulation import simulate, simulate_batch
 
 
 def _same(a: dict, b: dict) -> bool:
@@ -44,7 +44,7 @@ def test_the_open_road_keeps_a_cruising_vehicle_at_vmax():
     from test_openroad import empty_road
 
     from nsos.kernels import openroad as kernel
-    from nsos.openroad import open_stream_state
+    from nsos.runs.openroad import open_stream_state
 
     L, vmax, p = 60, 5, 0.5
     for cruise, must_keep in ((True, True), (False, False)):
@@ -89,7 +89,7 @@ def test_two_lane_road_matches_reference_step_by_step(pt):
 def test_lanes_match_the_scalar_kernel(q, p0):
     """The structure-of-arrays lanes (every reading in one group) give each replica the scalar
     kernel's counters bit for bit under cruise control, with and without slow-to-start."""
-    from nsos.simulation import simulate_readings
+    from nsos.runs.simulation import simulate_readings
 
     ext = {"cruise": True, **({"p0": p0} if p0 is not None else {})}
     batch = simulate_readings(Params(200, 0.08, 5, 0.25, q, 300, 100, **ext),
@@ -164,8 +164,8 @@ def test_cli_takes_the_switch(tmp_path, capsys):
 def test_the_variant_runs_it():
     """The registered variant "cruise" sets the switch in every point: its curves carry it in their
     ids and their points, and its q = 0 curves are its own (cruise control changes NS too)."""
-    from nsos.plan import Curve
-    from nsos.variants import VARIANTS
+    from nsos.planning.plan import Curve
+    from nsos.point.variants import VARIANTS
 
     v = VARIANTS["cruise"]
     assert v.extensions({}) == (("cruise", True),) and not v.ns_at_q0

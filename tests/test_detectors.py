@@ -1,4 +1,4 @@
-"""Loop detectors (nsos.detection, nsos.detect, the open road's): exact results — deterministic free
+"""Loop detectors (nsos.runs.detection, nsos.detect, the open road's): exact results — deterministic free
 flow, the sums over every site of a ring and of an open road — the bit-identity of a run with and
 without detectors, the structure-of-arrays detectors against the scalar specification, and bad
 input."""
@@ -10,13 +10,13 @@ import pytest
 from nsos import open_point
 from nsos import cli
 from nsos import kernels
-from nsos.detectors import detect, detect_seeds
-from nsos.detection import accumulator, lookup
+from nsos.runs.detectors import detect, detect_seeds
+from nsos.runs.detection import accumulator, lookup
 from nsos.kernels import detectors
-from nsos.openroad import simulate_open
-from nsos.params import ParameterError, Params
-from nsos.readings import READINGS
-from nsos.simulation import simulate
+from nsos.runs.openroad import simulate_open
+from nsos.point.params import ParameterError, Params
+from nsos.point.readings import READINGS
+from nsos.runs.simulation import simulate
 
 
 def test_deterministic_free_flow_is_constant_and_exact():
@@ -196,7 +196,7 @@ def test_cli_followup_part_writes_its_tables(tmp_path):
 
 
 def test_followup_ring_case_is_named_when_unknown():
-    from nsos import config as nsconfig
+    from nsos.point import config as nsconfig
     from nsos.studies.followup import study
 
     fc = nsconfig.load("config/ci.yaml")["followup"]
@@ -208,7 +208,7 @@ def test_followup_ring_case_is_named_when_unknown():
 def test_followup_part_config_holds_only_what_the_part_reads():
     """A part's job takes only the keys its simulations read as its param: the ring's seeds are
     not the calibration's, the report's thresholds are no part's but tau_max."""
-    from nsos import config as nsconfig
+    from nsos.point import config as nsconfig
     from nsos.studies.followup import study
 
     fc = nsconfig.load("config/ci.yaml")["followup"]

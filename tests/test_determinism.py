@@ -11,8 +11,8 @@ import pytest
 
 from nsos import Params
 from nsos import simulate, simulate_batch
-from nsos.simulation import simulate_readings
-from nsos.readings import READINGS as RULES
+from nsos.runs.simulation import simulate_readings
+from nsos.point.readings import READINGS as RULES
 
 POINTS = [(0.1, 0.25, 0.0), (0.3, 0.25, 0.25), (0.6, 0.0, 0.5), (0.17, 0.008, 0.1)]
 
@@ -102,7 +102,7 @@ def test_small_rings_soa_equals_scalar(N, p, q, rule):
 
 
 def test_vector_width_does_not_change_results():
-    # kernels are integer code: 256- and 512-bit vectors (nsos.vector_width) must agree bit for bit
+    # kernels are integer code: 256- and 512-bit vectors (nsos.point.vector_width) must agree bit for bit
     # (on a CPU without AVX-512 both runs use the same code and this only checks the env switch)
     code = ("import json,nsos;rs=nsos.simulate_batch(nsos.Params(300,0.1,5,0.25,0.25,300,100,rmax=10),range(8),rhos=[0.1,0.3]);"
             "print(json.dumps([[r.row(), [int(x) for x in r.g]] for r in rs]))")
@@ -119,7 +119,7 @@ def test_vector_width_does_not_change_results():
                                              ("+sse2,+avx2,+avx512f", 32), ("+sse2,+avx", 32), ("+sse2", 16)])
 def test_vector_bytes_follow_the_cpu_features(monkeypatch, features, nbytes):
     # the groups are padded to whole vectors of this many bytes (kernels.lanes._group_width)
-    from nsos import vector_width
+    from nsos.point import vector_width
 
     monkeypatch.setenv("NUMBA_CPU_FEATURES", features)
     assert vector_width.vector_bytes() == nbytes
@@ -160,7 +160,7 @@ def test_g_of_r_of_the_lanes_equals_the_scalar_walk(L, rmax):
 def _det_group(L, N, vmax, steps, discard, seeds, rmax=0):
     """kernels.run_group for p = q = 0: (counters, steps simulated)."""
     from nsos import kernels
-    from nsos.params import kernel_point, stream_state
+    from nsos.point.params import kernel_point, stream_state
 
     st = [stream_state(L, N, vmax, 0.0, 0.0, s) for s in seeds]
     s0 = np.array([a for a, _ in st], np.uint64)
@@ -172,7 +172,7 @@ def _det_group(L, N, vmax, steps, discard, seeds, rmax=0):
 
 def _scalar_counters(L, N, vmax, steps, discard, seed):
     from nsos import kernels
-    from nsos.params import kernel_point, stream_state
+    from nsos.point.params import kernel_point, stream_state
 
     s0, s1 = stream_state(L, N, vmax, 0.0, 0.0, seed)
     c = np.zeros(kernels.N_COUNTERS, np.int64)
@@ -220,7 +220,7 @@ def test_int16_and_int32_lanes_agree(p, q):
     """run_group keeps the lanes in int16 when a run fits (layout.fits_int16); the int32 lanes of
     the same run give the same bits, and so does any padding of the group (lanes per vector)."""
     from nsos.kernels.lanes import layout, run as lanes
-    from nsos.params import kernel_point, stream_state
+    from nsos.point.params import kernel_point, stream_state
 
     L, N, vmax, steps, rmax = 300, 90, 5, 400, 12
     assert layout.fits_int16(L, vmax)
@@ -270,9 +270,9 @@ def test_every_lanes_entry_point_runs_one_compiled_kernel():
     # lanes._run_lanes with the same argument types, so a process compiles (or loads) it once per
     # integer width and reading argument; a slice or a literal argument would add a specialization
     # (docs/performance.md, "The test suite")
-    from nsos.detectors import detect_seeds
+    from nsos.runs.detectors import detect_seeds
     from nsos.kernels.lanes import layout, run as lanes
-    from nsos.params import kernel_point
+    from nsos.point.params import kernel_point
 
     L, vmax = 300, 5
     assert lanes.lane_type(L, vmax) is np.int16 and lanes.lane_type(400, 90) is np.int32

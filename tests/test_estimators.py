@@ -5,9 +5,13 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from nsos import analysis, grids, plan, report, workflow
-from nsos import config as nsconfig
-from nsos.figures import FIGURES
+from nsos.analysis import fits as analysis
+from nsos.point import grids
+from nsos.planning import plan
+from nsos import report
+from nsos.pipeline import workflow
+from nsos.point import config as nsconfig
+from nsos.drawing.figures import FIGURES
 
 REFINED = 1e-3  # relative resolution of the refined rate grid of analysis._best_exponentials
 

@@ -82,7 +82,7 @@ def test_transient_velocity_sum_every_start(start, p, p0):
 def test_start_speed_sum_by_hand():
     """L = 10, N = 4: cells 0, 2, 5, 7 with gaps 1, 2, 1, 2 -> speeds min(vmax, gap) sum to 6 (vmax = 5)
     and to 4 at vmax = 1; the random start and the jam stand."""
-    from nsos.observables import start_speed_sum
+    from nsos.runs.observables import start_speed_sum
 
     assert start_speed_sum(10, 4, 5, "homogeneous") == 6
     assert start_speed_sum(10, 4, 1, "homogeneous") == 4

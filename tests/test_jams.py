@@ -12,7 +12,7 @@ import pandas as pd
 import pytest
 
 from nsos import Params
-from nsos.params import ParameterError
+from nsos.point.params import ParameterError
 from nsos.studies.jams import report, study
 from nsos.studies.jams.emergent import CENSORED, DIED, MERGED, layout, perturb
 
@@ -152,7 +152,7 @@ def test_the_noise_calibration_tells_1_over_f_from_white_noise():
 
 @pytest.fixture()
 def jc():
-    from nsos.config import load
+    from nsos.point.config import load
 
     return load("config/ci.yaml")["jams"]
 

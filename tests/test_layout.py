@@ -1,13 +1,15 @@
-"""The job layout (nsos.plan.Plan.blocks): seed blocks split into density runs, then smaller seed
+"""The job layout (nsos.planning.plan.Plan.blocks): seed blocks split into density runs, then smaller seed
 blocks, when plan_cores asks for it; every (seed, density) of a curve in exactly one job."""
 
 import math
 
 import pytest
 
-from nsos import config as nsconfig
-from nsos import Params, costmodel, estimate, plan
-from nsos.figures import FIGURES
+from nsos.point import config as nsconfig
+from nsos import Params
+from nsos.planning import costmodel, plan
+from nsos.pipeline import estimate
+from nsos.drawing.figures import FIGURES
 
 
 def _plan(cores, path="config.yaml", **over):

@@ -1,5 +1,5 @@
 """The open road calibrated on exact results: at vmax = 1 it is the parallel-update TASEP, whose
-stationary current is exact in its three phases (nsos.openroad.tasep_current), for q = 0 and for
+stationary current is exact in its three phases (nsos.runs.openroad.tasep_current), for q = 0 and for
 NSOS under the ns-failure reading; and its invariants."""
 
 import re
@@ -10,8 +10,8 @@ import pytest
 from nsos import open_point
 from nsos import cli
 from nsos.kernels import openroad as kernel
-from nsos.openroad import extrapolate_current, open_stream_state, simulate_open, tasep_current
-from nsos.params import ParameterError, kernel_point
+from nsos.runs.openroad import extrapolate_current, open_stream_state, simulate_open, tasep_current
+from nsos.point.params import ParameterError, kernel_point
 
 P = 0.25  # hop probability 1 - p = 0.75: alpha_c = 0.5
 SEEDS = range(8)
@@ -116,8 +116,8 @@ def test_cli_writes_flow_and_density(tmp_path):
 def test_an_open_road_point_is_one_params_value():
     """The open road is a Params with boundary="open": its stream, kernel point and columns come from
     the value, simulate_open runs it and takes nothing else, and a ring point takes no boundary rates."""
-    from nsos.openroad import OPEN_COLUMNS
-    from nsos.params import Params
+    from nsos.runs.openroad import OPEN_COLUMNS
+    from nsos.point.params import Params
 
     P = open_point(100, 5, 0.25, 0.5, 0.6, 0.7, 400, 100, "gap", p0=0.5)
     assert P == Params(100, None, 5, 0.25, 0.5, 400, 100, rule="gap", boundary="open", alpha=0.6, beta=0.7, p0=0.5)
@@ -142,7 +142,7 @@ def test_an_open_road_point_is_one_params_value():
     ({"rmax": 3}, "rmax=3 does not apply"), ({"rule": "bogus"}, "rule='bogus' is invalid on the open road"),
     ({"discard": 400}, "discard=400"), ({"p0": 1.5}, "p0=1.5")])
 def test_a_bad_open_road_point_is_named(kw, needle):
-    from nsos.params import Params
+    from nsos.point.params import Params
 
     base = dict(L=100, rho=None, vmax=5, p=0.25, q=0.5, steps=400, discard=100, boundary="open", alpha=0.6, beta=0.7)
     with pytest.raises(ParameterError, match=re.escape(needle)):

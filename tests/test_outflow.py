@@ -1,4 +1,4 @@
-"""The outflow of a jam by a detector downstream (nsos.outflow; docs/model.md, "The outflow of a jam"):
+"""The outflow of a jam by a detector downstream (nsos.runs.outflow; docs/model.md, "The outflow of a jam"):
 exact at p = 0, counted by hand in the deterministic case, stationary over the jam's vehicles, and
 bad input named with exit 2."""
 
@@ -8,8 +8,8 @@ import sys
 
 import pytest
 
-from nsos.outflow import exact_outflow, jam_outflow, outflow_of, passage_times
-from nsos.params import ParameterError
+from nsos.runs.outflow import exact_outflow, jam_outflow, outflow_of, passage_times
+from nsos.point.params import ParameterError
 
 SEEDS = range(32)
 

@@ -1,4 +1,4 @@
-"""nsos.powerlaw: each estimator on cases with known answers — exact discrete power-law samples,
+"""nsos.analysis.powerlaw: each estimator on cases with known answers — exact discrete power-law samples,
 the first-return times of an unbiased random walk (exponent 3/2), synthetic 1/f^β noise — with the
 tolerance its σ gives (4σ), the σ itself against the spread of replicas, and the bias of fitting
 from too small a lower end, which is the calibration's point."""
@@ -6,7 +6,7 @@ from too small a lower end, which is the calibration's point."""
 import numpy as np
 import pytest
 
-from nsos import powerlaw
+from nsos.analysis import powerlaw
 
 
 def _discrete_samples(alpha, tmax, n, seed):

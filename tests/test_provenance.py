@@ -19,7 +19,9 @@ import pytest
 import yaml
 
 import nsos
-from nsos import figures, plotting, provenance, render
+from nsos.drawing import figures, plotting
+from nsos.point import provenance
+from nsos.pipeline import render
 
 REPO = Path(__file__).resolve().parents[1]
 PUBLISHED = REPO / "docs" / "results"
@@ -32,7 +34,7 @@ def test_citation_validates_against_the_cff_schema():
     jsonschema.validate(cff, schema)
     assert cff["version"] == nsos.__version__ and cff["license"] == "BSD-3-Clause"
     ref = cff["references"][0]
-    assert ref["doi"] == nsos.paper.DOI and ref["year"] == 2016
+    assert ref["doi"] == nsos.point.paper.DOI and ref["year"] == 2016
 
 
 def test_license_is_bsd_3_clause_with_the_projects_name():
@@ -185,7 +187,7 @@ def test_progress_bar_only_on_a_terminal_and_same_results():
 
 
 def test_published_study_files_map_to_the_run():
-    from nsos import paths
+    from nsos.point import paths
 
     from nsos.studies import STUDIES
 

@@ -1,4 +1,4 @@
-"""The figure registry (nsos.figures) and what derives from it: plan, tables, plots, the config
+"""The figure registry (nsos.drawing.figures) and what derives from it: plan, tables, plots, the config
 schema, the report's claims and the paper's numbers written once."""
 
 import re
@@ -10,10 +10,15 @@ import pytest
 import yaml
 
 from nsos import Params
-from nsos import config as nsconfig
-from nsos import figures, paper, plan, render, report, tables, workflow
-from nsos.io import write_csv
-from nsos.simulation import curve_frame
+from nsos.point import config as nsconfig
+from nsos.drawing import figures
+from nsos.point import paper
+from nsos.planning import plan
+from nsos.pipeline import render, workflow
+from nsos import report
+from nsos.analysis import tables
+from nsos.point.io import write_csv
+from nsos.runs.simulation import curve_frame
 
 REPO = Path(__file__).resolve().parents[1]
 CONFIGS = [REPO / "config.yaml", REPO / "config" / "ci.yaml"]
@@ -80,7 +85,7 @@ def test_every_entry_has_its_config_block_and_keys(path):
 
 
 def test_the_schema_requires_exactly_the_registry_blocks():
-    schema = yaml.safe_load((REPO / "src/nsos/config.schema.yaml").read_text())
+    schema = yaml.safe_load((REPO / "src/nsos/point/config.schema.yaml").read_text())
     blocks = schema["properties"]["figures"]
     assert sorted(blocks["required"]) == sorted(f.key for f in figures.FIGURES if f.source != "none")
     assert sorted(blocks["properties"]) == sorted(blocks["required"])
@@ -103,7 +108,7 @@ def _tracked_files():
 
 def test_a_slug_stands_only_in_the_registry_its_plot_and_docs():
     """Everything else derives file names from the registry."""
-    allowed = ("src/nsos/figures.py", "src/nsos/plots/", "docs/", "README.md")
+    allowed = ("src/nsos/drawing/figures.py", "src/nsos/drawing/plots/", "docs/", "README.md")
     for path in _tracked_files():
         rel = str(path.relative_to(REPO))
         measured = rel.startswith("benchmarks/") and path.suffix == ".log"  # recorded program output
@@ -117,7 +122,7 @@ def test_a_slug_stands_only_in_the_registry_its_plot_and_docs():
 
 
 def test_the_papers_numbers_are_written_once():
-    """The claims and plots read nsos.paper; none of its numbers is typed again in the package."""
+    """The claims and plots read nsos.point.paper; none of its numbers is typed again in the package."""
     numbers = [paper.Z, paper.MU, paper.XI[0.0], paper.XI[0.1]]  # the distinctive ones (3.5 is also a figure size)
     for path in (REPO / "src/nsos").rglob("*.py"):
         if path.name == "paper.py":

@@ -10,8 +10,9 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from nsos import paper, report
-from nsos.figures import fig_name
+from nsos.point import paper
+from nsos import report
+from nsos.drawing.figures import fig_name
 from nsos.report import checks
 
 CONFIG = {"L": 1000, "vmax": 5, "steps": 2000, "discard": 1000, "seeds": 50, "figures": {"fig09": {"L": [600]},

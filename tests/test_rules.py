@@ -8,8 +8,8 @@ from hypothesis import strategies as st
 import reference
 from nsos import Params
 from nsos import kernels
-from nsos.params import STARTS, kernel_point, n_vehicles, stream_state, threshold
-from nsos.readings import READINGS as RULES
+from nsos.point.params import STARTS, kernel_point, n_vehicles, stream_state, threshold
+from nsos.point.readings import READINGS as RULES
 
 
 def numba_trajectory(L, N, vmax, p, q, steps, seed, rule="headway", start="random", p0=None, cruise=False):

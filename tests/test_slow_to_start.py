@@ -15,12 +15,12 @@ import numpy as np
 import pytest
 
 from nsos import open_point
-from nsos.detectors import detect
-from nsos.detection import D_PASS
-from nsos.openroad import simulate_open
-from nsos.params import ParameterError, Params
+from nsos.runs.detectors import detect
+from nsos.runs.detection import D_PASS
+from nsos.runs.openroad import simulate_open
+from nsos.point.params import ParameterError, Params
 
-S = importlib.import_module("nsos.simulation")
+S = importlib.import_module("nsos.runs.simulation")
 
 
 def _key(r):
@@ -139,8 +139,8 @@ def test_p0_is_named_only_where_it_differs_from_p():
 
 
 def test_the_vdr_variant_takes_p0_from_its_config_and_owns_its_ns_curves():
-    from nsos.plan import Curve
-    from nsos.variants import VARIANTS
+    from nsos.planning.plan import Curve
+    from nsos.point.variants import VARIANTS
 
     v = VARIANTS["vdr"]
     assert v.extensions({}) == (("p0", 0.75),) and v.extensions({"variants": {"vdr": {"p0": 0.5}}}) == (("p0", 0.5),)

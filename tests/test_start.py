@@ -10,10 +10,10 @@ import pandas as pd
 import pytest
 
 from nsos import open_point
-from nsos.params import EXTENSIONS, ParameterError, Params, kernel_point
-from nsos.plan import Curve
+from nsos.point.params import EXTENSIONS, ParameterError, Params, kernel_point
+from nsos.planning.plan import Curve
 
-S = importlib.import_module("nsos.simulation")
+S = importlib.import_module("nsos.runs.simulation")
 
 
 def _key(r):

@@ -3,10 +3,10 @@ form a DAG of tables, the generic rules serve it, and a bad study name is named.
 
 import pytest
 
-from nsos import config as nsconfig
-from nsos import paths
+from nsos.point import config as nsconfig
+from nsos.point import paths
 from nsos.studies import STUDIES, Study
-from nsos.workflow import Workflow
+from nsos.pipeline.workflow import Workflow
 
 
 @pytest.fixture(scope="module")
@@ -62,7 +62,7 @@ def test_the_workflow_serves_each_study_from_its_declaration(cfg):
 
 
 def test_a_bad_study_setting_is_named_with_its_section(cfg):
-    from nsos.config import ConfigError
+    from nsos.point.config import ConfigError
 
     bad = {**cfg, "vdr": {**cfg["vdr"], "seeds": [2]}}
     with pytest.raises(ConfigError, match=r"vdr: vdr.seeds=\[2\]"):

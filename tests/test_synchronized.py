@@ -1,4 +1,4 @@
-"""The synchronized-flow estimators (nsos.synchronized) calibrated on synthetic series with known
+"""The synchronized-flow estimators (nsos.analysis.synchronized) calibrated on synthetic series with known
 answers, and the follow-up report's verdict logic on synthetic tables (nsos.studies.followup.report)."""
 
 import numpy as np
@@ -6,7 +6,7 @@ import pandas as pd
 import pytest
 
 from nsos.studies.followup import report
-from nsos.synchronized import (FREE, JAM, SYNC, autocorrelation, classify, cross_correlation, decide_sync,
+from nsos.analysis.synchronized import (FREE, JAM, SYNC, autocorrelation, classify, cross_correlation, decide_sync,
                                decoupled_width, density_jump, saturation)
 
 CRIT = {"cc_max": 0.3, "stopped_max": 0.05, "sigmas": 4, "tau_max": 5}

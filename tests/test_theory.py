@@ -12,7 +12,7 @@ import pytest
 from nsos import Params
 import nsos
 from nsos import cli
-from nsos.params import ParameterError
+from nsos.point.params import ParameterError
 from nsos.studies.theory import cluster_flow, exact_flow_vmax1
 
 RHOS = (0.05, 0.2, 0.35, 0.5, 0.65, 0.9)
@@ -101,7 +101,7 @@ def test_the_study_compares_each_curve_and_names_a_bad_config():
     curve finds its largest deviation, leaves unconverged points out and names them."""
     import pandas as pd
 
-    from nsos import config as nsconfig
+    from nsos.point import config as nsconfig
     from nsos.studies.theory import study
 
     cfg = nsconfig.load("config/ci.yaml", base="")

@@ -10,8 +10,8 @@ import reference_twolane
 from nsos import Params, record
 from nsos import cli
 from nsos.kernels import twolane
-from nsos.params import ParameterError, kernel_point, stream_state, threshold
-from nsos.simulation import simulate, simulate_batch
+from nsos.point.params import ParameterError, kernel_point, stream_state, threshold
+from nsos.runs.simulation import simulate, simulate_batch
 
 points = st.tuples(
     st.integers(2, 40),  # L

@@ -1,9 +1,10 @@
 """The claims table across readings of rule 2(II) (results/variants.md), from synthetic claims.json
 documents, and the readings' plans."""
 
-from nsos import config as nsconfig
-from nsos import plan, report
-from nsos.figures import FIGURES
+from nsos.point import config as nsconfig
+from nsos.planning import plan
+from nsos import report
+from nsos.drawing.figures import FIGURES
 
 
 def _claims(reading, verdicts, fmax_q1):

@@ -5,7 +5,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from nsos.params import ParameterError
+from nsos.point.params import ParameterError
 from nsos.studies.vdr import report, study
 
 

@@ -21,12 +21,13 @@ import pandas as pd
 import pytest
 import yaml
 
-from nsos import cli, figures, report
-from nsos import config as nsconfig
-from nsos import paths
+from nsos import cli, report
+from nsos.drawing import figures
+from nsos.point import config as nsconfig
+from nsos.point import paths
 from nsos.studies import STUDIES
 from nsos.studies.followup import study
-from nsos.workflow import Workflow
+from nsos.pipeline.workflow import Workflow
 
 pytestmark = pytest.mark.workflow
 
@@ -96,7 +97,7 @@ BAD_CONFIGS = [
     ({"seeds": 1}, "seeds"),
     ({"followup": {"ring": {"L": 300, "sites": [0, 300]}}}, "detector site 300"),  # a detector off the ring
     ({"followup": {"open": {"points": [[1.5, 0.5]]}}}, "followup.open.points.0.0"),  # alpha outside [0, 1]
-    ({"rule": "nosuch"}, "rule"),  # not a reading of rule 2(II) (nsos.readings)
+    ({"rule": "nosuch"}, "rule"),  # not a reading of rule 2(II) (nsos.point.readings)
     ({"variants": {"names": ["headway"], "figures": [3]}}, "variants.names"),  # the default is no variant
     ({"figures": {"fig05": {"p": 1.5, "q": [0.25], "grid": "fd"}}}, "p"),
     ({"grids": {"fd": ["0.02:0.30"]}}, "fd"),
@@ -128,7 +129,7 @@ def test_bad_config_is_named_by_the_workflows_check(patch, key):
         Workflow(nsconfig.validate(patched_ci(patch)))
 
 
-# one case of each kind of check: the schema, a cross-key check of nsos.workflow, the figure registry's
+# one case of each kind of check: the schema, a cross-key check of nsos.pipeline.workflow, the figure registry's
 @pytest.mark.parametrize("patch,key", [BAD_CONFIGS[0], BAD_CONFIGS[5], BAD_CONFIGS[-1]])
 def test_bad_config_is_rejected_before_any_job(tmp_path, patch, key):
     wd = make_copy(tmp_path / "wf")

@@ -1,16 +1,18 @@
-"""The workflow's logic (nsos.workflow.Workflow) without Snakemake: the merged plans of the readings,
+"""The workflow's logic (nsos.pipeline.workflow.Workflow) without Snakemake: the merged plans of the readings,
 each job's files and params, the layout check, signatures, priorities, targets; and the layout's
-floor (nsos.plan never splits a curve into jobs below the config's min_job_s on average)."""
+floor (nsos.planning.plan never splits a curve into jobs below the config's min_job_s on average)."""
 
 import re
 from pathlib import Path
 
 import pytest
 
-from nsos import config as nsconfig
-from nsos import costmodel, kernels, paths, plan, sources
-from nsos.figures import FIGURES, figure
-from nsos.workflow import CORE_SOURCES, Workflow
+from nsos.point import config as nsconfig
+from nsos.planning import costmodel, plan
+from nsos import kernels
+from nsos.point import paths, sources
+from nsos.drawing.figures import FIGURES, figure
+from nsos.pipeline.workflow import CORE_SOURCES, Workflow
 
 
 def _cfg(path="config/ci.yaml", **over):
@@ -108,9 +110,9 @@ def _kernel_closure(*entry: str) -> set[str]:
 
 def test_each_models_sources_are_the_kernels_it_executes():
     """A model's source hash covers exactly the kernel files its entry modules import, so an edit of
-    any other kernel file reruns none of its simulations (nsos.variants.Model.kernels, followed by
-    nsos.sources; checked here by a walk of the kernels' relative imports of its own)."""
-    from nsos.workflow import model_sources
+    any other kernel file reruns none of its simulations (nsos.point.variants.Model.kernels, followed by
+    nsos.point.sources; checked here by a walk of the kernels' relative imports of its own)."""
+    from nsos.pipeline.workflow import model_sources
 
     def kernel_files(model):
         return {f.removeprefix("kernels/") for f in model_sources(model) if f.startswith("kernels/")}
@@ -120,8 +122,8 @@ def test_each_models_sources_are_the_kernels_it_executes():
 
 
 def test_the_hashes_cover_the_sources_that_define_the_results(wf):
-    assert {"kernels/rules.py", "kernels/lanes/run.py", "kernels/decisions.py", "vector_width.py"} <= set(CORE_SOURCES)
-    assert {"readings.py", "variants.py", "params.py", "simulation.py", "observables.py"} <= set(CORE_SOURCES)
+    assert {"kernels/rules.py", "kernels/lanes/run.py", "kernels/decisions.py", "point/vector_width.py"} <= set(CORE_SOURCES)
+    assert {"point/readings.py", "point/variants.py", "point/params.py", "runs/simulation.py", "runs/observables.py"} <= set(CORE_SOURCES)
     assert "kernels/twolane.py" not in CORE_SOURCES
     assert len({wf.core_hash, wf.table_hash, wf.report_hash, wf.plot_hash(figure(3))}) == 4
     assert wf.plot_hash(figure(3)) != wf.plot_hash(figure(4))
@@ -255,8 +257,8 @@ def test_each_model_reruns_on_its_own_kernel(wf, monkeypatch):
 
 def test_a_study_param_does_not_depend_on_the_key_order_of_its_file():
     """Snakemake compares params including dict key order: a study section re-dumped with sorted
-    keys must give the same param (nsos.config.canonical), nested dicts and lists included."""
-    from nsos import config as nsconfig
+    keys must give the same param (nsos.point.config.canonical), nested dicts and lists included."""
+    from nsos.point import config as nsconfig
 
     a = {"ring": {"L": 300, "steps": 10, "series": {"q": [0.0], "p": 0.25}}, "seeds": 3, "pts": [{"y": 1, "x": 2}]}
     b = {"pts": [{"x": 2, "y": 1}], "seeds": 3, "ring": {"series": {"p": 0.25, "q": [0.0]}, "steps": 10, "L": 300}}
@@ -267,9 +269,9 @@ def test_a_study_param_does_not_depend_on_the_key_order_of_its_file():
 @pytest.mark.parametrize("key", ["L", "vmax", "steps", "discard"])
 def test_the_schema_takes_a_points_integer_keys_from_params(key):
     """The config keys named after a point's integer fields have the type and range that
-    nsos.params validates (nsos.fields.INT_RANGES): a value params refuses, the schema refuses,
+    nsos.point.params validates (nsos.point.fields.INT_RANGES): a value params refuses, the schema refuses,
     naming the key; where the workflow asks for more (L >= 10, steps >= 2) it only narrows them."""
-    from nsos.fields import INT_RANGES
+    from nsos.point.fields import INT_RANGES
 
     lo, hi = INT_RANGES[key]
     prop = nsconfig.schema()["properties"][key]
@@ -280,12 +282,12 @@ def test_the_schema_takes_a_points_integer_keys_from_params(key):
 
 
 def test_the_workflow_reads_the_figure_registries_without_importing_pyplot():
-    """Every snakemake invocation imports nsos.workflow (common.smk); the study figure registries it
+    """Every snakemake invocation imports nsos.pipeline.workflow (common.smk); the study figure registries it
     reads sit beside their drawing code, which imports pyplot and seaborn only when it draws."""
     import subprocess
     import sys
 
-    code = ("import sys, nsos.workflow; from nsos.studies.followup import plots; plots.figure('phase'); "
+    code = ("import sys, nsos.pipeline.workflow; from nsos.studies.followup import plots; plots.figure('phase'); "
             "print(sorted(m for m in ('matplotlib.pyplot', 'seaborn') if m in sys.modules))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
     assert out.strip() == "[]"
@@ -308,33 +310,33 @@ def _moved(wf, monkeypatch, name) -> set:
 
 
 @pytest.mark.parametrize("name,moves,stays", [
-    ("outflow.py", {"vdr", "vdr_report", "vdr_plot"}, {"followup", "theory", "nsos", "report"}),
-    ("synchronized.py", {"followup", "followup_report"}, {"vdr", "theory", "nsos", "followup_plot"}),
+    ("runs/outflow.py", {"vdr", "vdr_report", "vdr_plot"}, {"followup", "theory", "nsos", "report"}),
+    ("analysis/synchronized.py", {"followup", "followup_report"}, {"vdr", "theory", "nsos", "followup_plot"}),
     ("studies/theory/cluster.py", {"theory"}, {"followup", "vdr", "nsos", "theory_plot"}),
     ("kernels/openroad.py", {"followup"}, {"vdr", "theory", "nsos", "twolane"}),
-    ("vector_width.py", {"nsos", "twolane", "followup", "vdr", "theory"}, set()),
+    ("point/vector_width.py", {"nsos", "twolane", "followup", "vdr", "theory"}, set()),
     ("kernels/twolane.py", {"twolane"}, {"nsos"}),
     ("studies/vdr/plots.py", {"vdr_plot"}, {"vdr", "vdr_report", "followup_plot"}),
 ])
 def test_an_edit_reruns_the_studies_that_import_it(wf, monkeypatch, name, moves, stays):
     """Each study's simulations, report and figures hash what their entry module imports,
-    transitively (nsos.sources): an edit of a module moves the hashes of exactly the studies that
-    import it (the cases counted by hand: outflow.py is the slow-to-start study's, synchronized.py
+    transitively (nsos.point.sources): an edit of a module moves the hashes of exactly the studies that
+    import it (the cases counted by hand: runs/outflow.py is the slow-to-start study's, analysis/synchronized.py
     the follow-up's, the cluster theory the theory's, the open road's kernel only the follow-up's
-    simulations, vector_width.py, which the kernels import, everything that simulates)."""
+    simulations, point/vector_width.py, which the kernels import, everything that simulates)."""
     moved = _moved(wf, monkeypatch, name)
     assert moves <= moved and not stays & moved, moved
 
 
 def test_every_hash_moves_exactly_with_the_files_its_modules_import(wf, monkeypatch):
     """No hand list: for every file of the package, the hashes an edit moves are those whose entry
-    modules import it (nsos.sources.files), and the package's own __init__ moves none."""
-    from nsos import sources
+    modules import it (nsos.point.sources.files), and the package's own __init__ moves none."""
+    from nsos.point import sources
     from nsos.studies import STUDIES
-    from nsos.workflow import model_sources
+    from nsos.pipeline.workflow import model_sources
 
     files = {"nsos": set(model_sources("nsos")), "twolane": set(model_sources("twolane")),
-             "tables": set(sources.files(["nsos.tables"])), "report": set(sources.files(["nsos.report"]))}
+             "tables": set(sources.files(["nsos.analysis.tables"])), "report": set(sources.files(["nsos.report"]))}
     for S in STUDIES.values():
         for kind, module in S.modules.items():
             own = f"studies/{S.name}/declaration.py"  # the declaration calls the entry module

@@ -1,4 +1,4 @@
-"""nsos.zscores, the new-against-old check of the performance issue, calibrated on cases with known
+"""nsos.analysis.zscores, the new-against-old check of the performance issue, calibrated on cases with known
 answers: synthetic values with known standard errors (z ~ N(0, 1) exactly), a known shift, exact
 points, and two disjoint seed sets of the same NSOS sweep (the real case of two streams)."""
 
@@ -9,8 +9,8 @@ import pandas as pd
 import pytest
 
 from nsos import Params
-from nsos import tables, zscores
-from nsos.simulation import curve_frame
+from nsos.analysis import tables, zscores
+from nsos.runs.simulation import curve_frame
 
 
 def synthetic(n, shift=0.0, seed=1):

@@ -15,8 +15,8 @@ import numpy as np
 import pandas as pd
 
 from nsos import Params
-from nsos import analysis
-from nsos.simulation import simulate_batch
+from nsos.analysis import fits as analysis
+from nsos.runs.simulation import simulate_batch
 
 HERE = Path(__file__).parent
 QS = (0.0, 0.1, 0.3, 0.5)

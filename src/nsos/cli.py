@@ -8,11 +8,11 @@ import os
 import re
 import sys
 
-from . import paths
-from .detection import MINUTE
-from .params import EXTENSIONS, FIELD_FLAGS, FIELD_HELP, ParameterError, Params
-from .readings import DEFAULT, READINGS
-from .variants import DEFAULT_MODEL, MODELS
+from .point import paths
+from .runs.detection import MINUTE
+from .point.params import EXTENSIONS, FIELD_FLAGS, FIELD_HELP, ParameterError, Params
+from .point.readings import DEFAULT, READINGS
+from .point.variants import DEFAULT_MODEL, MODELS
 
 
 class _Parser(argparse.ArgumentParser):
@@ -40,8 +40,8 @@ def parse_seeds(text: str) -> list[int]:
 
 def parse_rhos(text: str) -> list[float]:
     """'0.3', '0.1,0.2', 'start:stop:step' (stop included when it lies on the grid), or a comma list
-    of these: the densities of ``nsos.grids.expand_grid``, sorted, each once."""
-    from .grids import expand_grid
+    of these: the densities of ``nsos.point.grids.expand_grid``, sorted, each once."""
+    from .point.grids import expand_grid
 
     try:
         return expand_grid([t if ":" in t else float(t) for t in text.split(",")])
@@ -51,7 +51,7 @@ def parse_rhos(text: str) -> list[float]:
 
 
 def parse_sites(text: str) -> list[int]:
-    """'0,250,500' -> detector sites (checked against the road by nsos.detection.check_detectors)."""
+    """'0,250,500' -> detector sites (checked against the road by nsos.runs.detection.check_detectors)."""
     try:
         return [int(t) for t in text.split(",")]
     except ValueError:
@@ -77,7 +77,7 @@ def _detector_args(a) -> list[int] | None:
 def _write_series(frames, out: str) -> None:
     import pandas as pd
 
-    from .io import write_csv
+    from .point.io import write_csv
 
     df = pd.concat(frames, ignore_index=True)
     write_csv(df, out)
@@ -100,7 +100,7 @@ SPACETIME_FIELDS = ("L", "rho", "vmax", "p", "q", "steps", "rule", *EXTENSIONS)
 
 
 def _add_point_args(p, defaults, names=tuple(FIELD_FLAGS)):
-    """The flags of a point's fields ``names`` (nsos.params.FIELD_FLAGS: type, default, choices;
+    """The flags of a point's fields ``names`` (nsos.point.params.FIELD_FLAGS: type, default, choices;
     FIELD_HELP: what each means); ``defaults`` overrides the defaults of this command."""
     for name in names:
         typ, default, choices = FIELD_FLAGS[name]
@@ -109,13 +109,13 @@ def _add_point_args(p, defaults, names=tuple(FIELD_FLAGS)):
 
 
 def _extensions(a) -> dict:
-    """The extension parameters given on the command line, by name (nsos.params.EXTENSIONS)."""
+    """The extension parameters given on the command line, by name (nsos.point.params.EXTENSIONS)."""
     return {name: getattr(a, name) for name in EXTENSIONS if getattr(a, name, None) is not None}
 
 
 def _write_rows(df, out: str) -> int:
     """``nsos simulate``'s table to ``out`` (atomically) or, for '-', to stdout."""
-    from .io import write_csv
+    from .point.io import write_csv
 
     if out == "-":
         df.to_csv(sys.stdout, index=False)
@@ -128,8 +128,8 @@ def _write_rows(df, out: str) -> int:
 def _cmd_simulate_open(a) -> int:
     import pandas as pd
 
-    from .detection import check_detectors
-    from .openroad import OPEN_COLUMNS, open_point, simulate_open
+    from .runs.detection import check_detectors
+    from .runs.openroad import OPEN_COLUMNS, open_point, simulate_open
 
     if a.rho is not None:
         raise ParameterError(f"--rho {a.rho} does not apply to --boundary open: the road starts empty and its "
@@ -163,7 +163,7 @@ def _cmd_simulate_open(a) -> int:
 
 
 def _cmd_simulate(a) -> int:
-    from .simulation import curve_frame, table_columns
+    from .runs.simulation import curve_frame, table_columns
 
     if a.boundary == "open":
         return _cmd_simulate_open(a)
@@ -192,11 +192,11 @@ def _cmd_simulate(a) -> int:
 
 
 def _simulate_detectors(a, points, seeds, sites, columns) -> int:
-    """The ring with detectors: one run per (rho, seed) (nsos.detectors); the same rows as without."""
+    """The ring with detectors: one run per (rho, seed) (nsos.runs.detectors); the same rows as without."""
     import pandas as pd
 
-    from .detection import SERIES_COLUMNS, check_detectors
-    from .detectors import detect
+    from .runs.detection import SERIES_COLUMNS, check_detectors
+    from .runs.detectors import detect
     check_detectors(sites, a.interval, a.L, points[0].T)
     rows, series = [], []
     with progress(None, "nsos simulate: runs", total=len(points) * len(seeds)) as bar:
@@ -212,8 +212,8 @@ def _simulate_detectors(a, points, seeds, sites, columns) -> int:
 
 
 def _cmd_spacetime(a) -> int:
-    from .simulation import record
-    from .spacetime import render
+    from .runs.simulation import record
+    from .runs.spacetime import render
 
     rhos = parse_rhos(a.rho)
     if len(rhos) != 1:
@@ -229,20 +229,21 @@ def _cmd_spacetime(a) -> int:
 
 
 def _cmd_bench(a) -> int:
-    from . import bench
+    from .planning import bench
 
     return bench.main(quick=a.quick, reference=not a.no_reference, cpu=a.cpu)
 
 
 def _cmd_estimate(a) -> int:
-    from . import estimate
+    from .pipeline import estimate
 
     return estimate.main(a.configfile, a.ns_per_update, a.cores, progress=progress, plan_cores=a.plan_cores,
                          base=a.base)
 
 
 def _cmd_calibrate(a) -> int:
-    from . import costmodel, estimate
+    from .planning import costmodel
+    from .pipeline import estimate
 
     c = estimate.calibrate(a.configfile, a.benchmarks, base=a.base, write=not a.dry_run, source=a.source)
     print(f"ns per vehicle-update {c['ns_per_update']}, g(r) factor {c['g_cost_factor']}, job start-up "
@@ -253,7 +254,7 @@ def _cmd_calibrate(a) -> int:
 
 
 def _cmd_compare(a) -> int:
-    from .provenance import CLOSE_RTOL, compare_published, compare_trees
+    from .point.provenance import CLOSE_RTOL, compare_published, compare_trees
 
     for d in (a.a, a.b):
         if not os.path.isdir(d):
@@ -304,9 +305,9 @@ def _cmd_followup(a) -> int:
     """The follow-up study without Snakemake: its parts' tables, then its report and figures."""
     from pathlib import Path
 
-    from . import config as nsconfig
+    from .point import config as nsconfig
     from .studies.followup import plots, render, study
-    from .io import write_csv
+    from .point.io import write_csv
 
     cfg = nsconfig.load(a.configfile, a.base)
     fc = cfg["followup"]
@@ -332,7 +333,7 @@ def _cmd_followup(a) -> int:
 
 
 def _cmd_render(a) -> int:
-    from .render import from_tables
+    from .pipeline.render import from_tables
 
     numbers = None if a.figure is None else [a.figure]
     try:
@@ -378,7 +379,7 @@ def _floats(name: str, text: str) -> list[float]:
 
 
 def _cmd_outflow(a) -> int:
-    from .outflow import outflow_frame
+    from .runs.outflow import outflow_frame
 
     rules = list(READINGS) if a.rule == "all" else a.rule.split(",")
     points = [{"N": a.N, "vmax": a.vmax, "p": a.p, "q": q, "p0": p0}
@@ -434,7 +435,7 @@ def build_parser() -> argparse.ArgumentParser:
                    help="the job layout's plan_cores (default: --cores, as --config plan_cores=K gives the workflow)")
     e.set_defaults(func=_cmd_estimate)
 
-    c = sub.add_parser("calibrate", help="fit the cost model (src/nsos/costmodel.json) to a run's benchmark records")
+    c = sub.add_parser("calibrate", help="fit the cost model (src/nsos/planning/costmodel.json) to a run's benchmark records")
     c.add_argument("--configfile", default="config.yaml", help="the config of the run (merged into config.yaml)")
     c.add_argument("--base", default=None, help=argparse.SUPPRESS)
     c.add_argument("--benchmarks", default=f"{paths.RESULTS}/benchmarks", help="the run's benchmark folder")

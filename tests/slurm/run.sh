@@ -218,7 +218,7 @@ say "the cluster ran $cluster_jobs simulation jobs, the local run $local_jobs"
 for d in results/tables results/analysis; do
   diff -r -x provenance.json "$WORK/local/$d" "$WORK/cluster/$d" >/dev/null || die "$d differ between local and cluster runs"
 done
-same() { python -c "import sys; from nsos.provenance import same_output; sys.exit(not same_output('$1', '$2'))"; }
+same() { python -c "import sys; from nsos.point.provenance import same_output; sys.exit(not same_output('$1', '$2'))"; }
 same "$WORK/local/results/reproduction.md" "$WORK/cluster/results/reproduction.md" || die "reproduction.md differs"
 for f in "$WORK"/local/paper_figures/*; do
   same "$f" "$WORK/cluster/paper_figures/$(basename "$f")" || die "$(basename "$f") differs"
@@ -228,7 +228,9 @@ say "tables, fits, report and all $(ls "$WORK"/local/paper_figures | wc -l) figu
 # ---- a failing simulation job: reported, bounded, and only it is redone ---------------------------
 copy_repo "$WORK/fail"
 read -r T1 T2 FAIL < <(cd "$WORK/fail" && python -c "
-from nsos import config, figures, plan
+from nsos.point import config
+from nsos.drawing import figures
+from nsos.planning import plan
 c = config.load('config/ci.yaml')
 print(figures.figure(8).table_path, figures.figure(10).table_path, plan.build(c, figures.FIGURES).figure_curves[8][0])")
 say "failing on purpose: every simulate job of curve $FAIL (NSOS_FAIL_CURVE and tests/slurm/fail_on_purpose on PYTHONPATH, inherited by the SLURM jobs)"

@@ -1,5 +1,5 @@
 # Stage 2: one table per figure (mean, standard error, seeds per point) from the simulations, under
-# the reading of the output prefix {variant} (nsos.paths), and Fig. 2's space-time record.  Which
+# the reading of the output prefix {variant} (nsos.point.paths), and Fig. 2's space-time record.  Which
 # figure goes where comes from the registry.
 
 

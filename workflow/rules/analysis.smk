@@ -1,5 +1,5 @@
 # Stage 3: the figures with fits (tau peaks and scaling exponents, correlation lengths) and the
-# reproduction report with its claims as data, per reading ({variant}, nsos.paths).
+# reproduction report with its claims as data, per reading ({variant}, nsos.point.paths).
 
 
 use rule table as analyse with:

@@ -1,12 +1,12 @@
-# The workflow's logic is nsos.workflow.Workflow's (tested without Snakemake): this file validates
+# The workflow's logic is nsos.pipeline.workflow.Workflow's (tested without Snakemake): this file validates
 # the config, builds the Workflow and hands its answers to the rules as input functions.
 import os
 import sys
 from pathlib import Path
 
-from nsos import config as nsconfig
-from nsos import paths
-from nsos.workflow import Workflow
+from nsos.point import config as nsconfig
+from nsos.point import paths
+from nsos.pipeline.workflow import Workflow
 
 sys.path.insert(0, str(Path(workflow.basedir) / "workflow" / "lib"))
 from locks import clear_stale_locks  # workflow infrastructure, not physics
@@ -18,7 +18,7 @@ clear_stale_locks(os.getcwd())
 
 try:
     WF = Workflow(nsconfig.validate(config))
-except ValueError as e:  # nsos.config.ConfigError names the key
+except ValueError as e:  # nsos.point.config.ConfigError names the key
     raise WorkflowError(str(e))
 
 FIGURES = WF.figures

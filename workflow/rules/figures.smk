@@ -1,7 +1,7 @@
-# Stage 4: one rule per figure of the registry (nsos.figures), named fig01 ... fig14, each reading
+# Stage 4: one rule per figure of the registry (nsos.drawing.figures), named fig01 ... fig14, each reading
 # only its own table (and fit) and the config keys its plot declares; its code param hashes the
 # shared style and its own plot module.  A figure drawn from simulations takes the reading's
-# output prefix {variant} (nsos.paths): "" for `all`, variants/<reading>/ for `variants`.
+# output prefix {variant} (nsos.point.paths): "" for `all`, variants/<reading>/ for `variants`.
 
 
 for fig in FIGURES:

@@ -1,5 +1,5 @@
 # Stage 1: the simulation fan-out, one job per (curve, seed block), and the provenance record of
-# the run (rerun when the simulations change, nsos.provenance).
+# the run (rerun when the simulations change, nsos.point.provenance).
 
 
 rule provenance:
@@ -83,7 +83,7 @@ rule simulate:
 
 
 # A q > 0 curve's block under every other reading in one job: the readings share their random
-# numbers and advance in one group as many times as wide (nsos.simulation.curve_frames),
+# numbers and advance in one group as many times as wide (nsos.runs.simulation.curve_frames),
 # bit-identical to one job per reading (tests/test_determinism.py) and faster than those jobs
 # (docs/performance.md).  Their kernels compile apart from the main run's, once, after those.
 if WF.fused:

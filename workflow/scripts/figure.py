@@ -1,8 +1,10 @@
-"""One figure of the registry (nsos.figures) from its tables; stderr goes to the rule's log."""
+"""One figure of the registry (nsos.drawing.figures) from its tables; stderr goes to the rule's log."""
 
 import contextlib
 
-from nsos import figures, provenance, render
+from nsos.drawing import figures
+from nsos.point import provenance
+from nsos.pipeline import render
 
 sm = snakemake  # noqa: F821 (snakemake injects it)
 with open(sm.log[0], "w") as log, contextlib.redirect_stderr(log):

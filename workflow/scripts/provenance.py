@@ -2,9 +2,9 @@
 
 It reads the whole config through ``snakemake.config`` on purpose: only the simulations' signature
 is a param, so the record is made again when the simulations change, not when an analysis or
-plot key does (those rerun their own rules, nsos.figures)."""
+plot key does (those rerun their own rules, nsos.drawing.figures)."""
 
-from nsos import provenance
+from nsos.point import provenance
 
 sm = snakemake  # noqa: F821 (snakemake injects it)
 record = provenance.collect(dict(sm.config))

@@ -3,7 +3,8 @@ reproduced value and a verdict (results/{variant}reproduction.md, results/{varia
 
 from pathlib import Path
 
-from nsos import paths, provenance, report
+from nsos.point import paths, provenance
+from nsos import report
 
 sm = snakemake  # noqa: F821 (snakemake injects it)
 # a variant that simulates no fitted figure (the two-lane road) has no fits: its folder by name

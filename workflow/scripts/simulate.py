@@ -8,13 +8,14 @@ curve accumulates g(r)).  Progress goes to the job's log.
 
 import time
 
-from nsos import Params, simulation
-from nsos.io import write_csv
+from nsos import Params
+from nsos.runs import simulation
+from nsos.point.io import write_csv
 
 sm = snakemake  # noqa: F821 (snakemake injects it)
 pt, seeds = dict(sm.params.point), list(sm.params.seeds)
 rhos, g_every, rules = pt.pop("rhos"), pt.pop("g_every"), pt.pop("rules", None)
-P = Params(rho=rhos[0], **pt)  # the curve's point (nsos.plan.Curve.job_point)
+P = Params(rho=rhos[0], **pt)  # the curve's point (nsos.planning.plan.Curve.job_point)
 fused, rules = rules is not None, rules or [P.rule]
 with open(sm.log[0], "w") as log:
     t0 = time.perf_counter()

@@ -1,7 +1,7 @@
 """One figure of a study beyond the paper (nsos.studies) from its tables, its report's files and the
 provenance record."""
 
-from nsos import provenance
+from nsos.point import provenance
 from nsos.studies import STUDIES
 
 import pandas as pd

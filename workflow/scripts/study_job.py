@@ -7,8 +7,8 @@ from pathlib import Path
 
 import pandas as pd
 
-from nsos import paths
-from nsos.io import write_csv
+from nsos.point import paths
+from nsos.point.io import write_csv
 from nsos.studies import STUDIES
 
 sm = snakemake  # noqa: F821 (snakemake injects it)

@@ -1,7 +1,7 @@
 """The report of a study beyond the paper (nsos.studies) from its final tables and the provenance
 record: its report's files, in the order of its outputs."""
 
-from nsos import provenance
+from nsos.point import provenance
 from nsos.studies import STUDIES
 
 import pandas as pd

@@ -4,8 +4,8 @@ import contextlib
 
 import pandas as pd
 
-from nsos import figures
-from nsos.io import write_csv
+from nsos.drawing import figures
+from nsos.point.io import write_csv
 
 sm = snakemake  # noqa: F821 (snakemake injects it)
 with open(sm.log[0], "w") as log, contextlib.redirect_stderr(log):

@@ -1,17 +1,18 @@
 """The variants target's own outputs: results/variants.md, the paper's claims under each variant
 (readings of rule 2(II), the two-lane road) from their claims.json with the regimes of NSOS against
 the two-lane road (rule variants_table), and the figure of NSOS against the two-lane road at
-matched (vmax, p, q), nsos.plots.twolane on one figure's tables (rule twolane_compare)."""
+matched (vmax, p, q), nsos.drawing.plots.twolane on one figure's tables (rule twolane_compare)."""
 
 import pandas as pd
 
-from nsos import provenance, report
-from nsos.io import atomic_path
+from nsos.point import provenance
+from nsos import report
+from nsos.point.io import atomic_path
 
 sm = snakemake  # noqa: F821 (snakemake injects it)
 if sm.rule == "twolane_compare":
-    from nsos.plots import twolane
-    from nsos.plotting import save, setup
+    from nsos.drawing.plots import twolane
+    from nsos.drawing.plotting import save, setup
 
     setup()
     fig = twolane.plot(pd.read_csv(sm.input.one), pd.read_csv(sm.input.two))

@@ -1,7 +1,7 @@
 """Compile every numba kernel once into NUMBA_CACHE_DIR before the simulation fan-out, so that
 parallel jobs load the cache instead of compiling (and racing to write it) at the same time.
 With params.readings: the kernels of several readings in one group (rule simulate_readings, the
-`variants` target only), after the others; with params.model: that model's kernels (nsos.variants);
+`variants` target only), after the others; with params.model: that model's kernels (nsos.point.variants);
 with params.study: what that study's jobs run (nsos.studies.base.Study.warm).
 Both integer widths of the lanes: a ring with L * vmax > 32767 (Fig. 9's largest) runs the int32
 lanes, which compile apart from the int16 ones (kernels.lanes.lane_type)."""

@@ -12,17 +12,17 @@
                 by every kernel, which owns only its layout, boundary and counting
   counters.py   the counters of a ring replica and how a step adds to them, shared by all
   twolane.py    the two-lane road (a driving and a passing lane), one replica per numba task
-  openroad.py   NS and NSOS between an entrance and an exit (the open road), one replica, with
+  runs/openroad.py   NS and NSOS between an entrance and an exit (the open road), one replica, with
                 its loop detectors
-  detectors.py  virtual loop detectors on the ring (rules.py's replica, its state read after each
+  runs/detectors.py  virtual loop detectors on the ring (rules.py's replica, its state read after each
                 step): the specification of the lanes' detectors (lanes.run_detected)
   reference.py  a plain baseline implementation, only for ``nsos bench``'s speed comparison
 
 The entry points the API and the tools of benchmarks/ call are the ones exported here (and each
 model's ``run_replica``/``run_batch``); the lanes' are Python functions that choose the integer
 type and run the one numba function ``lanes.run._run_lanes``, the groups of a batch on threads.  The
-files each model's results depend on are what the modules of its ``nsos.variants.Model.kernels``
-import (nsos.sources).
+files each model's results depend on are what the modules of its ``nsos.point.variants.Model.kernels``
+import (nsos.point.sources).
 """
 from .counters import C_DRAWS, C_PAIRS, C_SUCCESS, C_VSUM, C_VSUM_TRANSIENT, N_COUNTERS
 from .lanes import run_batch, run_group, run_readings

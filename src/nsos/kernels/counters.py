@@ -1,4 +1,4 @@
-"""The counters of a ring replica, summed over a run (``observables.py`` builds the observables from
+"""The counters of a ring replica, summed over a run (``runs/observables.py`` builds the observables from
 them), and how one step adds to them: shared by every kernel of the ring and the two-lane road; and
 the fields of a loop detector's per-interval aggregate (docs/model.md, "Detectors"), shared by the
 ring's kernels (``rules.py``, ``lanes/``) and the open road's, with what a detector on the ring
@@ -13,7 +13,7 @@ C_DRAWS = 3  # overtaker draws in the sampled steps                        -> S,
 C_SUCCESS = 4  # successful overtakes in the sampled steps                 -> S, eq. (4)
 N_COUNTERS = 5
 
-# acc[k, d, field] of interval k at detector d (nsos.detection builds the observables from them)
+# acc[k, d, field] of interval k at detector d (nsos.runs.detection builds the observables from them)
 D_OCC = 0  # steps after which the cell is occupied
 D_STOPPED = 1  # steps after which a standing vehicle (v = 0) occupies it
 D_PASS = 2  # D_PASS + v - 1: vehicles that crossed the detector's bond with speed v (>= 1)

@@ -5,7 +5,7 @@ vehicle's 64-bit draw decides what, how a probability is compared, the flag byte
 structure-of-arrays rows read, and when a point draws no random number at all.
 
 Every kernel -- the scalar ring (``rules.py``, the specification), the structure-of-arrays lanes
-(``lanes/``), the two-lane road (``twolane.py``) and the open road (``openroad.py``) -- calls these
+(``lanes/``), the two-lane road (``twolane.py``) and the open road (``runs/openroad.py``) -- calls these
 functions and writes no rule line of its own; a kernel owns its layout, its boundary and its
 counting.  They are inlined (``inline="always"``: numba copies them into the caller before it
 types it, so the lanes' row loops still vectorise), and the arithmetic ones take the caller's
@@ -19,7 +19,7 @@ open road's exit).
 
 A point reaches every kernel as one ``params.KernelPoint`` (``params.Params.kernel_point``): the
 thresholds of its probabilities and the code of its start configuration, so that a new parameter of
-the decisions is one more entry of ``nsos.extensions`` and a change here, and the kernels that never
+the decisions is one more entry of ``nsos.point.extensions`` and a change here, and the kernels that never
 read it need no edit.  The random braking is velocity-dependent (slow-to-start, Barlovic et al.
 1998): every kernel asks :func:`brake_threshold` with the vehicle's velocity at the start of the
 step, p0 for a standing vehicle (v = 0), p for a moving one; p0 = p is the NS and NSOS braking bit
@@ -29,10 +29,10 @@ for bit.
 import numpy as np
 from numba import int64, njit, uint64
 
-from nsos.readings import READINGS  # absolute: benchmarks/ab_kernels.py loads this folder as a package of its own
-from nsos.vector_width import has_avx512
+from nsos.point.readings import READINGS  # absolute: benchmarks/ab_kernels.py loads this folder as a package of its own
+from nsos.point.vector_width import has_avx512
 
-#: the kernels take a reading of rule 2(II) (nsos.readings) as its index in READINGS
+#: the kernels take a reading of rule 2(II) (nsos.point.readings) as its index in READINGS
 RULE_HEADWAY, RULE_GAP, RULE_NS_FAILURE = (READINGS.index(r) for r in ("headway", "gap", "ns-failure"))
 #: the integer type of the kernels that keep their state in int64 (the lanes pass int16 or int32)
 I64 = int64

@@ -9,7 +9,7 @@ point, seed) and never on batching or thread count.
 
 from numba import njit, uint64
 
-from nsos.params import STARTS  # absolute: benchmarks/ab_kernels.py loads this folder as a package of its own
+from nsos.point.params import STARTS  # absolute: benchmarks/ab_kernels.py loads this folder as a package of its own
 
 #: the kernels take a start configuration (params.STARTS) as its index
 START_RANDOM, START_HOMOGENEOUS, START_JAM = (STARTS.index(s) for s in ("random", "homogeneous", "jam"))

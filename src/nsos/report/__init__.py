@@ -3,10 +3,10 @@ and a verdict computed from the tables by the stated criterion (never written by
 
   verdicts.py     the four kinds of verdict and how a claim's parts decide them
   context.py      what a check reads (:class:`Context`) and returns; a claim and its evaluation as data
-  checks.py       the twelve checks, on the shared measures of ``nsos.analysis``
+  checks.py       the twelve checks, on the shared measures of ``nsos.analysis.fits``
   claims.py       the claims: text, figure, the paper's value, criterion, check
   sensitivity.py  the sensitivity tables the reasons point at
-  render.py       reproduction.md, claims.json, the README's table and variants.md (from claims.json)
+  pipeline/render.py       reproduction.md, claims.json, the README's table and variants.md (from claims.json)
 
 Every claim not reproduced carries a computed reason: the estimator (with its sensitivity table),
 the reading of the rules, statistics, or a contradiction with the paper.
@@ -16,7 +16,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from ..io import atomic_path
+from ..point.io import atomic_path
 from .claims import CLAIMS, claims_within
 from .context import REPORT_KEYS, Claim, Context, Outcome, Row, report_config
 from .render import (claims_document, claims_json, load_claims, markdown, summary_line, update_readme,

@@ -1,14 +1,15 @@
 """The twelve checks of the paper's claims: each reads the tables of one reading through its
 :class:`Context` and returns an :class:`Outcome` (the reproduced value, the parts of the claim
 met, contradicted or undecided, and the computed reason where it is not reproduced).  The shared
-measures are ``nsos.analysis``'s; the claims' texts and criteria are ``nsos.report.claims``."""
+measures are ``nsos.analysis.fits``'s; the claims' texts and criteria are ``nsos.report.claims``."""
 
 from __future__ import annotations
 
 import numpy as np
 import pandas as pd
 
-from .. import analysis, paper
+from ..analysis import fits as analysis
+from ..point import paper
 from .context import ZERO_SHARE, ZERO_STEPS, Context, Outcome
 from .verdicts import decide, directional, pm
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import re
 
-from .. import paper
+from ..point import paper
 from .checks import (correlation_length_max, correlation_lengths, critical_density_q, exact_flow, exact_g,
                      flow_vs_q, fmax_density, order_parameter, relaxation_deterministic, relaxation_with_overtaking,
                      success_vs_p, success_vs_q)

@@ -9,7 +9,7 @@ from typing import Callable
 
 import pandas as pd
 
-from ..figures import fig_name, select
+from ..drawing.figures import fig_name, select
 
 #: the config keys the report reads (its rule's params: nothing else reruns it)
 REPORT_KEYS = ("L", "vmax", "steps", "discard", "seeds", "figures.fig09.L", "figures.fig12.rho", "onset_sigmas",

@@ -8,7 +8,8 @@ from pathlib import Path
 
 import numpy as np
 
-from .. import analysis, paper
+from ..analysis import fits as analysis
+from ..point import paper
 from .checks import ONSET_RULES, agree_within_step, onsets, rule_name
 from .context import Context
 from .verdicts import pm

@@ -14,7 +14,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from .. import analysis
+from ..analysis import fits as analysis
 
 #: agreement within this many combined σ
 Z_AGREE = 3.0

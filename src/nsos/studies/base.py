@@ -6,9 +6,9 @@ the study.
 
 Where a study writes: its tables ``results/<name>/<stem>.csv``, its report's files
 ``results/<name>/<file>``, its figures ``paper_figures/<name>/<figure>.{pdf,png}``, its published
-copy ``docs/<name>/`` (nsos.paths.study_*).  Its config section is ``<name>`` (validated by the
+copy ``docs/<name>/`` (nsos.point.paths.study_*).  Its config section is ``<name>`` (validated by the
 config schema, then by its ``check``); its source hashes follow the imports of its ``modules``
-(nsos.sources, nsos.study_workflow.StudyWorkflow.hashes).
+(nsos.point.sources, nsos.pipeline.study_workflow.StudyWorkflow.hashes).
 """
 
 from __future__ import annotations

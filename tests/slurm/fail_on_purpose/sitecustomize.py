@@ -10,9 +10,9 @@ import sys
 _CURVE = os.environ.get("NSOS_FAIL_CURVE")
 
 if _CURVE and sys.argv and sys.argv[0].endswith("simulate.py"):
-    import nsos.io
+    import nsos.point.io
 
-    _write_csv = nsos.io.write_csv
+    _write_csv = nsos.point.io.write_csv
 
     def _failing_write_csv(df, path, *args, **kwargs):
         if f"sim/{_CURVE}/" in str(path):
@@ -20,4 +20,4 @@ if _CURVE and sys.argv and sys.argv[0].endswith("simulate.py"):
             sys.exit(3)
         return _write_csv(df, path, *args, **kwargs)
 
-    nsos.io.write_csv = _failing_write_csv
+    nsos.point.io.write_csv = _failing_write_csv

@@ -6,7 +6,7 @@ import numpy as np
 from numba import types
 from numba.extending import overload
 
-from nsos.vector_width import vector_bytes
+from nsos.point.vector_width import vector_bytes
 from ..decisions import RULE_GAP, RULE_NS_FAILURE
 
 
@@ -30,12 +30,12 @@ _ROW = _enable_noalias_option()
 # are unwrapped (at most 3L + 2*vmax + 1) and a step's velocity sum is at most L * vmax;
 # params.check_params keeps both inside int32, and fits_int16 says when they fit int16.
 INT16_MAX = 32767
-#: bytes per vector of the loop vectoriser in this process (64 with nsos.vector_width's 512 bits); a
+#: bytes per vector of the loop vectoriser in this process (64 with nsos.point.vector_width's 512 bits); a
 #: compile-time constant of the kernels, as the CPU features that fix it are part of numba's cache key
 VECTOR_BYTES = vector_bytes()
 
 
-# The readings of rule 2(II) a group runs: one (an integer, nsos.readings.READINGS' index) or several (an
+# The readings of rule 2(II) a group runs: one (an integer, nsos.point.readings.READINGS' index) or several (an
 # array, run_readings).  The helpers below are typed at compile time, so that a group of one reading
 # compiles to the code of a scalar reading and the several-readings code is compiled only when used.
 def _n_readings(rules):

@@ -25,7 +25,7 @@ def _row_overtake(I, vmax, BK, bk, NF, nf, B, U, VN_w, X_new, V_w, SU_w, zeros, 
                   ahead2, ao, ao2, R):
     """Rules 1, 2(I) and 2(II) of one row of slots 1 … N-2, branch-free, fused with rule 4 for
     the new slot ``lead``, whose inputs are all final once this row is: the values are in
-    registers already.  The failure branch's reading (nsos.readings): ``NF`` (ns-failure:
+    registers already.  The failure branch's reading (nsos.point.readings): ``NF`` (ns-failure:
     min(v1, gap)) or else ``BK`` cells behind the leader's new cell beyond the headway reading's (1
     for "gap", 0 for "headway"); scalars for a group of one reading, else the buffers B and U,
     which hold each lane's at offsets ``bk`` and ``nf`` (``_per_lane``).  Rows ``ahead``/``ahead2``

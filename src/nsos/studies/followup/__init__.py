@@ -6,5 +6,5 @@ TASEP currents and its (alpha, beta) phase diagram.
   study.py   the simulations, one part at a time, as tidy tables (config ``followup``)
   report.py  the verdicts (the main report's four kinds) and followup.md / followup.json
   plots.py   the figures
-  render.py  report, JSON and figures from the tables
+  pipeline/render.py  report, JSON and figures from the tables
 """

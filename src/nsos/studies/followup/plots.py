@@ -18,8 +18,8 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from ...openroad import tasep_current
-from ...plotting import SYMBOL, StudyFigure, band, find_figure, fmt, palette, plt, subtitle
+from ...runs.openroad import tasep_current
+from ...drawing.plotting import SYMBOL, StudyFigure, band, find_figure, fmt, palette, plt, subtitle
 
 #: the density of the series figure: inside NSOS's decoupled window at p = 0.25, q = 0.5, where NS jams
 SERIES_RHO = 0.2

@@ -7,13 +7,13 @@ import json
 
 import pandas as pd
 
-from ...io import atomic_path
+from ...point.io import atomic_path
 from . import plots, report
 
 
 def write_report(tables: dict[str, pd.DataFrame], fc: dict, provenance: dict | None, md_path, json_path) -> dict:
     """Write followup.md and followup.json; return the document."""
-    from ...provenance import stamp
+    from ...point.provenance import stamp
 
     doc = report.document(tables, fc, {"stamp": stamp(provenance)} if provenance else None)
     with atomic_path(json_path) as tmp:
@@ -26,7 +26,7 @@ def write_report(tables: dict[str, pd.DataFrame], fc: dict, provenance: dict | N
 def write_figure(name: str, tables: dict[str, pd.DataFrame], doc: dict, fc: dict, provenance: dict | None, pdf,
                  png) -> None:
     """Draw one figure of plots.FIGURES from its tables and the report's document."""
-    from ...plotting import save, setup
+    from ...drawing.plotting import save, setup
 
     setup()
     save(plots.figure(name).draw(tables, doc, fc), pdf, png, provenance)

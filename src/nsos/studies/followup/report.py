@@ -2,7 +2,7 @@
 number, σ and a verdict of the main report's four kinds, from the study's tables (nsos.studies.followup.study).
 
   1. exact currents: the open road at vmax = 1 against the parallel-update TASEP, per reading and q;
-  2. the controls of the synchronized-flow criterion (nsos.synchronized): deterministic free flow,
+  2. the controls of the synchronized-flow criterion (nsos.analysis.synchronized): deterministic free flow,
      a deterministic jam and the plain NS model (which has free flow and jams, no synchronized state);
   3. "synchronized flow occurs in NSOS and not in NS", per (p, q, boundary), under the primary
      local density (a loop's occupancy) and, as the open choice, the other two estimates;
@@ -17,14 +17,14 @@ import json
 import numpy as np
 import pandas as pd
 
-from ... import analysis
-from ...detection import DENSITIES
-from ...openroad import extrapolate_current
-from ...provenance import REPORT_PREFIX
+from ...analysis import fits as analysis
+from ...runs.detection import DENSITIES
+from ...runs.openroad import extrapolate_current
+from ...point.provenance import REPORT_PREFIX
 from ...report.verdicts import NOT, OK, UNRESOLVED, directional, kind_of, pm, verdict
-from ...synchronized import FREE, JAM, SYNC, classify, decide_sync, decoupled_width_se, density_jump, saturation
+from ...analysis.synchronized import FREE, JAM, SYNC, classify, decide_sync, decoupled_width_se, density_jump, saturation
 
-#: the primary local density of the criterion (nsos.detection.DENSITIES: the others are its open choice)
+#: the primary local density of the criterion (nsos.runs.detection.DENSITIES: the others are its open choice)
 PRIMARY = "occupancy"
 Z_EXACT = 4.0
 

@@ -20,12 +20,12 @@ import time
 import numpy as np
 import pandas as pd
 
-from ...detectors import detect, detect_seeds
-from ...detection import DENSITIES, SERIES_COLUMNS, DetectorSeries, check_detectors
-from ...grids import expand_grid
-from ...openroad import open_point, simulate_open, tasep_current
-from ...params import ParameterError, Params
-from ...synchronized import autocorrelation, cross_correlation
+from ...runs.detectors import detect, detect_seeds
+from ...runs.detection import DENSITIES, SERIES_COLUMNS, DetectorSeries, check_detectors
+from ...point.grids import expand_grid
+from ...runs.openroad import open_point, simulate_open, tasep_current
+from ...point.params import ParameterError, Params
+from ...analysis.synchronized import autocorrelation, cross_correlation
 
 #: the tables each part writes (results/followup/<name>.csv)
 PARTS = {"calibration": ("calibration",), "ring": ("ring", "ring_ac", "ring_series"), "open": ("open", "open_ac"),
@@ -96,7 +96,7 @@ def ring_cases(fc: dict) -> list[str]:
 
 def run_ring_case(fc: dict, case_id: str, threads: int | None = None) -> dict[str, pd.DataFrame]:
     """The ring tables (RING_COLUMNS) of one case of ``ring_cases``: every seed of a density in one
-    structure-of-arrays call (nsos.detectors.detect_seeds, on ``threads`` threads)."""
+    structure-of-arrays call (nsos.runs.detectors.detect_seeds, on ``threads`` threads)."""
     curves = {cid: rest for cid, *rest in _ring_curves(fc)}
     if case_id not in curves:
         raise ParameterError(f"case={case_id!r} is invalid: one of {', '.join(curves)}")

@@ -1,7 +1,7 @@
 """The emergent jam of Nagel & Paczuski (1995): a jam's outflow perturbed by one vehicle, and the
 lifetime of the jam the perturbation creates (docs/jams.md, "The perturbation experiment").
 
-A compact jam of N vehicles at rest (the jam start, ``nsos.extensions.STARTS``) is released into an
+A compact jam of N vehicles at rest (the jam start, ``nsos.point.extensions.STARTS``) is released into an
 empty ring of L = N + vmax * steps cells, so that no released vehicle reaches the jam's tail: the
 road ahead is as empty as an infinite one's and the jam keeps emitting its outflow.  Once the
 vehicle of slot ``N - 1 - m`` (the m-th behind the front) is ``D`` cells beyond the jam's front

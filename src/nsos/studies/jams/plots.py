@@ -13,7 +13,7 @@ from __future__ import annotations
 import numpy as np
 
 
-from ...plotting import SYMBOL, StudyFigure, band, find_figure, fmt, palette, plt, subtitle
+from ...drawing.plotting import SYMBOL, StudyFigure, band, find_figure, fmt, palette, plt, subtitle
 from .study import lifetime_parts
 
 
@@ -121,7 +121,7 @@ def tables_of(jc: dict, name: str) -> tuple[str, ...]:
 
 
 def write_figure(name: str, tables: dict, doc: dict, jc: dict, record: dict | None, pdf, png) -> None:
-    from ...plotting import save, setup
+    from ...drawing.plotting import save, setup
 
     setup()
     save(figure(name).draw(tables, doc, jc), pdf, png, record)

@@ -18,7 +18,7 @@ import math
 import numpy as np
 import pandas as pd
 
-from ...powerlaw import exponent_scan, first_return_times, fit_exponent, power_law_noise, spectrum_slope
+from ...analysis.powerlaw import exponent_scan, first_return_times, fit_exponent, power_law_noise, spectrum_slope
 from ...report.verdicts import NOT, decide, directional, pm, verdict
 from .study import CONTROL_NS, JAMMED, LAMELLAR, cases, controls
 
@@ -244,7 +244,7 @@ def noise_verdict(row: dict, sys_se: float) -> dict:
 
 def verdicts(tables: dict, jc: dict) -> dict:
     """Every section's rows: J1, J2 (with calibration and controls), J3, J4 (with calibration), Q."""
-    from ...grids import expand_grid
+    from ...point.grids import expand_grid
     from .study import lifetime_parts, noise_band
 
     outflow, ring, noise = tables["outflow"], tables["ring"], tables["noise"]
@@ -322,7 +322,7 @@ def markdown(sec: dict, jc: dict, stamp: str) -> str:
     out += ["", f"## J2. {CLAIMS['J2']}", "",
             f"{lc['perturbations']} perturbations per case: the vehicle {lc['vehicle']} places behind the front of a compact jam "
             f"is stopped once it cruises {lc['distance']} cells beyond the jam's front; the lifetime of the emergent jam is "
-            f"fitted by the discrete power law's maximum likelihood on {lc['tmin']} <= t <= {lc['tmax']} (nsos.powerlaw).  "
+            f"fitted by the discrete power law's maximum likelihood on {lc['tmin']} <= t <= {lc['tmax']} (nsos.analysis.powerlaw).  "
             f"Calibration: {cal['walkers']} unbiased walks' first returns k = T/2 on the same range: alpha = "
             f"{pm(cal['exponent'], cal['exponent_se'], 4)} ({cal['n']} returns), **{cal['verdict']}** against 3/2.", ""]
     out += _table(sec["J2"] + sec["J2_controls"],
@@ -363,8 +363,8 @@ def markdown(sec: dict, jc: dict, stamp: str) -> str:
 
 
 def write_report(tables: dict, jc: dict, record: dict | None, md_path, json_path) -> dict:
-    from ...io import atomic_path
-    from ...provenance import stamp
+    from ...point.io import atomic_path
+    from ...point.provenance import stamp
 
     sec = verdicts(tables, jc)
     doc = {"provenance": record, "config": jc, "sections": sec, "claims": CLAIMS}

@@ -3,7 +3,7 @@ cruise-control limit of the NS model (``cruise=True``), and the same under overt
 q and reading of rule 2(II)), one part at a time, each a tidy table:
 
   outflow        the outflow J_out of a compact jam, counted by a loop detector downstream of its
-                 front (the method of ``nsos.outflow``: the inverse mean time headway of the
+                 front (the method of ``nsos.runs.outflow``: the inverse mean time headway of the
                  vehicles that left it), per case, and for plain NS (no cruise control) as control
   ring           the closed ring's stationary flow per seed on a density grid, per ring length of
                  ``ring.L`` and case (the random start)
@@ -11,7 +11,7 @@ q and reading of rule 2(II)), one part at a time, each a tidy table:
                  jam's lifetime, for case k; the controls perturb homogeneous cruising rings below
                  and above the critical density
   noise          per seed and detector of the closed ring at ``noise.rho``: the spectral slope β of
-                 the detector cell's occupancy (``nsos.powerlaw.spectrum_slope``)
+                 the detector cell's occupancy (``nsos.analysis.powerlaw.spectrum_slope``)
   spacetime      the state around one perturbation, step by step (the figure of an emergent jam)
 """
 
@@ -23,13 +23,13 @@ import sys
 import numpy as np
 import pandas as pd
 
-from ...detectors import detect_seeds
-from ...grids import expand_grid
-from ...outflow import outflow_of
-from ...params import ParameterError, Params
-from ...powerlaw import spectrum_slope
-from ...readings import DEFAULT, READINGS
-from ...simulation import simulate_batch
+from ...runs.detectors import detect_seeds
+from ...point.grids import expand_grid
+from ...runs.outflow import outflow_of
+from ...point.params import ParameterError, Params
+from ...analysis.powerlaw import spectrum_slope
+from ...point.readings import DEFAULT, READINGS
+from ...runs.simulation import simulate_batch
 from .emergent import STATUS, layout, perturb
 
 CONTROL_NS = "NS without cruise control"

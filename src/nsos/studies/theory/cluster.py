@@ -24,7 +24,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from numba import njit
 
-from ...params import ParameterError, check_probability
+from ...point.params import ParameterError, check_probability
 
 #: the largest partial-sum array ``_advance`` may hold (floats): n = 3 at vmax = 5 holds 93 312,
 #: n = 4 at vmax = 5 would hold 3.4e6 and take minutes per density

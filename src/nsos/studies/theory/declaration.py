@@ -8,9 +8,9 @@ import sys
 
 import pandas as pd
 
-from ... import paths, provenance
-from ...config import canonical
-from ...io import atomic_path, write_csv
+from ...point import paths, provenance
+from ...point.config import canonical
+from ...point.io import atomic_path, write_csv
 from ..base import Job, Study
 from . import plots, study
 

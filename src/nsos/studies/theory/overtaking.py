@@ -30,8 +30,8 @@ import math
 import numpy as np
 from numba import njit
 
-from ...params import ParameterError, check_probability
-from ...readings import DEFAULT, READINGS
+from ...point.params import ParameterError, check_probability
+from ...point.readings import DEFAULT, READINGS
 from .cluster import (ClusterState, chain_steps, chain_weights, check_cluster, cluster_marginals, ns_cluster_flow,
                       random_start)
 

@@ -9,7 +9,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from ...plotting import SYMBOL, band, palette, plt, subtitle
+from ...drawing.plotting import SYMBOL, band, palette, plt, subtitle
 
 #: the figures: name -> (the paper's figure whose curves it draws, its caption)
 NAMES = {"fig03_theory": (3, "Fig. 3's curves (vmax = 5, per p) and the n-cluster approximation"),
@@ -49,7 +49,7 @@ def draw(name: str, cur: pd.DataFrame):
 
 
 def write_figure(name: str, cur: pd.DataFrame, record: dict | None, pdf, png) -> None:
-    from ...plotting import save, setup
+    from ...drawing.plotting import save, setup
 
     setup()
     save(draw(name, cur), pdf, png, record)

@@ -6,7 +6,7 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-from ...config import canonical
+from ...point.config import canonical
 from ..base import Job, Study
 from . import plots, report as vdr_report, study
 

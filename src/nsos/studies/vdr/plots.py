@@ -16,9 +16,9 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from ...outflow import exact_outflow_density
-from ...plotting import SYMBOL, StudyFigure, band, find_figure, fmt, palette, plt, subtitle
-from ...readings import DEFAULT, READINGS
+from ...runs.outflow import exact_outflow_density
+from ...drawing.plotting import SYMBOL, StudyFigure, band, find_figure, fmt, palette, plt, subtitle
+from ...point.readings import DEFAULT, READINGS
 
 
 def _loop(ax, b: pd.DataFrame, label: str, color):
@@ -167,7 +167,7 @@ def figure(name: str) -> StudyFigure:
 
 
 def write_figure(name: str, tables: dict, doc: dict, vc: dict, record: dict | None, pdf, png) -> None:
-    from ...plotting import save, setup
+    from ...drawing.plotting import save, setup
 
     setup()
     save(figure(name).draw(tables, doc, vc), pdf, png, record)

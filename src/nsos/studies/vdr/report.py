@@ -21,9 +21,9 @@ import json
 import numpy as np
 import pandas as pd
 
-from ...grids import expand_grid
-from ...outflow import exact_outflow, exact_outflow_density
-from ...provenance import REPORT_PREFIX
+from ...point.grids import expand_grid
+from ...runs.outflow import exact_outflow, exact_outflow_density
+from ...point.provenance import REPORT_PREFIX
 from .study import gather, grid_step
 
 #: the verdict kinds (nsos.report's)
@@ -302,8 +302,8 @@ def markdown(sections: dict, vc: dict, stamp: str) -> str:
 
 
 def write_report(tables: dict, vc: dict, record: dict, md_path, json_path) -> dict:
-    from ...io import atomic_path
-    from ...provenance import stamp
+    from ...point.io import atomic_path
+    from ...point.provenance import stamp
 
     tables = gather(tables)
     win = windows(tables["branches"], float(vc["sigmas"]), float(vc["min_gap"]), int(vc["bootstrap"]), grid_step(vc))

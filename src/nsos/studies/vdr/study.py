@@ -5,7 +5,7 @@ configurations", docs/vdr.md), one part at a time, each a tidy table:
                  start over a density grid, per p0, for NS (q = 0) and the control p = 0 (whose
                  window is exact) at every ring of ``L``, and for NSOS at each q under each reading
                  of rule 2(II) on the rings of ``nsos_L`` (the readings of a point simulated together)
-  outflow        the outflow of a compact jam by a detector downstream (nsos.outflow), per case
+  outflow        the outflow of a compact jam by a detector downstream (nsos.runs.outflow), per case
                  (the control, NS at each p0, NSOS at each p0, q and reading)
   lifetimes      on the first ring, per seed, the first time the homogeneous start breaks down (the
                  mean speed v̄(t) falls more than 1 below its start's, i.e. a jam has formed), or -1
@@ -20,14 +20,14 @@ import time
 import numpy as np
 import pandas as pd
 
-from ...grids import expand_grid
-from ...outflow import check as check_outflow
-from ...outflow import default_steps, jam_outflow
-from ...params import ParameterError, Params
-from ...readings import DEFAULT
-from ...simulation import run_points, simulate
+from ...point.grids import expand_grid
+from ...runs.outflow import check as check_outflow
+from ...runs.outflow import default_steps, jam_outflow
+from ...point.params import ParameterError, Params
+from ...point.readings import DEFAULT
+from ...runs.simulation import run_points, simulate
 
-#: the two start configurations of the hysteresis loop (nsos.extensions.STARTS)
+#: the two start configurations of the hysteresis loop (nsos.point.extensions.STARTS)
 BRANCH_STARTS = ("homogeneous", "jam")
 #: the prefix of a branches table (branches_L<L>_p0_<p0>); the report reads them together
 BRANCHES = "branches"
@@ -127,7 +127,7 @@ def run_branches(vc: dict, L: int, p0: float, name: str) -> dict[str, pd.DataFra
 
 def run_outflow(vc: dict) -> dict[str, pd.DataFrame]:
     """Per case of the study (:func:`cases`): the outflow of a jam of ``outflow.N`` vehicles
-    (nsos.outflow.jam_outflow, every reading at q > 0)."""
+    (nsos.runs.outflow.jam_outflow, every reading at q > 0)."""
     oc = vc["outflow"]
     rows = []
     for c in cases(vc):
