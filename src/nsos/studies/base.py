@@ -13,7 +13,9 @@ config schema, then by its ``check``); its source hashes follow the imports of i
 
 from __future__ import annotations
 
+import json
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Callable
 
 #: the kinds of a study's code whose imports are hashed as its jobs' rerun triggers
@@ -90,3 +92,23 @@ class Study:
     def final_tables(self, config: dict) -> list[str]:
         """The stems of its final tables (what its report reads), job after job."""
         return [t for j in self.jobs(config) if j.final for t in j.tables]
+
+
+def json_report(write_report: Callable, write_figure: Callable, md: str, js: str, *,
+                gather: Callable[[dict], dict] = lambda tables: tables) -> tuple[Callable, Callable]:
+    """The ``report`` and ``figure`` of a study whose report module writes its ``md`` and ``js`` files,
+    ``write_report(tables, section, provenance, md_path, json_path) -> doc`` with the verdicts under
+    ``doc["sections"]`` (lists of rows, by section), and whose figures read that JSON:
+    ``write_figure(name, tables, doc, section, provenance, pdf, png)``; ``gather`` turns the tables
+    by stem into what the figures read."""
+
+    def report(tables: dict, section: dict, provenance: dict | None, outputs: dict) -> str:
+        doc = write_report(tables, dict(section), provenance, outputs[md], outputs[js])
+        rows = [v for v in doc["sections"].values() if isinstance(v, list)]
+        return f"{sum(len(v) for v in rows)} verdicts"
+
+    def figure(name: str, tables: dict, section: dict, provenance: dict | None, outputs: dict, pdf, png) -> None:
+        doc = json.loads(Path(outputs[js]).read_text())
+        write_figure(name, gather(tables), doc, dict(section), provenance, pdf, png)
+
+    return report, figure

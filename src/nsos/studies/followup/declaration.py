@@ -3,11 +3,8 @@ by side and combined, its report (followup.md, followup.json) and its figures.""
 
 from __future__ import annotations
 
-import json
-from pathlib import Path
-
 from ...point.config import canonical
-from ..base import Job, Study
+from ..base import Job, Study, json_report
 from . import plots, render, study
 
 REPORT, JSON = "followup.md", "followup.json"
@@ -45,15 +42,7 @@ def run(job: Job, tables: dict, threads: int | None) -> dict:
     return study.run(job.config, job.name)
 
 
-def report(tables: dict, fc: dict, provenance: dict | None, outputs: dict) -> str:
-    doc = render.write_report(tables, dict(fc), provenance, outputs[REPORT], outputs[JSON])
-    return f"{sum(len(v) for v in doc['sections'].values())} verdicts"
-
-
-def figure(name: str, tables: dict, fc: dict, provenance: dict | None, outputs: dict, pdf, png) -> None:
-    doc = json.loads(Path(outputs[JSON]).read_text())
-    render.write_figure(name, tables, doc, dict(fc), provenance, pdf, png)
-
+report, figure = json_report(render.write_report, render.write_figure, REPORT, JSON)
 
 STUDY = Study(
     name="followup", doc="synchronized flow by loop detectors on the ring and the open road (docs/model.md)",

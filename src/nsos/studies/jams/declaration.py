@@ -4,11 +4,8 @@ jams.json) and its figures."""
 
 from __future__ import annotations
 
-import json
-from pathlib import Path
-
 from ...point.config import canonical
-from ..base import Job, Study
+from ..base import Job, Study, json_report
 from . import plots, report as jams_report, study
 
 REPORT, JSON = "jams.md", "jams.json"
@@ -20,15 +17,7 @@ def jobs(config: dict) -> list[Job]:
             for part, tables in study.parts(jc).items()]
 
 
-def report(tables: dict, jc: dict, provenance: dict | None, outputs: dict) -> str:
-    doc = jams_report.write_report(tables, dict(jc), provenance, outputs[REPORT], outputs[JSON])
-    return f"{jams_report.count(doc['sections'])} verdicts"
-
-
-def figure(name: str, tables: dict, jc: dict, provenance: dict | None, outputs: dict, pdf, png) -> None:
-    doc = json.loads(Path(outputs[JSON]).read_text())
-    plots.write_figure(name, tables, doc, dict(jc), provenance, pdf, png)
-
+report, figure = json_report(jams_report.write_report, plots.write_figure, REPORT, JSON)
 
 STUDY = Study(
     name="jams", doc="emergent jams at the cruise-control limit (Nagel & Paczuski 1995) and under overtaking (docs/jams.md)",

@@ -375,6 +375,3 @@ def write_report(tables: dict, jc: dict, record: dict | None, md_path, json_path
     return doc
 
 
-def count(sec: dict) -> int:
-    return sum(len(sec[k]) for k in ("J1", "J2", "J3", "J4", "Q"))
-

@@ -3,11 +3,8 @@ branches, the outflow, the lifetimes), its report (vdr.md, vdr.json) and its fig
 
 from __future__ import annotations
 
-import json
-from pathlib import Path
-
 from ...point.config import canonical
-from ..base import Job, Study
+from ..base import Job, Study, json_report
 from . import plots, report as vdr_report, study
 
 REPORT, JSON = "vdr.md", "vdr.json"
@@ -25,15 +22,7 @@ def figure_tables(config: dict, name: str) -> tuple[str, ...]:
     return tuple(t for table in plots.figure(name).tables for t in (rings if table == study.BRANCHES else [table]))
 
 
-def report(tables: dict, vc: dict, provenance: dict | None, outputs: dict) -> str:
-    doc = vdr_report.write_report(tables, dict(vc), provenance, outputs[REPORT], outputs[JSON])
-    return f"{sum(len(v) for v in doc['sections'].values())} verdicts"
-
-
-def figure(name: str, tables: dict, vc: dict, provenance: dict | None, outputs: dict, pdf, png) -> None:
-    doc = json.loads(Path(outputs[JSON]).read_text())
-    plots.write_figure(name, study.gather(tables), doc, dict(vc), provenance, pdf, png)
-
+report, figure = json_report(vdr_report.write_report, plots.write_figure, REPORT, JSON, gather=study.gather)
 
 STUDY = Study(
     name="vdr", doc="slow-to-start: hysteresis, metastability and the jam's outflow under overtaking (docs/vdr.md)",
