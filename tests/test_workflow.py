@@ -108,6 +108,8 @@ BAD_CONFIGS = [
                             "scaled_grid": {"c": 0.09, "k": 6},
                             "paper_grid": {"L": [50, 200], "grid": "relax", "seeds": 4}}}},
      "fig09.L"),  # 100 is not a multiple of vmax + 1
+    ({"jams": {"bogus": 1}}, "jams"),  # a key the study's schema entry does not have
+    ({"jams": {"ring": {"grid": ["0.9:1.2:0.1"]}}}, "jams.ring: rho=1.1"),  # a grid outside (0, 1]
 ]
 
 
@@ -129,13 +131,15 @@ def test_bad_config_is_named_by_the_workflows_check(patch, key):
         Workflow(nsconfig.validate(patched_ci(patch)))
 
 
-# one case of each kind of check: the schema, a cross-key check of nsos.pipeline.workflow, the figure registry's
-@pytest.mark.parametrize("patch,key", [BAD_CONFIGS[0], BAD_CONFIGS[5], BAD_CONFIGS[-1]])
-def test_bad_config_is_rejected_before_any_job(tmp_path, patch, key):
+# one case of each kind of check: the schema, a cross-key check of nsos.pipeline.workflow, the figure registry's,
+# a study's
+@pytest.mark.parametrize("patch,key,target", [(*BAD_CONFIGS[0], "all"), (*BAD_CONFIGS[5], "all"),
+                                              (*BAD_CONFIGS[-3], "all"), (*BAD_CONFIGS[-1], "jams")])
+def test_bad_config_is_rejected_before_any_job(tmp_path, patch, key, target):
     wd = make_copy(tmp_path / "wf")
     (wd / "config.yaml").write_text(yaml.safe_dump(patched_ci(patch)))  # the bad config is the only one read
-    r = smk(wd, "-j1", "all", check=False, timeout=300)
-    assert r.returncode != 0
+    r = smk(wd, "-j1", target, check=False, timeout=300)
+    assert r.returncode == 2
     assert key in r.stdout + r.stderr
     assert not (wd / "results").exists() and not (wd / "paper_figures").exists()
 

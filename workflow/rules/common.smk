@@ -19,7 +19,9 @@ clear_stale_locks(os.getcwd())
 try:
     WF = Workflow(nsconfig.validate(config))
 except ValueError as e:  # nsos.point.config.ConfigError names the key
-    raise WorkflowError(str(e))
+    # the nsos command's convention for bad input: the message, exit status 2, before any job
+    print(f"nsos: error: {e}", file=sys.stderr)
+    sys.exit(2)
 
 FIGURES = WF.figures
 SIM_TABLES = [f for f in FIGURES if f.source == "sim"]

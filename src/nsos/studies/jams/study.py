@@ -230,6 +230,14 @@ def run_part(jc: dict, part: str) -> dict[str, pd.DataFrame]:
     return {part: {"outflow": run_outflow, "ring": run_ring, "noise": run_noise, "spacetime": run_spacetime}[part](jc)}
 
 
+def _named(section: str, build) -> None:
+    """``build()``, its ParameterError prefixed with the config section whose settings made the point."""
+    try:
+        build()
+    except ParameterError as e:
+        raise ParameterError(f"{section}: {e}") from None
+
+
 def check(jc: dict) -> None:
     """ParameterError naming the first bad setting of a ``jams`` section beyond the schema's checks
     (every point is built once before anything runs)."""
@@ -248,10 +256,8 @@ def check(jc: dict) -> None:
     if len(rhos) < 3:
         raise ParameterError(f"jams.ring.grid={rc['grid']!r} is invalid: the branches need three or more densities")
     for c in with_control(jc):
-        for L in rc["L"]:
-            for r in rhos:
-                _point(jc, c, L, r, rc["steps"], rc["discard"])
-        _point(jc, c, nc["L"], nc["rho"], nc["steps"], nc["discard"])
+        _named("jams.ring", lambda: [_point(jc, c, L, r, rc["steps"], rc["discard"]) for L in rc["L"] for r in rhos])
+        _named("jams.noise", lambda: _point(jc, c, nc["L"], nc["rho"], nc["steps"], nc["discard"]))
     for site in nc["sites"]:
         if not 0 <= site < nc["L"]:
             raise ParameterError(f"jams.noise.sites={list(nc['sites'])!r} is invalid: {site} is not a cell of "
@@ -266,7 +272,7 @@ def check(jc: dict) -> None:
     if any(t >= lc["tmax"] for t in lc["tmins"]):
         raise ParameterError(f"jams.lifetimes.tmins={list(lc['tmins'])!r} is invalid: each below tmax={lc['tmax']}")
     for c in cases(jc) + controls(jc):
-        _lifetime_point(jc, c)
+        _named("jams.lifetimes", lambda: _lifetime_point(jc, c))
     if jc["spacetime"]["steps"] > lc["tmax"]:
         raise ParameterError(f"jams.spacetime.steps={jc['spacetime']['steps']} is invalid: at most "
                              f"jams.lifetimes.tmax={lc['tmax']}")
