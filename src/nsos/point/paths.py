@@ -11,6 +11,7 @@ from __future__ import annotations
 
 from pathlib import PurePosixPath
 
+from .._version import __version__
 from .readings import DEFAULT
 from .variants import VARIANTS
 
@@ -19,7 +20,9 @@ FIGURES = "paper_figures"
 LOGS = "logs"
 PROVENANCE = f"{RESULTS}/tables/provenance.json"
 VARIANTS_TABLE = f"{RESULTS}/variants.md"
-NUMBA_CACHE = f"{RESULTS}/numba_cache"
+#: numba's cache, one per version of the package: a cache of another version may name modules
+#: that have moved since, which numba's own check (the kernel file's time stamp) does not notice
+NUMBA_CACHE = f"{RESULTS}/numba_cache/{__version__}"
 #: the published copy of a run (make docs-figures, make docs-variants; nsos render reads it)
 DOCS = "docs"
 DOCS_RESULTS = f"{DOCS}/results"
