@@ -43,7 +43,7 @@ docs-variants: variants
 	for d in paper_figures/variants/*/; do r=$$(basename $$d); \
 	  for f in $$d*.png; do cp $$f docs/variants/$$(basename $$f .png)_$$r.png; done; done
 
-## make study-<name>: a study beyond the paper (nsos.studies: followup, vdr, theory; snakemake -j2 <name>)
+## make study-<name>: a study beyond the paper (nsos.studies: followup, vdr, theory, jams; snakemake -j2 <name>)
 study-%: venv
 	$(SNAKEMAKE) -j$(JOBS) $*
 

@@ -2,7 +2,7 @@
 #   snakemake -j2 all                                # paper fidelity (config.yaml)
 #   snakemake -j2 --configfile config/ci.yaml all    # reduced
 #   snakemake -j2 variants                           # the claims under the other readings of rule II
-#   snakemake -j2 <study>                            # a study beyond the paper (nsos.studies: followup, vdr, theory)
+#   snakemake -j2 <study>                            # a study beyond the paper (nsos.studies: followup, vdr, theory, jams)
 # The config is validated against src/nsos/point/config.schema.yaml by nsos.point.config (workflow/rules/common.smk).
 from snakemake.utils import min_version
 
