@@ -7,8 +7,8 @@ One step, every decision from the configuration at t:
 1. one 64-bit draw per vehicle, rear to front (bits 32..63 against p: braking; bits 0..31 against
    q: overtaker, never the rear or the front vehicle, the paper's "first and last"), then one draw
    for the boundaries (bits 32..63 against alpha: entry; bits 0..31 against beta: exit);
-2. the front vehicle: if min(v + 1, vmax) takes it past cell L - 1 it leaves with probability beta
-   (no braking), else it stops in cell L - 1; a front vehicle that cannot reach the end drives as
+2. the front vehicle: if rule 1's velocity (decisions.accelerate) takes it past cell L - 1 it
+   leaves with probability beta (no braking), else it stops in cell L - 1; a front vehicle that cannot reach the end drives as
    on an empty road (the NS rules with gap vmax);
 3. every other vehicle: the NS rules (q = 0) or NSOS's rules 2(I)/2(II) under the reading ``rule``
    exactly as ``rules.step_nsos`` (a success needs its target cell inside the road);
@@ -83,7 +83,7 @@ def _ordinary(L, kp, x, v, lo, hi, scratch, s0, s1):
 
 @njit(inline="always")
 def _exit(L, kp, x, v, lo, hi, vnew, leave_ok):
-    """Step 2: the front vehicle, if min(v + 1, vmax) takes it past cell L - 1, leaves (``leave_ok``,
+    """Step 2: the front vehicle, if rule 1's velocity (``accelerate``) takes it past cell L - 1, leaves (``leave_ok``,
     no braking) or stops in cell L - 1; returns whether it leaves."""
     front = hi - 1
     if hi > lo:

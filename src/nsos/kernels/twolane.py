@@ -13,8 +13,8 @@ One step, every decision taken from the configuration at t:
 1. one 64-bit draw per vehicle, in id order: bits 32..63 against p decide the braking, bits 0..31
    against q the lane-change flag (the NSOS stream's layout, ``stream.py``; no draw at p = q = 0);
 2. lane change, in parallel: a driving-lane vehicle with the flag moves to the passing lane when it
-   is hindered (gap < min(v + 1, vmax)), the passing lane offers a larger gap ahead, the cell beside
-   it is empty and the passing lane's gap behind it is at least vmax; a passing-lane vehicle returns
+   is hindered (gap < rule 1's velocity, ``decisions.accelerate``), the passing lane offers a
+   larger gap ahead, the cell beside it is empty and the passing lane's gap behind it is at least vmax; a passing-lane vehicle returns
    when the cell beside it is empty, the driving lane's gap ahead is at least v + 1 and its gap
    behind at least vmax.  A move only ever fills the empty cell beside a vehicle, so no two moves
    can collide;
