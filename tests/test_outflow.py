@@ -8,8 +8,8 @@ import sys
 
 import pytest
 
-from nsos.runs.outflow import exact_outflow, jam_outflow, outflow_of, passage_times
-from nsos.point.params import ParameterError
+from nsos.runs.outflow import exact_outflow, jam_outflow, jam_passage_times, outflow_of, passage_times
+from nsos.point.params import ParameterError, Params
 
 SEEDS = range(32)
 
@@ -43,6 +43,24 @@ def test_p0_equal_p_is_the_ns_model():
     assert jam_outflow(100, 5, 0.25, 0.0, SEEDS, p0=0.25) == ns
     vdr = jam_outflow(100, 5, 0.25, 0.0, SEEDS, p0=0.6)
     assert vdr[0]["j_out"] < ns[0]["j_out"] - 4 * math.hypot(vdr[0]["j_out_se"], ns[0]["j_out_se"])
+
+
+def test_passage_times_of_a_point_carry_its_rules():
+    """jam_passage_times runs the point as given.  At vmax = 1, p0 = 0, p = 1 with cruise control a
+    moving vehicle always moves at vmax, so it never brakes at random, and a standing one starts
+    (p0 = 0): the deterministic p = p0 = 0 outflow step for step.  Without cruise control every moving
+    vehicle brakes to rest, and starts again the step after: each vehicle passes later."""
+    N, det = 40, 5
+    ref, run = passage_times(N, 1, 0.0, 0.0, [0, 1], detector=det)
+    L, steps = run["L"], run["steps"]
+    cc = Params(L, N / L, 1, 1.0, 0.0, steps, 0, p0=0.0, start="jam", cruise=True)
+    assert (jam_passage_times(cc, [0, 1], det) == ref).all()
+    slow = jam_passage_times(Params(L, N / L, 1, 1.0, 0.0, steps, 0, p0=0.0, start="jam"), [0], det)
+    assert (slow[0] > ref[0]).all()
+    with pytest.raises(ParameterError, match="too short"):
+        jam_passage_times(Params(N + 20, N / (N + 20), 1, 0.0, 0.0, 10, 0, start="jam"), [0], det)
+    with pytest.raises(ParameterError, match="start='random'"):
+        jam_passage_times(Params(L, N / L, 1, 0.0, 0.0, steps, 0), [0], det)
 
 
 @pytest.mark.parametrize("q,rule", [(0.0, "headway"), (0.5, "headway"), (0.5, "gap")])

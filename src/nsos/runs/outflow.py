@@ -86,24 +86,36 @@ def passage_times(N: int, vmax: int, p: float, q: float, seeds: Sequence[int], *
                   rule: str = DEFAULT, detector: int = DEFAULT_DETECTOR, steps: int | None = None,
                   threads: int | None = None) -> tuple[np.ndarray, dict]:
     """The steps t[s, k-1] at which the k-th vehicle (k = 1 .. N) passed the detector in seed s's run
-    (t = 1 is the first step), and the run's settings {L, steps, detector}.  ParameterError where a
-    seed's run ended before every vehicle passed (raise ``steps``)."""
+    (t = 1 is the first step), and the run's settings {L, steps, detector}: :func:`jam_passage_times`
+    of the jam start the settings give (L = N + vmax * steps, module docstring)."""
     p0, _ = check(N, vmax, p, q, p0, detector, 0, steps)
     steps = default_steps(N, vmax, p, p0, detector) if steps is None else int(steps)
     L = N + vmax * steps
     if detector > L - N:
         raise ParameterError(f"detector={detector} is invalid: the road ahead of the jam has {L - N} cells")
-    seeds = [int(s) for s in seeds]
     P = Params(L, N / L, vmax, p, q, steps, 0, rule=rule, p0=p0, start="jam")
+    times = jam_passage_times(P, seeds, detector, threads=threads)
+    return times, {"L": L, "steps": steps, "detector": detector}
+
+
+def jam_passage_times(P: Params, seeds: Sequence[int], detector: int, *, threads: int | None = None) -> np.ndarray:
+    """The steps t[s, k-1] at which the k-th vehicle (k = 1 .. N) of the jam start ``P`` (its N = P.N
+    vehicles at rest in cells 0 .. N-1) passed a detector ``detector`` cells ahead of the front
+    vehicle in seed s's run (t = 1 is the first step): the point as given, with every rule and
+    extension it carries (cruise control, slow-to-start).  ParameterError where a seed's run ended
+    before every vehicle passed (raise ``steps``)."""
+    if P.start != "jam":
+        raise ParameterError(f"start={P.start!r} is invalid: a jam's passage times start from the jam start")
+    N, seeds = P.N, [int(s) for s in seeds]
     runs = detect_seeds(P, seeds, [N - 1 + detector], 1, threads=threads)
     times = np.zeros((len(seeds), N), np.int64)
     for i, (_, series) in enumerate(runs):
         cum = np.cumsum(series.count()[:, 0])
         if cum[-1] < N:
-            raise ParameterError(f"steps={steps} is too short: in seed {seeds[i]} {int(cum[-1])} of the N={N} "
+            raise ParameterError(f"steps={P.steps} is too short: in seed {seeds[i]} {int(cum[-1])} of the N={N} "
                                  "vehicles passed the detector; raise steps")
         times[i] = np.searchsorted(cum, np.arange(1, N + 1)) + 1
-    return times, {"L": L, "steps": steps, "detector": detector}
+    return times
 
 
 def outflow_of(times: np.ndarray, first: int, last: int) -> tuple[float, float]:

@@ -25,7 +25,7 @@ import pandas as pd
 
 from ...runs.detectors import detect_seeds
 from ...point.grids import expand_grid
-from ...runs.outflow import outflow_of
+from ...runs.outflow import jam_passage_times, outflow_of
 from ...point.params import ParameterError, Params
 from ...analysis.powerlaw import spectrum_slope
 from ...point.readings import DEFAULT, READINGS
@@ -107,17 +107,14 @@ def run_outflow(jc: dict) -> pd.DataFrame:
     rows = []
     for c in with_control(jc):
         P = _point(jc, c, L, N / L, steps, 0, start="jam")
-        runs = detect_seeds(P, range(int(oc["seeds"])), [N - 1 + det], 1)
-        times = np.zeros((len(runs), N), np.int64)
-        for i, (_, series) in enumerate(runs):
-            cum = np.cumsum(series.count()[:, 0])
-            if cum[-1] < N:
-                raise ParameterError(f"jams.outflow: in seed {i} {int(cum[-1])} of N={N} vehicles passed the detector")
-            times[i] = np.searchsorted(cum, np.arange(1, N + 1)) + 1
+        try:
+            times = jam_passage_times(P, range(int(oc["seeds"])), det)
+        except ParameterError as e:  # the run's length is the study's, not a setting: name the section
+            raise ParameterError(f"jams.outflow: {e}") from None
         J, se = outflow_of(times, skip + 1, N - skip)
         u = free_speed(jc, c["cruise"])
         rows.append({"case": c["case"], "cruise": c["cruise"], "q": c["q"], "rule": c["rule"], "N": N, "L": L,
-                     "seeds": len(runs), "detector": det, "skip": skip, "j_out": J, "j_out_se": se, "free_speed": u,
+                     "seeds": len(times), "detector": det, "skip": skip, "j_out": J, "j_out_se": se, "free_speed": u,
                      "rho_out": J / u, "rho_out_se": se / u})
         _log(f"outflow {c['case']}: J_out = {J:.4f} ± {se:.4f}")
     return pd.DataFrame(rows, columns=OUTFLOW_COLUMNS)
