@@ -3,7 +3,9 @@
 VENV ?= .venv
 PY := $(VENV)/bin/python
 SNAKEMAKE := $(VENV)/bin/snakemake
-export NUMBA_CACHE_DIR ?= $(CURDIR)/.numba_cache
+# a cache per version of the package (as the workflow's): numba does not notice that a type's module moved
+VERSION := $(shell sed -n 's/^__version__ = "\(.*\)"/\1/p' src/nsos/_version.py)
+export NUMBA_CACHE_DIR ?= $(CURDIR)/.numba_cache/$(VERSION)
 JOBS ?= 2
 
 .PHONY: venv test test-unit layers figures variants docs-variants figures-ci figures-from-tables docs-figures report lint format bench estimate calibrate clean

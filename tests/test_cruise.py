@@ -44,12 +44,12 @@ def test_the_open_road_keeps_a_cruising_vehicle_at_vmax():
     from test_openroad import empty_road
 
     from nsos.kernels import openroad as kernel
-    from nsos.runs.openroad import open_stream_state
+    from nsos.runs.openroad import open_point
 
     L, vmax, p = 60, 5, 0.5
     for cruise, must_keep in ((True, True), (False, False)):
         x, v, scratch, out, (lut, acc), lo, hi = empty_road(L, vmax)
-        s0, s1 = open_stream_state(L, vmax, p, 0.0, 0.3, 1.0, 5)
+        s0, s1 = open_point(L, vmax, p, 0.0, 0.3, 1.0, 1, 0).stream(5)
         kp = kernel_point(vmax, p, 0.0, 0.3, 1.0, cruise=cruise)
         kept = braked = 0
         for _ in range(2000):

@@ -10,8 +10,8 @@ import pytest
 from nsos import open_point
 from nsos import cli
 from nsos.kernels import openroad as kernel
-from nsos.runs.openroad import extrapolate_current, open_stream_state, simulate_open, tasep_current
-from nsos.point.params import ParameterError, kernel_point
+from nsos.runs.openroad import extrapolate_current, simulate_open, tasep_current
+from nsos.point.params import ParameterError, kernel_point, open_stream_key, state_of
 
 P = 0.25  # hop probability 1 - p = 0.75: alpha_c = 0.5
 SEEDS = range(8)
@@ -75,7 +75,7 @@ def test_invariants_step_by_step(vmax, q, rule):
     kept), speeds in [0, vmax], and vehicles conserved up to the entries and exits."""
     L = 40
     x, v, (vnew, brk, ov, succ, idx), out, (lut, acc), lo, hi = empty_road(L, vmax)
-    s0, s1 = open_stream_state(L, vmax, 0.3, q, 0.7, 0.6, 3)
+    s0, s1 = open_point(L, vmax, 0.3, q, 0.7, 0.6, 1, 0).stream(3)
     successes = 0
     for _ in range(400):
         n = hi - lo
@@ -122,7 +122,7 @@ def test_an_open_road_point_is_one_params_value():
     P = open_point(100, 5, 0.25, 0.5, 0.6, 0.7, 400, 100, "gap", p0=0.5)
     assert P == Params(100, None, 5, 0.25, 0.5, 400, 100, rule="gap", boundary="open", alpha=0.6, beta=0.7, p0=0.5)
     assert P.start is None and P.extensions() == {"p0": 0.5}
-    assert P.stream(3) == open_stream_state(100, 5, 0.25, 0.5, 0.6, 0.7, 3) != P.stream(4)
+    assert P.stream(3) == state_of(open_stream_key(100, 5, 0.25, 0.5, 0.6, 0.7, 3)) != P.stream(4)
     assert P.kernel_point() == kernel_point(5, 0.25, 0.5, 0.6, 0.7, p0=0.5)
     assert list(P.columns()) == OPEN_COLUMNS[:8] + ["p0"]
     a = simulate_open(P, 3)

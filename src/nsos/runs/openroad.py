@@ -18,7 +18,7 @@ import numpy as np
 
 from .detection import MINUTE, DetectorSeries, accumulator, check_detectors, lookup
 from ..kernels import openroad
-from ..point.params import EXTENSIONS, OPEN_POINT_COLUMNS, ParameterError, Params, open_stream_key, state_of
+from ..point.params import EXTENSIONS, OPEN_POINT_COLUMNS, ParameterError, Params
 from ..point.readings import DEFAULT, READINGS
 
 #: columns of ``nsos simulate --boundary open``, one row per seed
@@ -68,11 +68,6 @@ def open_point(L, vmax, p, q, alpha, beta, steps, discard, rule=DEFAULT, **exten
         raise ParameterError(f"{', '.join(sorted(unknown))} is not a parameter of the open road")
     return Params(L, None, vmax, p, q, steps, discard, rule=rule, boundary="open", alpha=alpha, beta=beta,
                   **extensions)
-
-
-def open_stream_state(L, vmax, p, q, alpha, beta, seed) -> tuple[np.uint64, np.uint64]:
-    """The xoroshiro128+ state of an open-road replica: a hash of its parameters and the seed."""
-    return state_of(open_stream_key(L, vmax, p, q, alpha, beta, seed))
 
 
 def simulate_open(P: Params, seed: int, sites: Sequence[int] = (), interval: int = MINUTE) -> OpenResult:
