@@ -24,7 +24,7 @@ import yaml
 from nsos import cli, report
 from nsos.drawing import figures
 from nsos.point import config as nsconfig
-from nsos.point import paths
+from nsos.point import paths, provenance
 from nsos.studies import STUDIES
 from nsos.studies.followup import study
 from nsos.pipeline.workflow import Workflow
@@ -331,6 +331,8 @@ def test_every_study_runs_on_the_reduced_config(full_run, name):
         marked = re.findall(r"\*\*([a-z][a-z0-9 ]*)\*\*", text)
         kinds = [m for m in marked if re.fullmatch(r"reproduced|partly|not reproduced|unresolved( at \d+ seeds)?", m)]
         assert kinds, f"{f} has no verdict"
+        # its provenance on a REPORT_PREFIX line, which the one helper strips (nsos compare --published)
+        assert any(line.startswith(provenance.REPORT_PREFIX) for line in text.splitlines()), f
     out = smk(full_run, "-n", *CI, name)
     assert "Nothing to be done" in out.stdout + out.stderr
 

@@ -19,6 +19,7 @@ import numpy as np
 import pandas as pd
 
 from ...analysis.powerlaw import exponent_scan, first_return_times, fit_exponent, power_law_noise, spectrum_slope
+from ...point.provenance import REPORT_PREFIX
 from ...report.verdicts import NOT, decide, directional, pm, verdict
 from .study import CONTROL_NS, JAMMED, LAMELLAR, cases, controls
 
@@ -359,7 +360,7 @@ def markdown(sec: dict, jc: dict, stamp: str) -> str:
                              ("alpha − NS's", lambda r: pm(r["delta_exponent"], r["delta_exponent_se"], 2)),
                              ("J_out", lambda r: pm(r["j_out"], r["j_out_se"], 4)), ("reason", lambda r: r["reason"]),
                              ("verdict", lambda r: f"**{r['verdict']}**")])
-    return "\n".join(out + ["", stamp, ""])
+    return "\n".join(out + ["", f"{REPORT_PREFIX}{stamp}", ""])
 
 
 def write_report(tables: dict, jc: dict, record: dict | None, md_path, json_path) -> dict:
