@@ -8,6 +8,7 @@ the paper is silent are written down here and in docs/figures.md.
 from __future__ import annotations
 
 import warnings
+from functools import lru_cache
 
 import numpy as np
 
@@ -55,11 +56,21 @@ def bootstrap(fn, n_seeds: int, B: int, seed: int = BOOTSTRAP_SEED):
 
 # --- relaxation time, eq. (2) -----------------------------------------------------------------
 
+@lru_cache(maxsize=16)
+def _free_ramp(p: float, t_relax: int) -> np.ndarray:
+    """(1 - p) t for t = 0 .. t_relax - 1, read-only: the bootstrap asks for the same ramp thousands
+    of times, and the same values give the same sums."""
+    ramp = (1.0 - p) * np.arange(t_relax, dtype=float)
+    ramp.flags.writeable = False
+    return ramp
+
+
 def tau_from_means(transient_sum_mean, vinf_mean, p: float, t_relax: int):
     """tau = sum_{t=0}^{t_relax-1} [min((1-p) t, <v̄_inf>) - <v̄(t)>] (eq. 2); vectorised over points."""
-    t = np.arange(t_relax, dtype=float)
+    ramp = _free_ramp(float(p), int(t_relax))
     vinf = np.atleast_1d(np.asarray(vinf_mean, float))
-    ref = np.array([np.minimum((1.0 - p) * t, v).sum() for v in vinf])
+    buf = np.empty_like(ramp)
+    ref = np.array([np.minimum(ramp, v, out=buf).sum() for v in vinf])
     out = ref - np.atleast_1d(np.asarray(transient_sum_mean, float))
     return out if np.ndim(vinf_mean) else float(out[0])
 
@@ -350,6 +361,16 @@ def _decays(rates, r):
     return _DECAYS[key]
 
 
+@lru_cache(maxsize=64)
+def _refinement(step: float) -> np.ndarray:
+    """The 21 factors from 1/step to step of a finer log grid around a best rate, read-only: the
+    bootstrap refines with the same few steps every time (the coarse grid's, then the first
+    refinement's), and the same factors give the same grid."""
+    f = np.geomspace(1 / step, step, 21)
+    f.flags.writeable = False
+    return f
+
+
 def _best_exponentials(r, y, w, two: bool):
     """Weighted least squares of y by A e^{-a r} (+ B e^{-b r}, a > b, A, B >= 0) over a log grid of
     the rates, refined twice around the best cell (variable projection: A, B are linear).
@@ -385,10 +406,10 @@ def _best_exponentials(r, y, w, two: bool):
         if not np.isfinite(best[0]):
             break
         step = a_grid[1] / a_grid[0] if len(a_grid) > 1 else 1.05
-        a_grid = a * np.geomspace(1 / step, step, 21)
+        a_grid = a * _refinement(step)
         if two:
             bstep = b_grid[1] / b_grid[0] if len(b_grid) > 1 else 1.05
-            b_grid = b * np.geomspace(1 / bstep, bstep, 21)
+            b_grid = b * _refinement(bstep)
         best = solve(a_grid, b_grid)
     return best[:5]
 
