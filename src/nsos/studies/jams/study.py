@@ -107,10 +107,8 @@ def run_outflow(jc: dict) -> pd.DataFrame:
     rows = []
     for c in with_control(jc):
         P = _point(jc, c, L, N / L, steps, 0, start="jam")
-        try:
-            times = jam_passage_times(P, range(int(oc["seeds"])), det)
-        except ParameterError as e:  # the run's length is the study's, not a setting: name the section
-            raise ParameterError(f"jams.outflow: {e}") from None
+        # the run's length is the study's, not a setting: an error names the section
+        times = _named("jams.outflow", lambda: jam_passage_times(P, range(int(oc["seeds"])), det))
         J, se = outflow_of(times, skip + 1, N - skip)
         u = free_speed(jc, c["cruise"])
         rows.append({"case": c["case"], "cruise": c["cruise"], "q": c["q"], "rule": c["rule"], "N": N, "L": L,
@@ -227,10 +225,11 @@ def run_part(jc: dict, part: str) -> dict[str, pd.DataFrame]:
     return {part: {"outflow": run_outflow, "ring": run_ring, "noise": run_noise, "spacetime": run_spacetime}[part](jc)}
 
 
-def _named(section: str, build) -> None:
-    """``build()``, its ParameterError prefixed with the config section whose settings made the point."""
+def _named(section: str, build):
+    """``build()``, its ParameterError prefixed with the config section whose settings made the point
+    or ran it."""
     try:
-        build()
+        return build()
     except ParameterError as e:
         raise ParameterError(f"{section}: {e}") from None
 
